@@ -1,0 +1,35 @@
+"""Controllers by name, built from a scenario's ``controller:`` section."""
+
+from __future__ import annotations
+
+from aircraft import Aircraft
+from linear_model.pid import PID_DEFAULTS, PIDController
+from linear_model.signals import Controller
+from linear_model.validation import require_mapping, require_number
+
+
+def build_pid(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
+    """The paper's PID baseline; every gain in :data:`linear_model.pid.PID_DEFAULTS` settable."""
+    require_mapping(params, file=scenario_file, key="controller.params",
+                    allowed=set(PID_DEFAULTS))
+    gains = {k: require_number(v, file=scenario_file, key=f"controller.params.{k}", lo=0)
+             for k, v in params.items()}
+    return PIDController(v_fps=aircraft.condition.vt_fps, **gains)
+
+
+def build_controller(spec: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
+    """Build the controller named by ``spec["type"]`` with ``spec["params"]``."""
+    kind = spec["type"]
+    if kind == "pid":
+        return build_pid(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
+    from . import controllers_optimal  # torch is only imported when a learnt controller is asked
+
+    builder = {"lqr": controllers_optimal.build_lqr, "dhp": controllers_optimal.build_dhp}[kind]
+    return builder(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
+
+
+def controller_defaults(kind: str) -> dict:
+    """Resolved default parameters of a controller type (for the log sidecar)."""
+    if kind == "pid":
+        return dict(PID_DEFAULTS)
+    return {}

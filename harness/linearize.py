@@ -1,0 +1,336 @@
+"""``autoland linearize``: the aircraft file's linear model, from the JSBSim model it names.
+
+Method. The aircraft is trimmed at the file's ``condition`` (:func:`harness.fdm.trim`,
+longitudinal ``do_trim(0)``), then ``jsbsim.FGLinearization`` is taken at the trimmed
+state. Its 12-state model is reduced to the longitudinal states ``[Vt, alpha, theta, q]``
+(ft/s, rad, rad, rad/s) and the inputs ``DeCmd`` (``fcs/elevator-cmd-norm``) and
+``ThtlCmd`` (all throttles together, steady-state engines: no spool lag), and converted
+into the paper's eq. 2.1 dimensional derivatives (units in :mod:`aircraft.model`).
+
+``FGLinearization`` is what is written: it is JSBSim's own, documented, and perturbs the
+full propagated state. It is cross-checked by :func:`finite_difference` (central
+differences of the body accelerations through ``ic/`` properties and ``run_ic``, a
+least-squares fit on the states actually realised, because setting one ``ic/`` angle can
+move another); the largest relative difference over the 4x4 ``A`` and the elevator column
+is recorded in ``provenance.cross_check`` and must be below 1e-3 or linearization fails.
+
+Conversion notes (``V`` the trim true airspeed; ``A``, ``B`` JSBSim's matrices; rows Vt,
+alpha, theta, q; ``k`` the elevator's deg per unit command):
+
+* ``Xu = A[V,V]``, ``Xw = A[V,a]/V``, ``Xq = A[V,q]``; ``Zu = V A[a,V]``, ``Zw = A[a,a]``,
+  ``Zq = V (A[a,q] - 1)``, ``Ztheta = A[a,th]`` (``(g/V) sin(gamma0)``-like, zero at a level
+  trim); ``Mu = A[q,V]``, ``Mw = A[q,a]/V``, ``Mq = A[q,q]``. ``A``'s q row already contains
+  the ``M_wdot`` contribution (JSBSim's pitching moment depends on ``alphadot``, and the
+  linearization differentiates the full accelerations), so eq. 2.1's ``Mw``, ``Mq`` here are
+  the *effective* ones; do not add ``M_wdot Z_w`` again.
+* Control columns: ``XdE = B[V,e]/k``, ``ZdE = V B[a,e]/k``, ``MdE = B[q,e]/k`` per degree
+  of elevator surface, TE down positive; throttle likewise per unit (both engines).
+* Eq. 2.1 writes ``-g theta`` in the u row; JSBSim's ``A[V,th]`` is ``-g cos(gamma0)`` with
+  JSBSim's local gravity, recorded in ``provenance.u_row_theta_coefficient`` beside
+  ``-g cos(gamma0)``. The altitude column (density gradient) and ``A[q,th]`` are dropped and
+  recorded too.
+
+Output is stable: every float is rounded to 10 significant digits and the YAML is emitted
+in a fixed key order with no timestamps, so regenerating gives a byte-identical file.
+``--check`` compares with ``rtol = 1e-6`` and ``atol = 1e-9`` (in the file's units):
+``|new - old| <= atol + rtol * max(|new|, |old|)``; strings must match exactly, except
+``provenance.regenerate`` (it echoes the path as typed).
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from aircraft.model import load_aircraft
+from harness import fdm as fdmlib
+from linear_model.validation import InputError
+
+RTOL = 1e-6
+ATOL = 1e-9
+CROSS_CHECK_MAX = 1e-3
+SIG_DIGITS = 10
+#: No elevator actuator in the 737 FCS (the surface follows the command instantly); this
+#: rate, typical of a transport's hydraulic elevator, is imposed by the harness.
+DEFAULT_RATE_LIMIT_DPS = 60.0
+REGENERATE = "autoland linearize {path}"
+_ELEVATOR_OUT = "fcs/elevator-pos-rad"
+
+
+def _r(x: float) -> float:
+    """Round to :data:`SIG_DIGITS` significant digits; ``-0.0`` becomes ``0.0``."""
+    v = float(f"{float(x):.{SIG_DIGITS}g}")
+    return 0.0 if v == 0.0 else v
+
+
+def elevator_scaling(model: str) -> dict[str, float]:
+    """Elevator surface range from the model's FCS: the component whose output is
+    ``fcs/elevator-pos-rad`` maps the summed command ``[-1, 1]`` to ``<range>`` (rad)."""
+    xml = fdmlib.sanitized_root(model) / "aircraft" / model / f"{model}.xml"
+    for comp in ET.parse(xml).getroot().iter():
+        out = comp.find("output")
+        rng = comp.find("range")
+        if out is not None and (out.text or "").strip() == _ELEVATOR_OUT and rng is not None:
+            lo, hi = (math.degrees(float(rng.find(t).text)) for t in ("min", "max"))
+            if comp.find("rate_limit") is not None:
+                raise NotImplementedError("elevator rate limit in FCS: read it here")
+            return {"deg_per_norm": hi, "min_deg": lo, "max_deg": hi}
+    raise RuntimeError(f"no component with output {_ELEVATOR_OUT} in {xml}")
+
+
+def _state_rates(f) -> np.ndarray:
+    """[Vt_dot, alpha_dot, theta_dot, q_dot] from body accelerations (no wind, wings level)."""
+    u, w = f["velocities/u-fps"], f["velocities/w-fps"]
+    ud, wd = f["accelerations/udot-ft_sec2"], f["accelerations/wdot-ft_sec2"]
+    vt2 = u * u + w * w
+    return np.array([(u * ud + w * wd) / math.sqrt(vt2), (u * wd - w * ud) / vt2,
+                     f["velocities/q-rad_sec"], f["accelerations/qdot-rad_sec2"]])
+
+
+def _states(f) -> np.ndarray:
+    return np.array([f["velocities/vt-fps"], f["aero/alpha-rad"], f["attitude/theta-rad"],
+                     f["velocities/q-rad_sec"]])
+
+
+def finite_difference(f, h_agl_ft: float) -> tuple[np.ndarray, np.ndarray]:
+    """Central-difference ``A`` (4x4) and elevator column (4,) at the trimmed ``f``.
+
+    Controls are held at trim; each state is perturbed +-step through ``ic/`` and
+    ``run_ic`` (dt = 0: no integration), and ``A`` is fitted to the realised states.
+    """
+    x0 = _states(f)
+    steps = np.array([0.1, 1e-4, 1e-4, 1e-4])
+    props = ("ic/vt-fps", "ic/alpha-rad", "ic/theta-rad", "ic/q-rad_sec")
+    dx, df = [], []
+    for j in range(4):
+        pair = []
+        for s in (1.0, -1.0):
+            x = x0.copy()
+            x[j] += s * steps[j]
+            for p, v in zip(props, x):
+                f[p] = v
+            f["ic/h-agl-ft"] = h_agl_ft
+            f.run_ic()
+            pair.append((_states(f), _state_rates(f)))
+        dx.append(pair[0][0] - pair[1][0])
+        df.append(pair[0][1] - pair[1][1])
+    a_fd = np.linalg.lstsq(np.array(dx), np.array(df), rcond=None)[0].T
+    for p, v in zip(props, x0):
+        f[p] = v
+    f["ic/h-agl-ft"] = h_agl_ft
+    cols = []
+    e0 = f["fcs/elevator-cmd-norm"]
+    for s in (1.0, -1.0):
+        f["fcs/elevator-cmd-norm"] = e0 + s * 1e-3
+        f.run_ic()
+        cols.append(_state_rates(f))
+    f["fcs/elevator-cmd-norm"] = e0
+    return a_fd, (cols[0] - cols[1]) / 2e-3
+
+
+def _modes(a4: np.ndarray) -> dict[str, Any]:
+    """Short period = the faster pair, phugoid = the slower (by |lambda|)."""
+    ev = sorted(np.linalg.eigvals(a4), key=lambda z: (-abs(z), -z.imag))
+    out = {}
+    for name, pair in (("short_period", ev[:2]), ("phugoid", ev[2:])):
+        pair = sorted(pair, key=lambda z: -z.imag)
+        wn = abs(pair[0])
+        out[name] = [[_r(z.real), _r(z.imag)] for z in pair]
+        out[name + "_wn_rad_s"] = _r(wn)
+        out[name + "_zeta"] = _r(-pair[0].real / wn) if wn > 0 else 0.0
+    out["matrix"] = "JSBSim FGLinearization A, states [Vt, alpha, theta, q] (ft/s, rad, rad, rad/s)"
+    return out
+
+
+def linearize(aircraft_path: str | Path) -> dict[str, Any]:
+    """Trim and linearize the JSBSim model named by an aircraft file.
+
+    Returns the full new file contents as a dict in write order (the user's ``name``,
+    ``description``, ``condition``, ``jsbsim`` kept as loaded).
+
+    Raises
+    ------
+    InputError
+        The file is missing or invalid, or has no ``jsbsim:`` section.
+    harness.fdm.TrimError
+        JSBSim cannot trim at the file's condition.
+    """
+    path = str(aircraft_path)
+    ac = load_aircraft(path)
+    raw = yaml.safe_load(Path(path).read_text())
+    if ac.jsbsim is None:
+        raise InputError(path, "jsbsim", "a jsbsim: {model: NAME} section to linearize against",
+                         "no jsbsim section")
+    model = ac.jsbsim["model"]
+    try:
+        f = fdmlib.make_fdm(model, dt_s=ac.jsbsim.get("dt_s"))
+    except FileNotFoundError as exc:
+        raise InputError(path, "jsbsim.model", "a JSBSim aircraft shipped with the wheel",
+                         model) from exc
+    c = ac.condition
+    tr = fdmlib.trim(f, c)
+    lin = fdmlib.jsbsim.FGLinearization(f)
+    xn, un = list(lin.x_names), list(lin.u_names)
+    ix = [xn.index(n) for n in ("Vt", "Alpha", "Theta", "Q")]
+    A_full, B_full = np.array(lin.system_matrix), np.array(lin.input_matrix)
+    A = A_full[np.ix_(ix, ix)]
+    B = B_full[np.ix_(ix, [un.index("DeCmd"), un.index("ThtlCmd")])]
+    a_fd, be_fd = finite_difference(f, c.h_agl_ft)
+    ref = np.hstack([A, B[:, :1]])
+    fd = np.hstack([a_fd, be_fd[:, None]])
+    scale = np.maximum(np.abs(ref), 1e-3 * np.abs(ref).max(axis=1, keepdims=True))
+    cross = float(np.max(np.abs(fd - ref) / scale))
+    if cross > CROSS_CHECK_MAX:
+        raise RuntimeError(f"FGLinearization and finite differences disagree by {cross:.3g} "
+                           f"(relative) at {path}; not writing")
+
+    elev = elevator_scaling(model)
+    k = elev["deg_per_norm"]
+    V, g = tr.vt_fps, f["accelerations/gravity-ft_sec2"]
+    iV, ia, it, iq = range(4)
+    der = {
+        "Xu": A[iV, iV], "Xw": A[iV, ia] / V, "Xq": A[iV, iq],
+        "Zu": V * A[ia, iV], "Zw": A[ia, ia], "Zq": V * (A[ia, iq] - 1.0),
+        "Mu": A[iq, iV], "Mw": A[iq, ia] / V, "Mq": A[iq, iq],
+        "XdE": B[iV, 0] / k, "ZdE": V * B[ia, 0] / k, "MdE": B[iq, 0] / k,
+        "XdT": B[iV, 1], "ZdT": V * B[ia, 1], "MdT": B[iq, 1],
+        "Ztheta": A[ia, it],
+    }
+    ialt = xn.index("Alt")
+    rel = os.path.relpath(path) if not os.path.isabs(path) else path
+    out: dict[str, Any] = {"name": raw["name"]}
+    if "description" in raw:
+        out["description"] = raw["description"]
+    out["jsbsim"] = raw["jsbsim"]
+    out["condition"] = raw["condition"]
+    out["trim"] = {"alpha_deg": _r(tr.alpha_deg), "theta_deg": _r(tr.theta_deg),
+                   "gamma_deg": _r(tr.gamma_deg), "pitch_trim_norm": _r(tr.pitch_trim_norm),
+                   "elevator_deg": _r(tr.elevator_deg), "throttle_norm": _r(tr.throttle_norm)}
+    out["derivatives"] = {kk: _r(v) for kk, v in der.items()}
+    out["elevator"] = {"deg_per_norm": _r(k), "sign": 1, "min_deg": _r(elev["min_deg"]),
+                       "max_deg": _r(elev["max_deg"]), "rate_limit_dps": DEFAULT_RATE_LIMIT_DPS}
+    out["geometry"] = {"cg_height_on_gear_ft": _r(fdmlib.cg_height_on_gear_ft(model))}
+    out["modes"] = _modes(A)
+    out["provenance"] = {
+        "generator": "harness.linearize",
+        "regenerate": REGENERATE.format(path=Path(rel).as_posix()),
+        "jsbsim_version": fdmlib.jsbsim.__version__,
+        "model": model,
+        "method": "jsbsim.FGLinearization at the do_trim(0) state; rows/cols [Vt, alpha, "
+                  "theta, q] x [DeCmd, ThtlCmd]; steady-state engines",
+        "cross_check": {"method": "central finite differences via ic/ and run_ic",
+                        "max_relative_difference": float(f"{cross:.2g}")},
+        "trim_residuals": {"udot_fps2": _r(tr.udot_fps2), "wdot_fps2": _r(tr.wdot_fps2),
+                           "qdot_rps2": _r(tr.qdot_rps2)},
+        "elevator_source": f"{model} FCS: pitch-trim-sum clipped to [-1, 1] scaled to "
+                           f"[{_r(elev['min_deg'])}, {_r(elev['max_deg'])}] deg; +norm = "
+                           "TE down = nose down; no FCS rate limit (rate_limit_dps chosen)",
+        "u_row_theta_coefficient": _r(A[iV, it]),
+        "minus_g_cos_gamma0": _r(-g * math.cos(math.radians(tr.gamma_deg))),
+        "q_row_theta_coefficient_dropped": _r(A[iq, it]),
+        "alt_column_dropped": [_r(A_full[i, ialt]) for i in ix],
+        "jsbsim_longitudinal": {
+            "states": ["Vt ft/s", "alpha rad", "theta rad", "q rad/s"],
+            "inputs": ["DeCmd norm", "ThtlCmd norm"],
+            "A": [[_r(v) for v in row] for row in A],
+            "B": [[_r(v) for v in row] for row in B],
+        },
+    }
+    return out
+
+
+class _Dumper(yaml.SafeDumper):
+    pass
+
+
+def _list_repr(dumper, data):
+    # Short numeric lists on one line keep the file readable; nesting stays block style.
+    flow = all(isinstance(v, (int, float)) for v in data) or all(isinstance(v, str) for v in data)
+    return dumper.represent_sequence("tag:yaml.org,2002:seq", data, flow_style=flow)
+
+
+_Dumper.add_representer(list, _list_repr)
+
+_HEADER = ("# Generated by `{cmd}` from the JSBSim model in `jsbsim:`.\n"
+           "# Edit name, description, jsbsim and condition; everything else is regenerated.\n")
+
+
+def dump(data: dict[str, Any]) -> str:
+    """The file text for ``data`` (stable: fixed order, rounded floats)."""
+    body = yaml.dump(data, Dumper=_Dumper, sort_keys=False, default_flow_style=False,
+                     width=100, allow_unicode=True)
+    return _HEADER.format(cmd=data["provenance"]["regenerate"]) + body
+
+
+def write_atomic(path: str | Path, text: str) -> None:
+    """Write ``text`` to ``path`` via a temp file in the same directory and ``os.replace``."""
+    p = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
+    try:
+        with os.fdopen(fd, "w") as fh:
+            fh.write(text)
+        os.replace(tmp, p)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def diff(new: Any, old: Any, key: str = "") -> list[str]:
+    """Dotted keys where ``old`` differs from ``new`` beyond :data:`RTOL`/:data:`ATOL`."""
+    if isinstance(new, dict) and isinstance(old, dict):
+        out = []
+        for k in list(new) + [k for k in old if k not in new]:
+            sub = f"{key}.{k}" if key else str(k)
+            if k not in old:
+                out.append(f"{sub}: missing in file (expected {new[k]!r})")
+            elif k not in new:
+                out.append(f"{sub}: not produced by linearize (file has {old[k]!r})")
+            else:
+                out.extend(diff(new[k], old[k], sub))
+        return out
+    if isinstance(new, list) and isinstance(old, list) and len(new) == len(old):
+        return [d for i, (a, b) in enumerate(zip(new, old)) for d in diff(a, b, f"{key}[{i}]")]
+    num = (int, float)
+    if isinstance(new, num) and isinstance(old, num) and not isinstance(new, bool) \
+            and not isinstance(old, bool):
+        if abs(new - old) <= ATOL + RTOL * max(abs(new), abs(old)):
+            return []
+        return [f"{key}: file {old!r}, recomputed {new!r}"]
+    return [] if new == old else [f"{key}: file {old!r}, recomputed {new!r}"]
+
+
+def run_linearize(path: str | Path, check: bool = False) -> int:
+    """CLI body of ``autoland linearize AIRCRAFT_FILE [--check]``; returns the exit code.
+
+    Writes the file in place (atomically), or with ``check`` compares and prints the
+    differing entries (0 equal, 1 different; the file is never written). ``InputError``
+    and ``TrimError`` propagate for the CLI to report (exit 2).
+    """
+    new = linearize(path)
+    if check:
+        old = yaml.safe_load(Path(path).read_text())
+        # The regenerate command echoes the path as typed; it documents, it is not a result.
+        for d in (new, old):
+            if isinstance(d.get("provenance"), dict):
+                d["provenance"].pop("regenerate", None)
+        diffs = diff(new, old)
+        for d in diffs:
+            print(f"{path}: {d}")
+        if not diffs:
+            print(f"{path}: up to date")
+        return 1 if diffs else 0
+    write_atomic(path, dump(new))
+    print(f"{path}: written")
+    return 0
+
+
+if __name__ == "__main__":  # temporary entry until harness/cli.py wires it
+    sys.exit(run_linearize(sys.argv[1], "--check" in sys.argv[2:]))

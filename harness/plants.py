@@ -1,0 +1,90 @@
+"""The plant interface the runner drives, and the registry of plants by name.
+
+A plant advances the aircraft by one controller period with the elevator held and the gust
+held, and reports the perturbation state in the units of :mod:`linear_model.signals`. Every
+plant logs the same core columns; a plant may add its own (``extra_columns``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol
+
+
+@dataclass(frozen=True, slots=True)
+class InitialState:
+    """Initial perturbation state (paper section 2.2 defaults)."""
+
+    dalpha_deg: float
+    q_dps: float
+    dtheta_deg: float
+    x_ft: float
+    h_ft: float
+
+
+@dataclass(slots=True)
+class PlantState:
+    """The plant's state after a step, in the units of :mod:`linear_model.signals`."""
+
+    t_s: float = 0.0
+    dalpha_deg: float = 0.0
+    q_dps: float = 0.0
+    dtheta_deg: float = 0.0
+    x_ft: float = 0.0
+    h_ft: float = 0.0
+    hdot_fps: float = 0.0
+    xdot_fps: float = 0.0
+    de_deg: float = 0.0  # elevator perturbation actually applied (after limits)
+
+
+@dataclass(frozen=True, slots=True)
+class Contact:
+    """First main-gear (or h = 0) contact: the raw touchdown values."""
+
+    t_s: float
+    x_ft: float
+    xdot_fps: float  # ground speed
+    hdot_fps: float  # sink rate, negative descending
+    dtheta_deg: float  # pitch perturbation from trim (the benchmark's theta)
+    theta_deg: float  # absolute pitch attitude
+    airspeed_fps: float
+
+
+@dataclass(frozen=True, slots=True)
+class PlantEvent:
+    """Something that ends (or changes) the run, reported by ``Plant.advance``.
+
+    ``kind`` is ``"touchdown"`` (with ``contact``) or ``"failure"`` (with ``reason``: stall,
+    nose-first ground strike, NaN, ...). The runner decides what to do with it.
+    """
+
+    kind: str
+    contact: Contact | None = None
+    reason: str = ""
+
+
+class Plant(Protocol):
+    """A longitudinal plant. See :class:`harness.linear_plant.LinearPlant` for the reference."""
+
+    name: str
+    extra_columns: tuple[str, ...]
+
+    def reset(self, initial: InitialState) -> PlantState:
+        """Place the aircraft at ``initial`` (perturbations from the trim point), t = 0."""
+
+    def advance(self, de_deg: float, ug_fps: float, wg_fps: float,
+                duration_s: float) -> PlantEvent | None:
+        """Fly ``duration_s`` with elevator perturbation and gust held; return an event or None."""
+
+    @property
+    def state(self) -> PlantState:
+        """The current state (the same object each call may be reused: copy to keep)."""
+
+    def extras(self) -> tuple[float, ...]:
+        """Current values of ``extra_columns``."""
+
+    def info(self) -> dict:
+        """Run metadata for the log sidecar (trim point, versions, settings)."""
+
+    def close(self) -> None:
+        """Release resources."""

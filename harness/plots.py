@@ -1,0 +1,62 @@
+"""Figures beside the log (matplotlib, Agg backend): the paper's Fig. 4 style h-x plot and
+elevator against time."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+
+def _save(fig, path: Path) -> None:
+    tmp = path.with_name(f".{path.name}.tmp.png")
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    tmp.replace(path)
+
+
+def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], path: Path,
+             title: str) -> None:
+    """Height against along-track distance for each plant, the commanded path and events."""
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    first = True
+    for plant, d in logs.items():
+        if first:
+            ax.plot(d["x_ft"], d["h_cmd_ft"], "k--", lw=1, label="commanded")
+            first = False
+        ax.plot(d["x_ft"], d["h_ft"], lw=1.5, label=f"h ({plant})")
+        for ev in events.get(plant, []):
+            marker = "o" if ev["event"] == "flare" else "s"
+            ax.plot(ev["x_ft"], ev["h_ft"], marker, ms=6, mfc="none",
+                    label=f"{ev['event']} ({plant}) t={ev['t_s']:.1f} s")
+    ax.axhline(0, color="0.5", lw=0.8)
+    ax.axvspan(-300, 1000, ymax=0.04, color="tab:green", alpha=0.3, label="x_TD window")
+    ax.set_xlabel("x (ft)")
+    ax.set_ylabel("h (ft)")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    _save(fig, path)
+
+
+def plot_signals(logs: dict[str, dict[str, np.ndarray]], signals: list[str], path: Path,
+                 title: str) -> None:
+    """Stacked time histories of ``signals`` for each plant (signals a plant lacks are skipped)."""
+    fig, axes = plt.subplots(len(signals), 1, figsize=(8, 2.2 * len(signals)), sharex=True,
+                             squeeze=False)
+    for ax, sig in zip(axes[:, 0], signals):
+        for plant, d in logs.items():
+            if sig in d:
+                ax.plot(d["t_s"], d[sig], lw=1.2, label=plant)
+        ax.set_ylabel(sig)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    axes[-1, 0].set_xlabel("t (s)")
+    axes[0, 0].set_title(title)
+    fig.tight_layout()
+    _save(fig, path)

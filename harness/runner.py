@@ -1,0 +1,180 @@
+"""The one simulation loop: scenario -> (plant, controller, gusts, commands) -> log.
+
+The loop runs at the controller period. Each row of the log is the state at ``t_k`` together
+with the command, the elevator and the gust applied over ``[t_k, t_k + period)``; the last row
+is the state at the end (touchdown, failure or time limit). The plant sub-steps internally.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from linear_model.gusts import dryden_series
+from linear_model.signals import Observation
+
+from .controllers import build_controller
+from .criteria import judge, touchdown_metrics
+from .linear_plant import LinearPlant
+from .log import CORE_COLUMNS
+from .plants import Plant, PlantEvent
+from .scenario import Scenario
+
+
+@dataclass
+class RunResult:
+    """One plant's run of one scenario."""
+
+    scenario: Scenario
+    plant: str
+    columns: tuple[str, ...]
+    rows: list[tuple]
+    summary: dict[str, Any]
+    plant_info: dict[str, Any] = field(default_factory=dict)
+
+    def column(self, name: str) -> np.ndarray:
+        i = self.columns.index(name)
+        return np.array([r[i] for r in self.rows], dtype=object if name == "mode" else float)
+
+
+def make_plant(name: str, scenario: Scenario) -> Plant:
+    """Instantiate the plant ``name`` for ``scenario``."""
+    wind = scenario.resolved["wind"]["tailwind_fps"]
+    if name == "linear":
+        return LinearPlant(scenario.aircraft, dt_s=scenario.resolved["sim"]["dt_s"],
+                           wind_fps=wind)
+    from .jsbsim_plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
+
+    return build_jsbsim_plant(scenario.aircraft, scenario.resolved["jsbsim"], wind_fps=wind,
+                              scenario_file=scenario.file)
+
+
+def gust_series(scenario: Scenario, period_s: float, n: int):
+    """The run's gust series, a function of the scenario alone (not of the plant)."""
+    r = scenario.resolved
+    v = scenario.aircraft.condition.vt_fps
+    wind = r["wind"]["tailwind_fps"]
+    h_nom = scenario.command_generator().nominal_heights(
+        r["initial"]["x_ft"], r["initial"]["h_ft"], v + wind, period_s, n)
+    g = r["gusts"]
+    return dryden_series(seed=g["seed"], w20_fps=g["w20_fps"], v_fps=v, dt_s=period_s,
+                         h_ft=np.asarray(h_nom), model=g["model"], wind_fps=wind)
+
+
+def _diverged(s, stop: dict) -> str:
+    vals = (s.dalpha_deg, s.dtheta_deg, s.h_ft, s.x_ft, s.q_dps)
+    if not all(math.isfinite(v) for v in vals):
+        return "state became NaN/inf"
+    if abs(s.dalpha_deg) > stop["max_abs_dalpha_deg"]:
+        return f"|dalpha| {abs(s.dalpha_deg):.1f} deg > {stop['max_abs_dalpha_deg']} deg"
+    if abs(s.dtheta_deg) > stop["max_abs_dtheta_deg"]:
+        return f"|dtheta| {abs(s.dtheta_deg):.1f} deg > {stop['max_abs_dtheta_deg']} deg"
+    if s.h_ft > stop["max_h_ft"]:
+        return f"h {s.h_ft:.0f} ft > {stop['max_h_ft']} ft"
+    return ""
+
+
+def run(scenario: Scenario, plant_name: str) -> RunResult:
+    """Fly ``scenario`` on ``plant_name`` ("linear" or "jsbsim") and return the log and summary.
+
+    A diverging or crashing simulation is a result: ``summary["outcome"]`` is ``"failed"``
+    with its ``reason``. Only invalid input raises (:class:`InputError`).
+    """
+    r = scenario.resolved
+    period = r["sim"]["controller_period_s"]
+    stop = r["stop"]
+    n_max = int(math.ceil(r["sim"]["t_max_s"] / period - 1e-9))
+    controller = build_controller(r["controller"], aircraft=scenario.aircraft,
+                                  scenario_file=scenario.file)
+    ctrl_period = getattr(controller, "period_s", None)
+    if ctrl_period is not None and abs(ctrl_period - period) > 1e-9:
+        from linear_model.validation import InputError
+
+        raise InputError(scenario.file, "sim.controller_period_s",
+                         f"{ctrl_period} s, the sample time this {controller.name} controller "
+                         "was designed for", period)
+    commands = scenario.command_generator()
+    gusts = gust_series(scenario, period, n_max + 1)
+    ug, wg = gusts.ug_fps, gusts.wg_fps
+
+    plant = make_plant(plant_name, scenario)
+    columns = CORE_COLUMNS + tuple(plant.extra_columns)
+    rows: list[tuple] = []
+    event: PlantEvent | None = None
+    reason = ""
+    set_mode = getattr(plant, "set_mode", None)
+    mode = None
+    contact = None
+    try:
+        s = plant.reset(scenario.initial_state())
+        controller.reset()
+        commands.reset()
+        for k in range(n_max):
+            t = k * period
+            cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
+            if cmd.mode != mode:
+                mode = cmd.mode
+                if set_mode is not None:
+                    set_mode(mode)
+            obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
+                              s.hdot_fps, s.xdot_fps, cmd)
+            de_cmd = float(controller(obs, period))
+            if not math.isfinite(de_cmd):
+                reason = "controller output NaN/inf"
+                break
+            event = plant.advance(de_cmd, float(ug[k]), float(wg[k]), period)
+            rows.append((t, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps,
+                         s.dtheta_deg, de_cmd, plant.state.de_deg, cmd.h_cmd_ft,
+                         cmd.hdot_cmd_fps, cmd.mode, cmd.gamma_gs_deg, float(ug[k]),
+                         float(wg[k])) + tuple(plant.extras()))
+            s = plant.state
+            if event is not None:
+                if event.kind == "touchdown":
+                    contact = event.contact
+                    _rollout(plant, stop["rollout_s"], period, de_cmd)
+                else:
+                    reason = event.reason
+                break
+            reason = _diverged(s, stop)
+            if reason:
+                break
+        else:
+            reason = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
+        rows.append((s.t_s, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps,
+                     s.dtheta_deg, rows[-1][8] if rows else 0.0, s.de_deg,
+                     rows[-1][10] if rows else 0.0, rows[-1][11] if rows else 0.0,
+                     mode or "glideslope", rows[-1][13] if rows else 0.0, 0.0, 0.0)
+                    + tuple(plant.extras()))
+        info = plant.info()
+        details = getattr(plant, "touchdown_details", lambda: {})()
+    finally:
+        plant.close()
+
+    metrics = touchdown_metrics(contact) if contact is not None else None
+    verdicts = judge(metrics, scenario.criteria)
+    if contact is None:
+        outcome = "failed"
+    else:
+        outcome = "landed" if all(v["pass"] for v in verdicts.values()) else "out_of_window"
+    summary = {
+        "plant": plant_name, "outcome": outcome, "reason": reason,
+        "touchdown": metrics, "touchdown_details": details, "criteria": verdicts,
+        "events": [{"t_s": t, "event": name, "x_ft": x, "h_ft": h}
+                   for (t, name, x, h) in commands.events],
+        "controller": controller.name,
+        "max_abs_de_deg": max((abs(row[9]) for row in rows), default=0.0),
+    }
+    return RunResult(scenario, plant_name, columns, rows, summary, info)
+
+
+def _rollout(plant: Plant, rollout_s: float, period: float, de_deg: float) -> None:
+    """Keep the plant running on the ground (bounce detection is the plant's)."""
+    if rollout_s <= 0 or plant.name == "linear":
+        return
+    for _ in range(int(round(rollout_s / period))):
+        ev = plant.advance(de_deg, 0.0, 0.0, period)
+        if ev is not None and ev.kind == "failure":
+            break

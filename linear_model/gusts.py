@@ -1,0 +1,295 @@
+"""Dryden turbulence (MIL-F-8785C, low altitude) as a precomputed, plant-independent series.
+
+The series is generated once per run from the *nominal* altitude along the commanded path, so
+the linear plant and JSBSim are driven by exactly the same numbers. Sign conventions are those
+of :mod:`linear_model.signals`: ``ug_fps`` is positive along +x (a tailwind component) and
+``wg_fps`` is positive downwards (a downdraft), both in the runway frame.
+
+Parameters per sample (FACTS.md section 4, JSBSim ``FGWinds.cpp``), with ``h`` in ft clipped to
+``[10, 1000]``::
+
+    L_w = h                                   [ft]
+    L_u = h / (0.177 + 0.000823 h)**1.2       [ft]
+    sigma_w = 0.1 W20                         [ft/s]
+    sigma_u = sigma_w / (0.177 + 0.000823 h)**0.4      (exponent 0.4, not 1.2)
+    tau_u = L_u / V,  tau_w = L_w / V         [s]
+
+Above 1000 ft MIL-F-8785C (and JSBSim) blend towards the medium/high-altitude model, which
+needs the probability-of-exceedance table; we do not: the low-altitude formulas are clamped at
+h = 1000 ft (L_u = L_w = 1000 ft, sigma_u = sigma_w there, continuous). Our runs start at
+300 ft, so this only matters for unusual scenarios.
+
+Continuous spectra (one-sided in omega [rad/s], ``integral_0^inf Phi d omega = sigma**2``)::
+
+    Phi_u(w) = sigma_u**2 (2 L_u/(pi V)) / (1 + (L_u w/V)**2)
+    Phi_w(w) = sigma_w**2 (L_w/(pi V)) (1 + 3 (L_w w/V)**2) / (1 + (L_w w/V)**2)**2
+
+with autocorrelations ``rho_u(s) = exp(-s/tau_u)`` and
+``rho_w(s) = (1 - s/(2 tau_w)) exp(-s/tau_w)``. The integral time scales
+``T_int = integral_0^inf rho ds = (pi/2) Phi(0) / sigma**2`` are therefore ``tau_u = L_u/V`` for
+u but ``tau_w/2 = L_w/(2V)`` for w (the transverse Dryden scale is half the longitudinal one).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import lfilter
+from scipy.special import gammainc
+
+MODELS = ("none", "dryden1", "dryden2")
+
+H_MIN_FT = 10.0  #: heights below this are clipped (JSBSim does the same)
+H_MAX_FT = 1000.0  #: low-altitude formulas are clamped here (see module docstring)
+
+_SQRT3 = math.sqrt(3.0)
+_C_W = (_SQRT3, 1.0 - _SQRT3)  # output row of the normalised H_w realisation
+# Cholesky factor of the stationary covariance P = [[1/2, 1/4], [1/4, 1/4]] of that realisation.
+_P_CHOL = ((math.sqrt(0.5), 0.0), (math.sqrt(2.0) / 4.0, 1.0 / (2.0 * math.sqrt(2.0))))
+
+
+@dataclass(frozen=True, slots=True, eq=False)
+class GustSeries:
+    """A precomputed gust series, one value per sample ``t_s[k] = k dt_s``.
+
+    Attributes
+    ----------
+    t_s : ndarray, shape (n,)
+        Sample times [s].
+    ug_fps : ndarray, shape (n,)
+        Along-track turbulence [ft/s], positive along +x (tailwind). Turbulence only: the
+        steady wind is ``wind_fps``; the along-track air-mass velocity is ``wind_fps + ug_fps``.
+    wg_fps : ndarray, shape (n,)
+        Vertical turbulence [ft/s], positive downwards (downdraft).
+    sigma_u_fps, sigma_w_fps : ndarray, shape (n,)
+        Dryden intensities used at each sample [ft/s] (zeros for ``model="none"``).
+    L_u_ft, L_w_ft : ndarray, shape (n,)
+        Dryden scale lengths at each sample [ft].
+    wind_fps : float
+        Constant along-track wind [ft/s], positive = tailwind; *not* included in ``ug_fps``.
+    model : str
+        ``"none"``, ``"dryden1"`` or ``"dryden2"``.
+    seed : int
+        The seed the series was generated from.
+    dt_s : float
+        Sample interval [s].
+
+    All arrays are read-only.
+    """
+
+    t_s: np.ndarray
+    ug_fps: np.ndarray
+    wg_fps: np.ndarray
+    sigma_u_fps: np.ndarray
+    sigma_w_fps: np.ndarray
+    L_u_ft: np.ndarray
+    L_w_ft: np.ndarray
+    wind_fps: float
+    model: str
+    seed: int
+    dt_s: float
+
+    def __len__(self) -> int:
+        return int(self.t_s.shape[0])
+
+
+def dryden_parameters(h_ft: np.ndarray, w20_fps: float) -> tuple[np.ndarray, ...]:
+    """MIL-F-8785C low-altitude Dryden parameters.
+
+    Parameters
+    ----------
+    h_ft : array_like
+        Height above the runway [ft]; clipped to ``[H_MIN_FT, H_MAX_FT]``.
+    w20_fps : float
+        Wind speed at 20 ft [ft/s] (light 25, moderate 50, severe 75).
+
+    Returns
+    -------
+    sigma_u_fps, sigma_w_fps, L_u_ft, L_w_ft : ndarray
+        ``sigma_w = 0.1 W20``, ``sigma_u = sigma_w / (0.177 + 0.000823 h)**0.4``,
+        ``L_u = h / (0.177 + 0.000823 h)**1.2``, ``L_w = h``.
+    """
+    h = np.clip(np.asarray(h_ft, dtype=float), H_MIN_FT, H_MAX_FT)
+    base = 0.177 + 0.000823 * h
+    sigma_w = np.full_like(h, 0.1 * float(w20_fps))
+    sigma_u = sigma_w / base**0.4
+    return sigma_u, sigma_w, h / base**1.2, h.copy()
+
+
+def _check(seed, w20_fps, v_fps, dt_s, h_ft, model, wind_fps) -> np.ndarray:
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
+    for name, val, lo, strict in (("w20_fps", w20_fps, 0.0, False), ("v_fps", v_fps, 0.0, True),
+                                  ("dt_s", dt_s, 0.0, True), ("wind_fps", wind_fps, None, False)):
+        if isinstance(val, bool) or not isinstance(val, (int, float, np.floating, np.integer)):
+            raise ValueError(f"{name} must be a number, got {val!r}")
+        if not math.isfinite(val):
+            raise ValueError(f"{name} must be finite, got {val!r}")
+        if lo is not None and (val <= lo if strict else val < lo):
+            raise ValueError(f"{name} must be {'>' if strict else '>='} {lo}, got {val!r}")
+    if model not in MODELS:
+        raise ValueError(f"model must be one of {MODELS}, got {model!r}")
+    h = np.asarray(h_ft, dtype=float)
+    if h.ndim != 1 or h.shape[0] < 1:
+        raise ValueError(f"h_ft must be a non-empty 1-D array (one height per sample), "
+                         f"got shape {h.shape}")
+    if not np.all(np.isfinite(h)):
+        raise ValueError(f"h_ft must be finite, found {int(np.sum(~np.isfinite(h)))} NaN/inf")
+    return h
+
+
+def _ar1(a: np.ndarray, c: np.ndarray, x0: float, e: np.ndarray, loop: bool) -> np.ndarray:
+    """``x[0] = x0``, ``x[k] = a[k] x[k-1] + c[k] e[k]`` (lfilter if a, c are constant)."""
+    n = e.shape[0]
+    if n == 1:
+        return np.array([x0])
+    if not loop:
+        y = lfilter([1.0], [1.0, -a[0]], c[0] * e[1:], zi=[a[0] * x0])[0]
+        return np.concatenate(([x0], y))
+    out = [x0] * n
+    x = x0
+    for k, (ak, ck, ek) in enumerate(zip(a.tolist(), c.tolist(), e.tolist())):
+        if k:
+            x = ak * x + ck * ek
+            out[k] = x
+    return np.asarray(out)
+
+
+def _dryden2_w(U: np.ndarray, xi: np.ndarray, loop: bool) -> np.ndarray:
+    """Unit-variance Dryden w process, exactly discretised.
+
+    Realisation of ``G(s) = (1 + sqrt3 tau s)/(1 + tau s)**2`` as two cascaded lags
+    ``tau x1' = -x1 + n``, ``tau x2' = -x2 + x1``, ``y = sqrt3 x1 + (1 - sqrt3) x2``, with white
+    noise of intensity ``tau`` so that var(y) = 1. With ``U = T/tau``:
+    ``Phi = exp(-U) [[1, 0], [U, 1]]`` and ``Qd = [[P(1,2U)/2, P(2,2U)/4], [., P(3,2U)/4]]``
+    (``P`` the regularised lower incomplete gamma function); the stationary covariance is
+    ``[[1/2, 1/4], [1/4, 1/4]]`` for every ``U``, so the state stays stationary when ``tau`` varies.
+    """
+    n = U.shape[0]
+    e = np.exp(-U)
+    q11 = 0.5 * gammainc(1.0, 2.0 * U)
+    q12 = 0.25 * gammainc(2.0, 2.0 * U)
+    q22 = 0.25 * gammainc(3.0, 2.0 * U)
+    l11 = np.sqrt(q11)
+    l21 = q12 / l11
+    l22 = np.sqrt(np.maximum(q22 - l21 * l21, 0.0))
+    (p11, _), (p21, p22) = _P_CHOL
+    x1_0 = p11 * xi[0, 0]
+    x2_0 = p21 * xi[0, 0] + p22 * xi[0, 1]
+    if n == 1:
+        x1, x2 = np.array([x1_0]), np.array([x2_0])
+    elif not loop:
+        x1 = _ar1(e, l11, x1_0, xi[:, 0], loop=False)
+        d = e[0] * U[0] * x1[:-1] + l21[0] * xi[1:, 0] + l22[0] * xi[1:, 1]
+        x2 = np.concatenate(([x2_0], lfilter([1.0], [1.0, -e[0]], d, zi=[e[0] * x2_0])[0]))
+    else:
+        x1l, x2l = [x1_0] * n, [x2_0] * n
+        a1, a2 = x1_0, x2_0
+        it = zip(e.tolist(), U.tolist(), l11.tolist(), l21.tolist(), l22.tolist(),
+                 xi[:, 0].tolist(), xi[:, 1].tolist())
+        for k, (ek, uk, m11, m21, m22, n1, n2) in enumerate(it):
+            if k:
+                a1, a2 = ek * a1 + m11 * n1, ek * (uk * a1 + a2) + m21 * n1 + m22 * n2
+                x1l[k], x2l[k] = a1, a2
+        x1, x2 = np.asarray(x1l), np.asarray(x2l)
+    return _C_W[0] * x1 + _C_W[1] * x2
+
+
+def dryden_series(*, seed: int, w20_fps: float, v_fps: float, dt_s: float, h_ft: np.ndarray,
+                  model: str = "dryden1", wind_fps: float = 0.0,
+                  _force_loop: bool = False) -> GustSeries:
+    """Generate the gust series for one run.
+
+    Parameters
+    ----------
+    seed : int
+        Non-negative seed. ``np.random.SeedSequence(seed).spawn(2)`` gives two independent
+        streams, one for u and one for w; no global RNG is touched. Same arguments give
+        bit-identical arrays, and a shorter series with the same ``h_ft`` prefix is a prefix.
+    w20_fps : float
+        Wind speed at 20 ft [ft/s], >= 0 (``sigma_w = 0.1 W20``).
+    v_fps : float
+        Airspeed used for Taylor's frozen-field hypothesis, ``tau = L / V`` [ft/s], > 0.
+    dt_s : float
+        Sample interval [s], > 0.
+    h_ft : ndarray, shape (n,)
+        Nominal height at each sample [ft] (the commanded path, so the series does not depend
+        on the plant). Clipped to [10, 1000] ft for the formulas.
+    model : {"none", "dryden1", "dryden2"}
+        ``"none"``: zeros. ``"dryden1"``: JSBSim's turb-type 3 ("Milspec") Euler recursions::
+
+            u_k = (1 - T/tau_u) u_{k-1} + sigma_u sqrt(2 T/tau_u) n_k
+            w_k = (1 - 2T/tau_w) w_{k-1} + sigma_w sqrt(4 T/tau_w) n_k
+
+        (first-order w with the Dryden integral scale tau_w/2). Their stationary variances are
+        ``sigma_u**2/(1 - T/(2 tau_u))`` and ``sigma_w**2/(1 - T/tau_w)`` and their integral time
+        scales ``tau_u - T/2`` and ``tau_w/2 - T/2``, so ``var * T_int`` (the zero-frequency PSD)
+        is exact but the variance is inflated by O(T/tau). Requires ``T <= tau_w/2`` at every
+        sample (else the w coefficient is negative and, for ``T >= tau_w``, unstable): a
+        ValueError says so. At JSBSim's 1/120 s this holds down to the 10 ft clip.
+        ``"dryden2"``: exact discretisation of the sampled stochastic processes driven by the
+        shaping filters ``H_u`` (first order) and ``H_w`` (second order, see :func:`_dryden2_w`):
+        at constant parameters the samples have exactly the continuous Dryden variance and
+        autocorrelation at every lag kT, for any T. Unit-variance states are scaled by
+        ``sigma(h_k)`` at output, so the marginal variance is ``sigma(h_k)**2`` even while h varies.
+    wind_fps : float
+        Constant along-track wind [ft/s], positive = tailwind; stored, not added to ``ug_fps``.
+
+    Returns
+    -------
+    GustSeries
+
+    Notes
+    -----
+    The initial state is drawn from the stationary distribution of the recursion at the first
+    sample's parameters, so the series is stationary from t = 0 (no start-up transient).
+    Coefficients at step k use the parameters at sample k. Constant parameters use
+    ``scipy.signal.lfilter``; varying parameters a plain loop over precomputed coefficient
+    arrays (about 1-3 ms per 3000 samples).
+
+    Raises
+    ------
+    ValueError
+        Bad seed, negative W20, non-positive V or dt, non-finite values, ``h_ft`` not a
+        non-empty 1-D array, unknown model, or dryden1 with too coarse a ``dt_s``.
+    """
+    h = _check(seed, w20_fps, v_fps, dt_s, h_ft, model, wind_fps)
+    n = h.shape[0]
+    T, V = float(dt_s), float(v_fps)
+    sigma_u, sigma_w, L_u, L_w = dryden_parameters(h, w20_fps)
+    hc = np.clip(h, H_MIN_FT, H_MAX_FT)
+    loop = bool(_force_loop) or not bool(np.all(hc == hc[0]))
+
+    if model == "none":
+        ug, wg = np.zeros(n), np.zeros(n)
+        sigma_u, sigma_w = np.zeros(n), np.zeros(n)
+    else:
+        rng_u, rng_w = (np.random.default_rng(s) for s in np.random.SeedSequence(int(seed)).spawn(2))
+        Uu = T * V / L_u  # T / tau_u
+        Uw = T * V / L_w  # T / tau_w
+        nu = rng_u.standard_normal(n)
+        if model == "dryden1":
+            if np.any(Uw > 0.5):
+                k = int(np.argmax(Uw))
+                raise ValueError(
+                    f"model 'dryden1' (JSBSim's Euler recursion) needs dt_s <= L_w/(2 V) = "
+                    f"{L_w[k] / (2 * V):.4g} s at h = {hc[k]:.4g} ft (sample {k}), got dt_s = {T}; "
+                    f"use a smaller dt_s (JSBSim runs at 1/120 s) or model 'dryden2'")
+            au, cu = 1.0 - Uu, sigma_u * np.sqrt(2.0 * Uu)
+            aw, cw = 1.0 - 2.0 * Uw, sigma_w * np.sqrt(4.0 * Uw)
+            nw = rng_w.standard_normal(n)
+            u0 = cu[0] / math.sqrt(1.0 - au[0] ** 2) * nu[0]
+            w0 = cw[0] / math.sqrt(1.0 - aw[0] ** 2) * nw[0]
+            ug = _ar1(au, cu, u0, nu, loop)
+            wg = _ar1(aw, cw, w0, nw, loop)
+        else:  # dryden2
+            au = np.exp(-Uu)
+            ug = sigma_u * _ar1(au, np.sqrt(-np.expm1(-2.0 * Uu)), float(nu[0]), nu, loop)
+            wg = sigma_w * _dryden2_w(Uw, rng_w.standard_normal((n, 2)), loop)
+
+    arrays = [np.arange(n) * T, ug, wg, sigma_u, sigma_w, L_u, L_w]
+    for a in arrays:
+        a.setflags(write=False)
+    return GustSeries(*arrays, wind_fps=float(wind_fps), model=model, seed=int(seed), dt_s=T)

@@ -1,0 +1,64 @@
+"""The paper's PID baseline (Figs. 1-2): pitch stability augmentation plus an altitude loop.
+
+Inner loop (pitch SAS, proportional plus rate)::
+
+    de = k_theta (dtheta - dtheta_cmd) + k_q q                (deg; + = nose down)
+
+Outer loop (altitude, from h_cmd and hdot_cmd)::
+
+    dtheta_cmd = k_h e_h + k_i int(e_h) dt + k_hdot e_hdot + (180/pi) hdot_cmd / V
+
+with ``e_h = h_cmd - h`` (ft) and ``e_hdot = hdot_cmd - hdot`` (ft/s). The last term feeds the
+commanded flight-path angle forward, so the integrator only trims out what the short period's
+alpha change leaves. The integrator is clamped to ``+-i_limit_deg`` of pitch.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, fields
+
+from .signals import Observation
+
+PID_DEFAULTS = {
+    "k_theta": 3.0,  # deg elevator per deg pitch error
+    "k_q": 2.0,  # deg elevator per deg/s pitch rate
+    "k_h": 0.15,  # deg pitch per ft height error
+    "k_i": 0.02,  # deg pitch per ft s
+    "k_hdot": 0.6,  # deg pitch per ft/s sink-rate error
+    "i_limit_deg": 5.0,
+}
+
+
+@dataclass
+class PIDController:
+    """Pitch SAS with altitude-hold outer loop; gains in :data:`PID_DEFAULTS` units."""
+
+    v_fps: float
+    k_theta: float = PID_DEFAULTS["k_theta"]
+    k_q: float = PID_DEFAULTS["k_q"]
+    k_h: float = PID_DEFAULTS["k_h"]
+    k_i: float = PID_DEFAULTS["k_i"]
+    k_hdot: float = PID_DEFAULTS["k_hdot"]
+    i_limit_deg: float = PID_DEFAULTS["i_limit_deg"]
+    name: str = "pid"
+
+    def __post_init__(self):
+        self.reset()
+
+    def reset(self) -> None:
+        self._integral = 0.0
+
+    @classmethod
+    def gain_names(cls) -> tuple[str, ...]:
+        return tuple(f.name for f in fields(cls) if f.name in PID_DEFAULTS)
+
+    def __call__(self, obs: Observation, dt_s: float) -> float:
+        c = obs.cmd
+        e_h = c.h_cmd_ft - obs.h_ft
+        e_hdot = c.hdot_cmd_fps - obs.hdot_fps
+        lim = self.i_limit_deg / self.k_i if self.k_i > 0 else 0.0
+        self._integral = min(max(self._integral + e_h * dt_s, -lim), lim)
+        theta_cmd = (self.k_h * e_h + self.k_i * self._integral + self.k_hdot * e_hdot
+                     + math.degrees(c.hdot_cmd_fps / self.v_fps))
+        return self.k_theta * (obs.dtheta_deg - theta_cmd) + self.k_q * obs.q_dps
