@@ -35,6 +35,8 @@ derivatives:
   ZdT: -0.8738239187
   MdT: 0.01205289176
   Ztheta: -9.75863566e-12
+  Xtheta: -32.08661191
+  Mtheta: 4.755658044e-09
 elevator:
   deg_per_norm: 17.18873385
   sign: 1
@@ -73,7 +75,6 @@ provenance:
     +norm = TE down = nose down; no FCS rate limit (rate_limit_dps chosen)'
   u_row_theta_coefficient: -32.08661191
   minus_g_cos_gamma0: -32.1978855
-  q_row_theta_coefficient_dropped: 4.755658044e-09
   alt_column_dropped: [1.706346327e-05, 3.975206219e-06, 0.0, -1.026122014e-06]
   jsbsim_longitudinal:
     states: [Vt ft/s, alpha rad, theta rad, q rad/s]

@@ -35,6 +35,8 @@ derivatives:
   ZdT: -0.685287629
   MdT: 0.009352481896
   Ztheta: 0.006534191806
+  Xtheta: -32.04966053
+  Mtheta: -0.001672249448
 elevator:
   deg_per_norm: 17.18873385
   sign: 1
@@ -73,7 +75,6 @@ provenance:
     +norm = TE down = nose down; no FCS rate limit (rate_limit_dps chosen)'
   u_row_theta_coefficient: -32.04966053
   minus_g_cos_gamma0: -32.16080598
-  q_row_theta_coefficient_dropped: -0.001672249448
   alt_column_dropped: [5.356891831e-05, 3.973126225e-06, 0.0, -1.033747769e-06]
   jsbsim_longitudinal:
     states: [Vt ft/s, alpha rad, theta rad, q rad/s]

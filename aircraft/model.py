@@ -14,7 +14,9 @@ Xw, Zw      1/s                    Mw          1/(ft s)
 Xq, Zq      ft/s per rad/s         Mq          1/s
 XdE, ZdE    ft/s^2 per deg         MdE         rad/s^2 per deg
 XdT, ZdT    ft/s^2 per unit        MdT         rad/s^2 per unit
-Ztheta      1/s (alpha_dot_deg per theta_deg; zero at a level trim)
+Ztheta      1/s (alpha_dot per theta; zero at a level trim)
+Xtheta      ft/s^2 per rad (u_dot per theta; default -g cos(gamma0), the paper's)
+Mtheta      1/s^2 (q_dot per theta; default 0)
 ==========  =====================  ==========  =====================
 """
 
@@ -30,7 +32,7 @@ from linear_model.validation import InputError, require_mapping, require_number
 
 DERIVATIVE_KEYS = ("Xu", "Xw", "Xq", "Zu", "Zw", "Zq", "Mu", "Mw", "Mq",
                    "XdE", "ZdE", "MdE", "XdT", "ZdT", "MdT")
-OPTIONAL_DERIVATIVE_KEYS = ("Ztheta",)
+OPTIONAL_DERIVATIVE_KEYS = ("Ztheta", "Xtheta", "Mtheta")
 
 _TOP = frozenset({"name", "description", "jsbsim", "condition", "trim", "derivatives",
                   "elevator", "geometry", "provenance", "modes"})
@@ -154,6 +156,7 @@ def load_aircraft(path: str | Path) -> Aircraft:
                           required=set(DERIVATIVE_KEYS))
     der = {k: require_number(v, file=file, key=f"derivatives.{k}") for k, v in der.items()}
     der.setdefault("Ztheta", 0.0)
+    der.setdefault("Mtheta", 0.0)
 
     elev = _section(raw, "elevator", file, {"deg_per_norm", "sign", "min_deg", "max_deg",
                                             "rate_limit_dps"}, {"deg_per_norm"})

@@ -21,22 +21,58 @@ def _plants(scenario, override: str | None) -> list[str]:
 
 
 def cmd_run(args) -> int:
-    from .outputs import summary_table, write_run
-    from .runner import run
+    from .outputs import summary_table
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
-    results = [run(scenario, p) for p in _plants(scenario, args.plant)]
+    plants = _plants(scenario, args.plant)
+    if getattr(args, "update_golden", False):
+        from .golden import update_golden
+
+        done = update_golden(scenario, None if args.plant is None else plants)
+        for plant, path, summary in done:
+            print(f"golden {plant}: {path} ({summary['outcome']})")
+        return 0
+    from .pipeline import run_scenario
+
     out = Path(args.out) if args.out else Path("runs") / scenario.name
-    files = {r.plant: write_run(r, out) for r in results}
+    rs = run_scenario(scenario, plants, out)
     if args.json:
         payload = {"scenario": scenario.name, "scenario_hash": scenario.hash,
-                   "plants": {r.plant: r.summary for r in results}, "files": files}
+                   "plants": {r.plant: r.summary for r in rs.results}, "files": rs.files,
+                   "comparison": rs.comparison.to_dict() if rs.comparison else None,
+                   "report": rs.extra_files.get("report")}
         print(json.dumps(payload, indent=2, default=float))
     else:
-        print(summary_table(results))
+        print(summary_table(rs.results))
+        if rs.comparison is not None:
+            from .compare import comparison_text
+
+            print(comparison_text(rs.comparison))
         print(f"files in {out}/")
+        print(f"report: {rs.extra_files['report']}")
     return 0
+
+
+def cmd_compare(args) -> int:
+    from .compare import (comparison_text, compare_logs, parse_tol_options,
+                          write_comparison_plot)
+    from .log import load_log
+
+    tols = parse_tol_options(args.tol)
+    a, b = load_log(args.log_a), load_log(args.log_b)
+    c = compare_logs(a, b, tolerances=tols, allow_different=args.allow_different)
+    if args.plot:
+        write_comparison_plot(a, b, args.plot, a.meta.get("scenario_name", "comparison"))
+    if args.report:
+        from .report import write_report
+
+        write_report(args.report, [a, b], c)
+    if args.json:
+        print(json.dumps(c.to_dict(), indent=2, default=float))
+    else:
+        print(comparison_text(c))
+    return 0 if c.passed else 1
 
 
 def cmd_linearize(args) -> int:
@@ -51,10 +87,18 @@ def cmd_train(args) -> int:
     return run_train(args.config, args.out, quiet=args.quiet)
 
 
+#: The scenario ``autoland demo`` flies (on DEMO_PLANT). A missing file is an error.
+DEMO_SCENARIO = REPO / "scenarios" / "paper_fig4_pid_gust.yaml"
+DEMO_PLANT = "both"
+
+
 def cmd_demo(args) -> int:
-    args.scenario = str(REPO / "scenarios" / "paper_fig4_pid_gust.yaml")
-    args.plant = None
+    # TODO(fig8): switch DEMO_SCENARIO to scenarios/paper_fig8_dhp_gs_change.yaml and ensure
+    # the committed DHP checkpoint exists first (train it when missing).
+    args.scenario = str(DEMO_SCENARIO)
+    args.plant = DEMO_PLANT
     args.json = False
+    args.update_golden = False
     return cmd_run(args)
 
 
@@ -67,7 +111,21 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--plant", choices=["linear", "jsbsim", "both"])
     r.add_argument("--out", help="output folder (default runs/<scenario name>)")
     r.add_argument("--json", action="store_true", help="print the summary as JSON")
+    r.add_argument("--update-golden", action="store_true",
+                   help="rewrite the scenario's golden CSV(s) and nothing else")
     r.set_defaults(func=cmd_run)
+
+    c = sub.add_parser("compare", help="compare two run logs (B against A)")
+    c.add_argument("log_a")
+    c.add_argument("log_b")
+    c.add_argument("--json", action="store_true", help="print the comparison as JSON")
+    c.add_argument("--plot", metavar="FILE", help="write an overlay PNG")
+    c.add_argument("--report", metavar="FILE", help="write a self-contained HTML report")
+    c.add_argument("--tol", action="append", metavar="NAME=VALUE",
+                   help="tolerance, e.g. rms_h_ft=5 (repeatable; overrides the scenario's)")
+    c.add_argument("--allow-different", action="store_true",
+                   help="compare logs of different scenarios")
+    c.set_defaults(func=cmd_compare)
 
     li = sub.add_parser("linearize", help="trim and linearize an aircraft file (in place)")
     li.add_argument("aircraft")

@@ -25,10 +25,11 @@ alpha, theta, q; ``k`` the elevator's deg per unit command):
   the *effective* ones; do not add ``M_wdot Z_w`` again.
 * Control columns: ``XdE = B[V,e]/k``, ``ZdE = V B[a,e]/k``, ``MdE = B[q,e]/k`` per degree
   of elevator surface, TE down positive; throttle likewise per unit (both engines).
-* Eq. 2.1 writes ``-g theta`` in the u row; JSBSim's ``A[V,th]`` is ``-g cos(gamma0)`` with
-  JSBSim's local gravity, recorded in ``provenance.u_row_theta_coefficient`` beside
-  ``-g cos(gamma0)``. The altitude column (density gradient) and ``A[q,th]`` are dropped and
-  recorded too.
+* Eq. 2.1 writes ``-g theta`` in the u row; JSBSim's ``A[V,th]`` is close to ``-g cos(gamma0)``
+  but not equal (JSBSim's local gravity and Earth rotation): it is written as ``Xtheta`` so
+  the linear model has JSBSim's modes exactly, with ``-g cos(gamma0)`` recorded beside it.
+  ``Mtheta = A[q,th]`` (nonzero at a descending trim) likewise. The altitude column (density
+  gradient) is dropped and recorded.
 
 Output is stable: every float is rounded to 10 significant digits and the YAML is emitted
 in a fixed key order with no timestamps, so regenerating gives a byte-identical file.
@@ -41,7 +42,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -202,7 +202,7 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
         "Mu": A[iq, iV], "Mw": A[iq, ia] / V, "Mq": A[iq, iq],
         "XdE": B[iV, 0] / k, "ZdE": V * B[ia, 0] / k, "MdE": B[iq, 0] / k,
         "XdT": B[iV, 1], "ZdT": V * B[ia, 1], "MdT": B[iq, 1],
-        "Ztheta": A[ia, it],
+        "Ztheta": A[ia, it], "Xtheta": A[iV, it], "Mtheta": A[iq, it],
     }
     ialt = xn.index("Alt")
     rel = os.path.relpath(path) if not os.path.isabs(path) else path
@@ -235,7 +235,6 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
                            "TE down = nose down; no FCS rate limit (rate_limit_dps chosen)",
         "u_row_theta_coefficient": _r(A[iV, it]),
         "minus_g_cos_gamma0": _r(-g * math.cos(math.radians(tr.gamma_deg))),
-        "q_row_theta_coefficient_dropped": _r(A[iq, it]),
         "alt_column_dropped": [_r(A_full[i, ialt]) for i in ix],
         "jsbsim_longitudinal": {
             "states": ["Vt ft/s", "alpha rad", "theta rad", "q rad/s"],
@@ -331,6 +330,3 @@ def run_linearize(path: str | Path, check: bool = False) -> int:
     print(f"{path}: written")
     return 0
 
-
-if __name__ == "__main__":  # temporary entry until harness/cli.py wires it
-    sys.exit(run_linearize(sys.argv[1], "--check" in sys.argv[2:]))

@@ -66,7 +66,8 @@ class LongitudinalModel:
         Parameters
         ----------
         der : dict
-            ``Xu ... MdT`` and optionally ``Ztheta``.
+            ``Xu ... MdT`` and optionally ``Ztheta``, ``Xtheta``, ``Mtheta`` (units in
+            :mod:`aircraft.model`).
         v_fps : float
             Reference true airspeed V (ft/s).
         gamma0_deg : float
@@ -82,13 +83,14 @@ class LongitudinalModel:
         A = np.zeros((6, 6))
         B = np.zeros((6, 2))
         G = np.zeros((6, 2))
-        A[0, :4] = [d["Xu"], V * D2R * d["Xw"], D2R * d["Xq"], -D2R * G_FPS2 * np.cos(g0)]
+        A[0, :4] = [d["Xu"], V * D2R * d["Xw"], D2R * d["Xq"],
+                   D2R * d.get("Xtheta", -G_FPS2 * np.cos(g0))]
         B[0] = [d["XdE"], d["XdT"]]
         G[0] = [-d["Xu"], -d["Xw"]]
         A[1, :4] = [r2d / V * d["Zu"], d["Zw"], (V + d["Zq"]) / V, d.get("Ztheta", 0.0)]
         B[1] = [r2d / V * d["ZdE"], r2d / V * d["ZdT"]]
         G[1] = [-r2d / V * d["Zu"], -r2d / V * d["Zw"]]
-        A[2, :4] = [r2d * d["Mu"], V * d["Mw"], d["Mq"], 0.0]
+        A[2, :4] = [r2d * d["Mu"], V * d["Mw"], d["Mq"], d.get("Mtheta", 0.0)]
         B[2] = [r2d * d["MdE"], r2d * d["MdT"]]
         G[2] = [-r2d * d["Mu"], -r2d * d["Mw"]]
         A[3, 2] = 1.0

@@ -159,10 +159,21 @@ def _problem(Ac, Bc, c_edot, e_index, states, dt_s, weights) -> LQProblem:
     return LQProblem(A, B, Q, R, c_edot, states, dt_s, P, lqr_gain(A, B, R, P))
 
 
+def _attitude(model: LongitudinalModel) -> np.ndarray:
+    """The [dalpha, q, dtheta] block of A with the theta column of the alpha and q rows zeroed.
+
+    On a level trim those entries are linearisation residue (1e-9 or less); zeroing them makes
+    ``theta*`` an exact equilibrium with ``dE = 0``, as the error coordinates assume.
+    """
+    A3 = model.A[:3, :3].copy()
+    A3[:2, 2] = 0.0
+    return A3
+
+
 def _check_model(model: LongitudinalModel) -> None:
     if model.n != 5:
         raise ValueError("the optimal-control problems use the 5-state model (keep_speed=False)")
-    if abs(model.A[0, 2]) > 1e-9 or abs(model.A[1, 2]) > 1e-9:
+    if abs(model.A[0, 2]) > 1e-6 or abs(model.A[1, 2]) > 1e-6:
         raise ValueError("Ztheta != 0: the glideslope needs a steady elevator and the "
                          "infinite-horizon eq. 3.7 cost diverges; use a level-trim model")
 
@@ -184,7 +195,7 @@ def glideslope_problem(model: LongitudinalModel, dt_s: float,
     _check_model(model)
     kh = k_h(model)
     Ac = np.zeros((4, 4))
-    Ac[:3, :3] = model.A[:3, :3]
+    Ac[:3, :3] = _attitude(model)
     c = np.array([-kh, 0.0, kh, 0.0])
     Ac[3] = c
     Bc = np.zeros((4, 1))
@@ -213,7 +224,7 @@ def flare_problem(model: LongitudinalModel, dt_s: float, tau_x_ft: float,
         raise ValueError("flare problem needs a level trim (gamma0 = 0)")
     kh = k_h(model)
     Ac = np.zeros((5, 5))
-    Ac[:3, :3] = model.A[:3, :3]
+    Ac[:3, :3] = _attitude(model)
     c = np.array([-kh, 0.0, kh, 0.0, -1.0])
     Ac[3] = c
     Ac[4, 4] = -model.v_fps / tau_x_ft

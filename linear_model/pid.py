@@ -11,6 +11,10 @@ Outer loop (altitude, from h_cmd and hdot_cmd)::
 with ``e_h = h_cmd - h`` (ft) and ``e_hdot = hdot_cmd - hdot`` (ft/s). The last term feeds the
 commanded flight-path angle forward, so the integrator only trims out what the short period's
 alpha change leaves. The integrator is clamped to ``+-i_limit_deg`` of pitch.
+
+The default gains were chosen by a grid search on the 737 linear model (flare 50 ft, target
+sink 2.5 ft/s, W20 = 25 ft/s, gust seeds 1-10): 7 of those 10 landings fall inside the
+benchmark window (the misses are hdot_TD of -3.0 to -3.3 ft/s and one x_TD of 1127 ft).
 """
 
 from __future__ import annotations
@@ -21,10 +25,10 @@ from dataclasses import dataclass, fields
 from .signals import Observation
 
 PID_DEFAULTS = {
-    "k_theta": 3.0,  # deg elevator per deg pitch error
+    "k_theta": 2.0,  # deg elevator per deg pitch error
     "k_q": 2.0,  # deg elevator per deg/s pitch rate
-    "k_h": 0.15,  # deg pitch per ft height error
-    "k_i": 0.02,  # deg pitch per ft s
+    "k_h": 0.3,  # deg pitch per ft height error
+    "k_i": 0.0,  # deg pitch per ft s (off: the flight-path feed-forward leaves no bias)
     "k_hdot": 0.6,  # deg pitch per ft/s sink-rate error
     "i_limit_deg": 5.0,
 }

@@ -1,0 +1,14 @@
+"""Run every ``bench_*.py`` in this folder in turn (``make bench``); each prints its own table."""
+
+import runpy
+import sys
+from pathlib import Path
+
+here = Path(__file__).parent
+only = sys.argv[1:]
+for script in sorted(here.glob("bench_*.py")):
+    if only and script.stem not in only:
+        continue
+    print(f"== {script.stem} ==", flush=True)
+    runpy.run_path(str(script), run_name="__main__")
+    print(flush=True)

@@ -1,0 +1,312 @@
+"""Scenario ``checks:``, ``compare:`` and ``golden:`` blocks: validation and evaluation.
+
+``checks:`` (every key optional)::
+
+    checks:
+      plants: [linear]            # plants to run (default: the scenario's plant; both -> both)
+      criteria: benchmark         # true (the scenario's criteria), a set name or {metric: [lo, hi]}
+      limits:                     # per-plant limits, metric: max  or  metric: [lo, hi]
+        max_abs_h_err_ft_glideslope: 10
+        hdot_td_fps: [-3, 0]
+      jsbsim: {limits: {...}, criteria: ...}   # per-plant overrides (linear:/jsbsim:)
+      compare: true               # true: the compare block's tolerances; or {name: tolerance}
+      slow: false                 # mark every item of this scenario `slow`
+
+Log metric vocabulary (:func:`log_metric`), computed from a log and its sidecar:
+
+* touchdown: ``x_td_ft``, ``xdot_td_fps``, ``hdot_td_fps``, ``theta_td_deg``, ``t_td_s``,
+  ``theta_abs_td_deg``, ``airspeed_td_fps`` (no touchdown -> the check fails)
+* events: ``t_flare_s``, ``x_flare_ft``, ``t_glideslope_change_s``, ``x_glideslope_change_ft``
+* statistics ``<stat>_<signal>[_<segment>]`` with stat ``max_abs`` | ``rms`` | ``max`` |
+  ``min``, signal any numeric log column (core or JSBSim extra) or a derived ``h_err_ft``
+  (h - h_cmd), ``hdot_err_fps`` (hdot - hdot_cmd); segment ``glideslope`` or ``flare``
+  (rows of that ``mode``; none -> the whole log).
+
+A number as a limit means ``value <= limit``; ``[lo, hi]`` means ``lo <= value <= hi``.
+
+``compare: {tolerances: {name: value}}``: see :mod:`harness.compare`.
+
+``golden:``: ``{<plant>: {file: PATH, tolerances: {signal: envelope}}}`` (PATH relative to the
+scenario file), or ``{file:, tolerances:}`` for the scenario's own plant. See
+:mod:`harness.golden`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from linear_model.validation import InputError
+
+from .compare import (DERIVED, KNOWN_SIGNALS, SEGMENTS, TOUCHDOWN_METRICS, log_events,
+                      split_signal_segment, validate_tolerances)
+from .criteria import resolve_criteria
+from .log import RunLog
+
+PLANTS = ("linear", "jsbsim")
+STATS = ("max_abs", "rms", "max", "min")  # max_abs before max: prefix match order
+EVENT_METRICS = {"t_flare_s": ("flare", "t_s"), "x_flare_ft": ("flare", "x_ft"),
+                 "t_glideslope_change_s": ("glideslope_change", "t_s"),
+                 "x_glideslope_change_ft": ("glideslope_change", "x_ft")}
+CHECK_KEYS = {"plants", "criteria", "limits", "compare", "slow"} | set(PLANTS)
+PLANT_KEYS = {"criteria", "limits"}
+METRIC_HELP = (f"a touchdown metric {list(TOUCHDOWN_METRICS[:5])}, {list(EVENT_METRICS)}, or "
+               "<max_abs|rms|max|min>_<signal>[_glideslope|_flare]")
+
+
+def parse_metric(name: str) -> tuple[str, str, str]:
+    """``(kind, what, segment)`` for a log metric name, or ``ValueError``."""
+    if name in TOUCHDOWN_METRICS:
+        return ("touchdown", name, "all")
+    if name in EVENT_METRICS:
+        return ("event", name, "all")
+    for st in STATS:
+        if name.startswith(st + "_"):
+            sig, seg = split_signal_segment(name[len(st) + 1:])
+            if sig in KNOWN_SIGNALS:
+                return (st, sig, seg)
+    raise ValueError(name)
+
+
+def log_metric(log: RunLog, name: str) -> float | None:
+    """Evaluate a metric of the vocabulary on a log (None: not available, e.g. no touchdown)."""
+    kind, what, seg = parse_metric(name)
+    summary = log.meta.get("summary") or {}
+    if kind == "touchdown":
+        v = (summary.get("touchdown") or {}).get(what)
+        return None if v is None else float(v)
+    if kind == "event":
+        ev, q = EVENT_METRICS[what]
+        hits = [e for e in log_events(log) if e["event"] == ev]
+        return float(hits[0][q]) if hits else None
+    if what in DERIVED:
+        a, b = DERIVED[what]
+        if a not in log.columns or b not in log.columns:
+            return None
+        v = log[a] - log[b]
+    elif what in log.columns:
+        v = log[what]
+    else:
+        return None
+    if seg != "all":
+        v = v[log["mode"] == seg]
+    v = v[np.isfinite(v)]
+    if len(v) == 0:
+        return None
+    return float({"max_abs": lambda z: np.max(np.abs(z)), "rms": lambda z: np.sqrt(np.mean(z * z)),
+                  "max": np.max, "min": np.min}[kind](v))
+
+
+@dataclass
+class Limit:
+    metric: str
+    lo: float | None
+    hi: float | None
+
+    def ok(self, value: float | None) -> bool:
+        return (value is not None and math.isfinite(value)
+                and (self.lo is None or value >= self.lo)
+                and (self.hi is None or value <= self.hi))
+
+    def text(self) -> str:
+        if self.lo is None:
+            return f"<= {self.hi:g}"
+        return f"in [{self.lo:g}, {self.hi:g}]"
+
+
+@dataclass
+class PlantChecks:
+    criteria: dict[str, tuple[float, float]] | None
+    limits: dict[str, Limit] = field(default_factory=dict)
+
+
+@dataclass
+class ScenarioChecks:
+    """A validated ``checks:`` block."""
+
+    plants: list[str]
+    per_plant: dict[str, PlantChecks]
+    compare: dict[str, float]
+    slow: bool
+    golden: dict[str, "GoldenSpec"]
+
+
+@dataclass
+class GoldenSpec:
+    plant: str
+    file: Path
+    tolerances: dict[str, float]
+
+
+def _limits(spec: Any, *, file: str, key: str) -> dict[str, Limit]:
+    if spec is None:
+        return {}
+    if not isinstance(spec, dict):
+        raise InputError(file, key, "a mapping metric: limit", spec)
+    out = {}
+    for m, lim in spec.items():
+        k = f"{key}.{m}"
+        try:
+            parse_metric(str(m))
+        except ValueError:
+            raise InputError(file, k, METRIC_HELP, "unknown metric") from None
+
+        def num(v):
+            return (not isinstance(v, bool) and isinstance(v, (int, float)) and math.isfinite(v))
+        if num(lim):
+            out[str(m)] = Limit(str(m), None, float(lim))
+        elif isinstance(lim, list) and len(lim) == 2 and all(map(num, lim)) and lim[0] <= lim[1]:
+            out[str(m)] = Limit(str(m), float(lim[0]), float(lim[1]))
+        else:
+            raise InputError(file, k, "a number (upper bound) or [lo, hi] with lo <= hi", lim)
+    return out
+
+
+def _criteria(spec: Any, scenario_criteria: Any, *, file: str, key: str):
+    if spec is None or spec is False:
+        return None
+    if spec is True:
+        return resolve_criteria(scenario_criteria, file=file)
+    return resolve_criteria(spec, file=file, key=key)
+
+
+def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, GoldenSpec]:
+    """Validate a ``golden:`` entry; paths resolved relative to the scenario file."""
+    if spec is None:
+        return {}
+    if not isinstance(spec, dict):
+        raise InputError(file, "golden", "a mapping {plant: {file, tolerances}}", spec)
+    if "file" in spec:
+        if default_plant not in PLANTS:
+            raise InputError(file, "golden", "a mapping per plant (the scenario's plant is "
+                             f"{default_plant!r})", spec)
+        spec = {default_plant: spec}
+    out = {}
+    base = Path(file).parent
+    for plant, entry in spec.items():
+        k = f"golden.{plant}"
+        if plant not in PLANTS:
+            raise InputError(file, k, f"a plant name, one of {list(PLANTS)}", plant)
+        if not isinstance(entry, dict) or set(entry) - {"file", "tolerances"} \
+                or "file" not in entry:
+            raise InputError(file, k, "a mapping {file: PATH, tolerances: {signal: value}}",
+                             entry)
+        if not isinstance(entry["file"], str) or not entry["file"]:
+            raise InputError(file, f"{k}.file", "a path relative to the scenario file",
+                             entry["file"])
+        tols = entry.get("tolerances") or {}
+        if not isinstance(tols, dict) or not tols:
+            raise InputError(file, f"{k}.tolerances", "a non-empty mapping signal: envelope",
+                             tols)
+        clean = {}
+        for sig, v in tols.items():
+            if sig not in KNOWN_SIGNALS:
+                raise InputError(file, f"{k}.tolerances.{sig}",
+                                 "a log signal (e.g. h_ft, de_deg, dtheta_deg)", "unknown metric")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
+                    or v < 0:
+                raise InputError(file, f"{k}.tolerances.{sig}", "a finite number >= 0", v)
+            clean[sig] = float(v)
+        p = Path(entry["file"])
+        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p, clean)
+    return out
+
+
+def parse_compare_block(spec: Any, *, file: str) -> dict[str, float]:
+    """The scenario's ``compare:`` block -> its tolerances."""
+    if not spec:
+        return {}
+    if not isinstance(spec, dict) or set(spec) - {"tolerances"}:
+        raise InputError(file, "compare", "a mapping {tolerances: {name: value}}", spec)
+    return validate_tolerances(spec.get("tolerances"), file=file, key="compare.tolerances")
+
+
+def parse_checks(resolved: dict, *, file: str) -> ScenarioChecks:
+    """Validate the ``checks:``, ``compare:`` and ``golden:`` blocks of a resolved scenario."""
+    compare_tols = parse_compare_block(resolved.get("compare"), file=file)
+    c = resolved.get("checks") or {}
+    if not isinstance(c, dict):
+        raise InputError(file, "checks", "a mapping", c)
+    unknown = set(c) - CHECK_KEYS
+    if unknown:
+        raise InputError(file, f"checks.{sorted(unknown)[0]}", f"one of {sorted(CHECK_KEYS)}",
+                         "unknown key")
+    plant = resolved.get("plant", "linear")
+    plants = c.get("plants", list(PLANTS) if plant == "both" else [plant])
+    if isinstance(plants, str):
+        plants = list(PLANTS) if plants == "both" else [plants]
+    if not isinstance(plants, list) or not plants or any(p not in PLANTS for p in plants) \
+            or len(set(plants)) != len(plants):
+        raise InputError(file, "checks.plants", f"a list of distinct plants from {list(PLANTS)}",
+                         plants)
+    base_crit = _criteria(c.get("criteria"), resolved.get("criteria"), file=file,
+                          key="checks.criteria")
+    base_lim = _limits(c.get("limits"), file=file, key="checks.limits")
+    per_plant = {}
+    for p in plants:
+        over = c.get(p) or {}
+        if not isinstance(over, dict) or set(over) - PLANT_KEYS:
+            raise InputError(file, f"checks.{p}", "a mapping with keys criteria, limits", over)
+        crit = (_criteria(over["criteria"], resolved.get("criteria"), file=file,
+                          key=f"checks.{p}.criteria") if "criteria" in over else base_crit)
+        lim = dict(base_lim)
+        lim.update(_limits(over.get("limits"), file=file, key=f"checks.{p}.limits"))
+        per_plant[p] = PlantChecks(crit, lim)
+    comp = c.get("compare")
+    if comp is None or comp is False:
+        comp_tols = {}
+    elif comp is True:
+        comp_tols = dict(compare_tols)
+        if not comp_tols:
+            raise InputError(file, "checks.compare", "tolerances in the compare: block "
+                             "(compare: {tolerances: ...}) or a mapping here", comp)
+    else:
+        comp_tols = validate_tolerances(comp, file=file, key="checks.compare")
+    if comp_tols and len(plants) != 2:
+        raise InputError(file, "checks.plants", "two plants for the compare checks", plants)
+    slow = c.get("slow", False)
+    if not isinstance(slow, bool):
+        raise InputError(file, "checks.slow", "true or false", slow)
+    golden = parse_golden(resolved.get("golden"), plant, file=file)
+    return ScenarioChecks(plants, per_plant, comp_tols, slow, golden)
+
+
+def validate_blocks(scenario) -> ScenarioChecks:
+    """Hook for :func:`harness.scenario.parse_scenario`: refuse bad reserved blocks at load."""
+    return parse_checks(scenario.resolved, file=scenario.file)
+
+
+# ----------------------------------------------------------------------------- evaluation
+@dataclass
+class CheckOutcome:
+    name: str
+    passed: bool
+    message: str
+
+
+def check_criteria(log: RunLog, criteria: dict[str, tuple[float, float]]) -> CheckOutcome:
+    td = (log.meta.get("summary") or {}).get("touchdown")
+    fails = []
+    for m, (lo, hi) in criteria.items():
+        v = None if not td else td.get(m)
+        if v is None or not math.isfinite(v) or not lo <= v <= hi:
+            fails.append(f"{m} = {'no touchdown' if v is None else f'{v:.4g}'} "
+                         f"(limit [{lo:g}, {hi:g}])")
+    if fails:
+        reason = (log.meta.get("summary") or {}).get("reason") or ""
+        return CheckOutcome("criteria", False, "criteria: " + "; ".join(fails)
+                            + (f"; run: {reason}" if reason else "") + f"; log: {log.path}")
+    return CheckOutcome("criteria", True, "")
+
+
+def check_limit(log: RunLog, lim: Limit) -> CheckOutcome:
+    v = log_metric(log, lim.metric)
+    if lim.ok(v):
+        return CheckOutcome(lim.metric, True, "")
+    val = "not available (no touchdown/event/column)" if v is None else f"{v:.6g}"
+    return CheckOutcome(lim.metric, False, f"metric {lim.metric}: value {val}, limit "
+                        f"{lim.text()}; log: {log.path}")

@@ -1,0 +1,62 @@
+"""Glue used by the CLI and the pytest plugin: run a scenario on its plants, write the logs,
+the comparison (for two plants), the overlay plots and the HTML report."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .compare import Comparison, comparison_text, compare_logs, write_overlay_plots
+from .log import csv_text, load_log, write_atomic, RunLog
+from .report import write_report
+
+
+@dataclass
+class RunSet:
+    out_dir: Path
+    results: list  # RunResult
+    files: dict[str, dict[str, str]]
+    logs: list[RunLog]
+    comparison: Comparison | None = None
+    extra_files: dict[str, str] = field(default_factory=dict)
+
+
+def write_log(result, out_dir: Path) -> str:
+    """CSV + JSON sidecar only (no plots); returns the CSV path."""
+    from .outputs import sidecar
+
+    out_dir.mkdir(parents=True, exist_ok=True)
+    stem = f"{result.scenario.name}_{result.plant}"
+    csv_p, json_p = out_dir / f"{stem}.csv", out_dir / f"{stem}.json"
+    write_atomic(csv_p, csv_text(result.columns, result.rows))
+    write_atomic(json_p, json.dumps(sidecar(result), indent=2, default=float) + "\n")
+    return str(csv_p)
+
+
+def run_scenario(scenario, plants: list[str], out_dir: Path, *, report: bool = True) -> RunSet:
+    """Fly ``plants``, write each log (``outputs.write_run``); for two plants also
+    ``<name>_compare.json`` and the overlay PNGs; then ``report.html``."""
+    from .outputs import write_run
+    from .runner import run
+
+    results = [run(scenario, p) for p in plants]
+    files = {r.plant: write_run(r, out_dir) for r in results}
+    logs = [load_log(files[r.plant]["csv"]) for r in results]
+    rs = RunSet(out_dir, results, files, logs)
+    if len(logs) == 2:
+        rs.comparison = compare_logs(logs[0], logs[1])
+        p = out_dir / f"{scenario.name}_compare.json"
+        write_atomic(p, json.dumps(rs.comparison.to_dict(), indent=2, default=float) + "\n")
+        rs.extra_files["compare_json"] = str(p)
+        if scenario.resolved["outputs"]["plots"]:
+            rs.extra_files.update({f"compare_{k}": v for k, v in write_overlay_plots(
+                logs, out_dir / f"{scenario.name}_compare", scenario.name).items()})
+    if report:
+        rs.extra_files["report"] = write_report(out_dir / "report.html", logs, rs.comparison,
+                                                title=scenario.name)
+    return rs
+
+
+def comparison_summary(c: Comparison) -> str:
+    return comparison_text(c)

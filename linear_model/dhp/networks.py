@@ -1,0 +1,74 @@
+"""Action and critic networks: tanh MLPs ``N(n_in, h1, ..., n_out)`` with an optional linear skip.
+
+The paper's architectures are ``MLP(7, [2, 2], 1)`` (action) and ``MLP(7, [2, 2], 7)`` (critic).
+A 2-unit last hidden layer confines the critic's output to a 2-D affine subspace, so it
+cannot represent the full-rank costate map ``lambda = 2 P z`` (see
+:func:`linear_model.dhp.trainer.rank_bound`). The project default adds a linear skip path
+``W_s z`` beside the tanh layers: the linear fixed point is then exactly representable and the
+tanh part is free to learn what is not linear.
+"""
+
+from __future__ import annotations
+
+import torch
+from torch import nn
+
+
+class MLP(nn.Module):
+    """``y = W_out tanh(... tanh(W_1 x + b_1)) + b_out [+ W_skip x]``.
+
+    Parameters
+    ----------
+    n_in, n_out : int
+    hidden : sequence of int
+        Hidden layer widths (the paper: ``[2, 2]``).
+    linear_skip : bool
+        Add the bias-free linear path ``W_skip x``.
+    zero_output : bool
+        Start with the output layer and skip at zero (``y = 0``): for the critic this is the
+        paper's terminal condition ``lambda_N = 0``, so the first cycle's targets are ``dU/dX``.
+    generator : torch.Generator
+        Seeds the initial weights.
+    """
+
+    def __init__(self, n_in: int, hidden: list[int], n_out: int, *, linear_skip: bool,
+                 zero_output: bool, generator: torch.Generator):
+        super().__init__()
+        self.n_in, self.hidden, self.n_out = n_in, list(hidden), n_out
+        self.linear_skip = linear_skip
+        dims = [n_in] + list(hidden)
+        self.layers = nn.ModuleList(nn.Linear(a, b)
+                                    for a, b in zip(dims[:-1], dims[1:]))
+        self.out = nn.Linear(dims[-1], n_out)
+        self.skip = nn.Linear(n_in, n_out, bias=False) if linear_skip else None
+        with torch.no_grad():
+            for lin in list(self.layers) + [self.out] + ([self.skip] if self.skip else []):
+                bound = 1.0 / lin.in_features ** 0.5
+                lin.weight.uniform_(-bound, bound, generator=generator)
+                if lin.bias is not None:
+                    lin.bias.uniform_(-bound, bound, generator=generator)
+            if zero_output:
+                self.out.weight.zero_()
+                self.out.bias.zero_()
+                if self.skip is not None:
+                    self.skip.weight.zero_()
+
+    def forward(self, x: torch.Tensor) -> torch.Tensor:
+        h = x
+        for lin in self.layers:
+            h = torch.tanh(lin(h))
+        y = self.out(h)
+        if self.skip is not None:
+            y = y + self.skip(x)
+        return y
+
+    def spec(self) -> dict:
+        return {"n_in": self.n_in, "hidden": self.hidden, "n_out": self.n_out,
+                "linear_skip": self.linear_skip}
+
+
+def build(spec: dict, *, zero_output: bool = False, seed: int = 0) -> MLP:
+    """An :class:`MLP` from :meth:`MLP.spec` output (used when loading a checkpoint)."""
+    g = torch.Generator().manual_seed(seed)
+    return MLP(spec["n_in"], spec["hidden"], spec["n_out"], linear_skip=spec["linear_skip"],
+               zero_output=zero_output, generator=g)

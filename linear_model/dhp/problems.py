@@ -1,0 +1,171 @@
+"""The scaled error-coordinate problems the DHP networks are trained on (torch, batched).
+
+State and scaling
+-----------------
+Glideslope: ``z = [dalpha_deg, q_dps, theta_e_deg, e_ft]``; flare:
+``z = [dalpha_deg, q_dps, dtheta_deg, e_ft, r_fps]`` (definitions in :mod:`linear_model.lqr`).
+The networks see ``zs = z / s`` (``s`` = :data:`GS_SCALE` or :data:`FLARE_SCALE`, typical
+magnitudes, so every input is O(1)) and, for multi-trajectory training, the paper's constant
+extra state ``gs = (gamma - 4.5)/2.5`` (``gamma`` in deg, [2, 7] -> [-1, 1]). The action
+outputs ``us = dE / U_SCALE``. The critic outputs the costate of the scaled state,
+``lambda_s = dJ/dzs = s * lambda``, divided by a per-component output scale fixed from the
+first cycle's targets (stored in the checkpoint).
+
+Dynamics in scaled coordinates: ``zs+ = As zs + Bs us`` with ``As = S^-1 A S``,
+``Bs = S^-1 B U_SCALE``. For the flare the ``r`` column of ``A`` depends on ``gamma`` through
+``tau_x``; it has the closed form ``A[3,4] = -(1 - exp(-a dt))/a``, ``A[4,4] = exp(-a dt)``,
+``a = V/tau_x`` (r only feeds e), so it is evaluated per sample.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import torch
+
+from .. import lqr
+from ..dynamics import D2R, LongitudinalModel
+
+GS_SCALE = np.array([2.0, 2.0, 3.0, 30.0])
+FLARE_SCALE = np.array([2.0, 2.0, 5.0, 10.0, 20.0])
+U_SCALE = 10.0
+GAMMA_MID, GAMMA_HALF = 4.5, 2.5
+
+
+def gamma_feature(gamma_deg):
+    """The network's glideslope input ``(gamma - 4.5)/2.5``."""
+    return (gamma_deg - GAMMA_MID) / GAMMA_HALF
+
+
+@dataclass
+class ScaledProblem:
+    """Batched ``zs+ = As zs + Bs us`` and utility ``zs^T Qs zs + Rs us^2`` (eq. 3.7).
+
+    Attributes
+    ----------
+    mode : str
+        ``"glideslope"`` or ``"flare"``.
+    scale : ndarray
+        ``s`` (state units).
+    As, Bs, Qs : Tensor
+        Scaled matrices; for the flare ``As`` holds the gamma-independent part (r column 0).
+    Rs : float
+        ``a3 U_SCALE^2``.
+    """
+
+    mode: str
+    model: LongitudinalModel
+    dt_s: float
+    weights: tuple[float, float, float]
+    scale: np.ndarray
+    As: torch.Tensor
+    Bs: torch.Tensor
+    Qs: torch.Tensor
+    Rs: float
+    h_f_ft: float = 50.0
+    hdot_td_fps: float = -2.5
+
+    @property
+    def n(self) -> int:
+        return len(self.scale)
+
+    def _r_column(self, gamma_deg: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """Per-sample scaled ``(As[3,4], As[4,4])`` of the flare for ``gamma_deg`` (deg)."""
+        V = self.model.v_fps
+        sink = V * torch.tan(gamma_deg * D2R)
+        tau = self.h_f_ft * V / (sink + self.hdot_td_fps)
+        a = V / tau
+        a44 = torch.exp(-a * self.dt_s)
+        a34 = -(1.0 - a44) / a
+        return a34 * self.scale[4] / self.scale[3], a44
+
+    def step(self, zs: torch.Tensor, us: torch.Tensor, gamma_deg: torch.Tensor) -> torch.Tensor:
+        """``zs(t+1)`` for a batch (``us`` shape (N, 1), ``gamma_deg`` shape (N,))."""
+        z1 = zs @ self.As.T + us @ self.Bs.T
+        if self.mode == "flare":
+            a34, a44 = self._r_column(gamma_deg)
+            r = zs[:, 4]
+            z1 = z1.clone()
+            z1[:, 3] = z1[:, 3] + a34 * r
+            z1[:, 4] = z1[:, 4] + a44 * r
+        return z1
+
+    def transpose_step(self, lam1: torch.Tensor, gamma_deg: torch.Tensor) -> torch.Tensor:
+        """``As^T lam1`` for a batch."""
+        out = lam1 @ self.As
+        if self.mode == "flare":
+            a34, a44 = self._r_column(gamma_deg)
+            out = out.clone()
+            out[:, 4] = out[:, 4] + a34 * lam1[:, 3] + a44 * lam1[:, 4]
+        return out
+
+    def dU_dz(self, zs: torch.Tensor) -> torch.Tensor:
+        return 2.0 * zs @ self.Qs
+
+    def utility(self, zs: torch.Tensor, us: torch.Tensor) -> torch.Tensor:
+        return ((zs @ self.Qs) * zs).sum(1) + self.Rs * us[:, 0] ** 2
+
+    def lq(self, gamma_deg: float) -> lqr.LQProblem:
+        """The same problem in physical units, solved by :func:`lqr.dare_hamiltonian`."""
+        if self.mode == "glideslope":
+            return lqr.glideslope_problem(self.model, self.dt_s, self.weights)
+        tau = lqr.flare_tau_ft(self.model, gamma_deg, self.h_f_ft, self.hdot_td_fps)
+        return lqr.flare_problem(self.model, self.dt_s, tau, self.weights)
+
+
+def make_problem(mode: str, model: LongitudinalModel, dt_s: float,
+                 weights: tuple[float, float, float], h_f_ft: float = 50.0,
+                 hdot_td_fps: float = -2.5) -> ScaledProblem:
+    """Scale the error-coordinate problem of ``mode`` (see module docstring)."""
+    if mode == "glideslope":
+        p, s = lqr.glideslope_problem(model, dt_s, weights), GS_SCALE
+        A = p.A
+    else:
+        tau = lqr.flare_tau_ft(model, 3.0, h_f_ft, hdot_td_fps)
+        p, s = lqr.flare_problem(model, dt_s, tau, weights), FLARE_SCALE
+        A = p.A.copy()
+        A[:, 4] = 0.0  # gamma-dependent column, added per sample in step()
+    S = np.diag(s)
+    As = np.linalg.solve(S, A @ S)
+    Bs = np.linalg.solve(S, p.B) * U_SCALE
+    Qs = S @ p.Q @ S
+    t = lambda M: torch.tensor(M, dtype=torch.float32)  # noqa: E731
+    return ScaledProblem(mode, model, dt_s, tuple(weights), s, t(As), t(Bs), t(Qs),
+                         float(p.R[0, 0]) * U_SCALE ** 2, h_f_ft, hdot_td_fps)
+
+
+def fixed_point(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """The LQ fixed point on a batch: scaled costate ``2 Ps zs`` and ``us = -Ks zs``.
+
+    Used only to *measure* the trained networks (never in training). For the flare, ``P``
+    depends on gamma; samples are grouped by their (rounded) gamma.
+    """
+    lam = np.zeros_like(zs)
+    us = np.zeros((len(zs), 1))
+    S = np.diag(prob.scale)
+    keys = np.round(gamma_deg, 6) if prob.mode == "flare" else np.zeros(len(zs))
+    for g in np.unique(keys):
+        idx = keys == g
+        lq = prob.lq(float(g) if prob.mode == "flare" else 3.0)
+        Ps = S @ lq.P @ S
+        Ks = lq.K @ S / U_SCALE
+        lam[idx] = 2.0 * zs[idx] @ Ps
+        us[idx] = -zs[idx] @ Ks.T
+    return lam, us
+
+
+def paper_initial_state(model: LongitudinalModel, gamma_deg: float = 2.75) -> np.ndarray:
+    """Glideslope ``z(0)`` from the paper's ICs ``w=1 ft/s, q=0.1, theta=0.01, x=-6245, h=300``."""
+    dalpha = 1.0 / (model.v_fps * D2R)
+    theta_e = 0.01 - lqr.theta_star_deg(model, gamma_deg)
+    e = 300.0 - 6245.0 * math.tan(gamma_deg * D2R)
+    return np.array([dalpha, 0.1, theta_e, e])
+
+
+def flare_entry_state(model: LongitudinalModel, gamma_deg: float, dt_s: float) -> np.ndarray:
+    """Nominal flare ``z(0)``: on the glideslope, engaged half a sample below ``h_f``."""
+    sink = model.v_fps * math.tan(gamma_deg * D2R)
+    return np.array([0.0, 0.0, lqr.theta_star_deg(model, gamma_deg), -0.5 * sink * dt_s, -sink])

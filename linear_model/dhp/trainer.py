@@ -1,0 +1,332 @@
+r"""DHP training (paper section 3, Fig. 3): alternating critic and action cycles, full batch.
+
+One adaptive-critic cycle
+-------------------------
+1. *Critic cycle* (action fixed). The eq. 3.9 target is
+
+   .. math:: \lambda^*(t) = A^T \lambda(t+1) + \partial U/\partial X(t),
+             \quad X(t+1) = A X(t) + B\,a(X(t)),
+
+   with :math:`\lambda(t+1)` from the critic itself. The target is refreshed from the current
+   critic ``critic_sweeps`` times per cycle and fitted ``critic_steps`` Adam steps after each
+   refresh ("converged for the whole trajectory"): each refresh is one Riccati/Lyapunov sweep,
+   so a cycle is a modified policy-evaluation step. The critic starts at zero output (the
+   paper's :math:`\lambda_N = 0`), so no stabilising initial critic is needed.
+2. *Action cycle* (critic fixed). The eq. 3.9 action target
+   :math:`\delta_E^* = -\frac{1}{2a_3} B^T \lambda(t+1)` is implicit, because
+   :math:`\lambda(t+1) = \lambda(AX + B\delta_E^*)`. Plain substitution diverges when
+   :math:`|B^T P B| > a_3` (here about 38 a_3 at 1 s), so the scalar stationarity condition
+   eq. 3.5, :math:`g(u) = 2 a_3 u + B^T \lambda(AX + Bu) = 0`, is solved by batched Newton steps
+   (derivative by forward-mode autodiff of the critic along B). The action is then fitted to
+   it for ``action_steps`` Adam steps.
+
+The initial action is eq. 3.8, :math:`\delta_E = -2\cdot10^{-4} \sum_i z_i` on the error state
+(the action network is first fitted to it). Cycles stop after ``cycles`` or earlier when both
+target sets change by less than ``tol`` (relative RMS) between cycles.
+
+Error metrics (measured against the Riccati solution, never used for training)
+------------------------------------------------------------------------------
+On an evaluation set ``Z`` from the training distribution (single trajectory: the current
+trajectory; multiple: a held-out random set), in the scaled coordinates of
+:mod:`.problems`::
+
+    costate_error = ||lambda_net(Z) - 2 Ps Z||_F / ||2 Ps Z||_F
+    gain_error    = ||u_net(Z) - u_opt(Z)||_2 / ||u_opt(Z)||_2,   u_opt = -K z
+    gain_fit_error = ||(K_fit - K) S||_2 / ||K S||_2,  K_fit the least-squares linear fit of u_net
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+import torch
+from torch.func import jvp
+
+from .networks import MLP
+from .problems import ScaledProblem, U_SCALE, fixed_point, gamma_feature
+
+
+@dataclass
+class TrainSettings:
+    """Numbers of one DHP training run (see :mod:`.config` for their YAML keys)."""
+
+    cycles: int = 12
+    critic_sweeps: int = 10
+    critic_steps: int = 100
+    action_steps: int = 300
+    lr: float = 3e-3
+    batch: int = 0  # 0: full batch
+    newton_steps: int = 3
+    tol: float = 1e-4
+    init_steps: int = 300
+    optimizer: str = "adam"  # or "lbfgs" (full batch)
+
+
+@dataclass
+class Distribution:
+    """Where the training states come from.
+
+    ``kind = "trajectory"``: the ``horizon`` states of the closed loop from ``z0`` (physical
+    units) under the current action, recomputed each cycle (paper 3.1). ``kind = "random"``:
+    ``points`` states uniform in ``lo..hi`` (physical), gamma uniform in ``gamma_range``,
+    redrawn each cycle from the seeded generator (paper 3.2). ``flare_r`` draws the flare's
+    ``r = -V tan(gamma) * U(0, 1)`` instead of a fixed range.
+    """
+
+    kind: str
+    gamma_deg: float = 2.75
+    z0: np.ndarray | None = None
+    horizon: int = 40
+    lo: np.ndarray | None = None
+    hi: np.ndarray | None = None
+    gamma_range: tuple[float, float] = (2.0, 7.0)
+    points: int = 1_000_000
+    flare_r: bool = False
+    eval_points: int = 20000
+    tube: int = 20
+    tube_sigma: float = 0.3
+
+
+@dataclass
+class TrainResult:
+    action: MLP
+    critic: MLP
+    critic_out_scale: np.ndarray
+    history: list = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def final(self) -> dict:
+        return self.history[-1] if self.history else {}
+
+
+class DHPTrainer:
+    """Train one mode's action and critic networks by DHP (see module docstring).
+
+    Parameters
+    ----------
+    prob : ScaledProblem
+    action, critic : MLP
+        Inputs ``zs`` (single trajectory) or ``[zs, gamma_feature]`` (``with_gamma``).
+    dist : Distribution
+    settings : TrainSettings
+    seed : int
+        Seeds the data generator (networks are seeded by their builder).
+    """
+
+    def __init__(self, prob: ScaledProblem, action: MLP, critic: MLP, dist: Distribution,
+                 settings: TrainSettings, *, with_gamma: bool, seed: int):
+        self.p, self.action, self.critic = prob, action, critic
+        self.dist, self.s, self.with_gamma = dist, settings, with_gamma
+        self.gen = torch.Generator().manual_seed(seed)
+        self.tube_gen = torch.Generator().manual_seed(seed + 1)
+        self.out_scale = torch.ones(prob.n)
+        self.sc = torch.tensor(prob.scale, dtype=torch.float32)
+        self._eq38 = False
+
+    # -- network evaluation in problem units ------------------------------------------
+    def _inp(self, zs, g):
+        if not self.with_gamma:
+            return zs
+        return torch.cat([zs, gamma_feature(g)[:, None]], 1)
+
+    def lam(self, net, zs, g):
+        return net(self._inp(zs, g)) * self.out_scale
+
+    def act(self, zs, g):
+        if self._eq38:
+            return self.eq38(zs)
+        return self.action(self._inp(zs, g))
+
+    def eq38(self, zs):
+        """Eq. 3.8, ``dE = -2e-4 sum_i z_i`` (physical units), as a scaled action."""
+        return (-2e-4 * (zs * self.sc).sum(1, keepdim=True)) / U_SCALE
+
+    # -- data ------------------------------------------------------------------------
+    def _trajectory(self) -> tuple[torch.Tensor, torch.Tensor]:
+        d = self.dist
+        z = torch.tensor(d.z0 / self.p.scale, dtype=torch.float32)[None]
+        g = torch.full((1,), d.gamma_deg)
+        out = []
+        with torch.no_grad():
+            for _ in range(d.horizon):  # a few dozen steps; the batch dimension is 1
+                out.append(z)
+                z = self.p.step(z, self.act(z, g), g)
+        zs = torch.cat(out)
+        if d.tube:  # states around the trajectory: the critic must be right off it too (Newton)
+            noise = d.tube_sigma * torch.randn(d.tube * len(zs), zs.shape[1], generator=self.tube_gen)
+            zs = torch.cat([zs, zs.repeat(d.tube, 1) + noise])
+        return zs, torch.full((len(zs),), d.gamma_deg)
+
+    def _random(self, n: int) -> tuple[torch.Tensor, torch.Tensor]:
+        d = self.dist
+        lo = torch.tensor(d.lo / self.p.scale, dtype=torch.float32)
+        hi = torch.tensor(d.hi / self.p.scale, dtype=torch.float32)
+        zs = lo + (hi - lo) * torch.rand(n, len(lo), generator=self.gen)
+        g = d.gamma_range[0] + (d.gamma_range[1] - d.gamma_range[0]) * torch.rand(
+            n, generator=self.gen)
+        if d.flare_r:
+            sink = self.p.model.v_fps * torch.tan(g * math.pi / 180.0)
+            zs[:, 4] = -sink * torch.rand(n, generator=self.gen) / self.p.scale[4]
+        return zs, g
+
+    def data(self):
+        return self._trajectory() if self.dist.kind == "trajectory" else self._random(
+            self.dist.points)
+
+    # -- targets ---------------------------------------------------------------------
+    @torch.no_grad()
+    def critic_targets(self, zs, g, critic_frozen):
+        z1 = self.p.step(zs, self.act(zs, g), g)
+        return self.p.transpose_step(self.lam(critic_frozen, z1, g), g) + self.p.dU_dz(zs)
+
+    def action_targets(self, zs, g):
+        """Solve ``2 Rs u + Bs^T lambda(As zs + Bs u) = 0`` by Newton (scaled units)."""
+        B = self.p.Bs[:, 0]
+        with torch.no_grad():
+            u = self.act(zs, g)[:, 0]
+        for _ in range(self.s.newton_steps):
+            z1 = self.p.step(zs, u[:, None], g)
+            f = lambda z: self.lam(self.critic, z, g) @ B  # noqa: E731
+            val, dval = jvp(f, (z1,), (B.expand_as(z1),))
+            with torch.no_grad():
+                gval = 2.0 * self.p.Rs * u + val
+                dg = (2.0 * self.p.Rs + dval).clamp_min(1e-6)
+                u = (u - gval / dg).detach()
+        return u[:, None]
+
+    # -- fitting ---------------------------------------------------------------------
+    def _fit(self, net, x_fn, zs, g, target, steps, weight):
+        if self.s.optimizer == "lbfgs":  # full batch, for the small single-trajectory sets
+            opt = torch.optim.LBFGS(net.parameters(), lr=1.0, max_iter=steps, history_size=50,
+                                    line_search_fn="strong_wolfe", tolerance_grad=1e-12,
+                                    tolerance_change=1e-16)
+
+            def closure():
+                opt.zero_grad(set_to_none=True)
+                loss = (((x_fn(net, zs, g) - target) * weight) ** 2).mean()
+                loss.backward()
+                return loss
+
+            opt.step(closure)
+            with torch.no_grad():
+                return float((((x_fn(net, zs, g) - target) * weight) ** 2).mean())
+        opt = torch.optim.Adam(net.parameters(), lr=self.s.lr)
+        n, b = len(zs), self.s.batch
+        for _ in range(steps):
+            if b and b < n:
+                idx = torch.randint(0, n, (b,), generator=self.gen)
+                zb, gb, tb = zs[idx], g[idx], target[idx]
+            else:
+                zb, gb, tb = zs, g, target
+            opt.zero_grad(set_to_none=True)
+            loss = (((x_fn(net, zb, gb) - tb) * weight) ** 2).mean()
+            loss.backward()
+            opt.step()
+        return float(loss.detach())
+
+    def _lam_net(self, net, zb, gb):
+        return self.lam(net, zb, gb)
+
+    def _act_net(self, net, zb, gb):
+        return net(self._inp(zb, gb))
+
+    # -- metrics ---------------------------------------------------------------------
+    @torch.no_grad()
+    def errors(self, zs, g) -> dict:
+        lam_opt, u_opt = fixed_point(self.p, zs.double().numpy(), g.double().numpy())
+        lam_net = self.lam(self.critic, zs, g).double().numpy()
+        u_net = self.act(zs, g).double().numpy()
+        ce = np.linalg.norm(lam_net - lam_opt) / np.linalg.norm(lam_opt)
+        ge = np.linalg.norm(u_net - u_opt) / np.linalg.norm(u_opt)
+        Z = zs.double().numpy()
+        Kfit = -np.linalg.lstsq(Z, u_net, rcond=None)[0].T  # scaled units
+        Kopt = -np.linalg.lstsq(Z, u_opt, rcond=None)[0].T
+        gfe = np.linalg.norm(Kfit - Kopt) / np.linalg.norm(Kopt)
+        return {"costate_error": float(ce), "gain_error": float(ge),
+                "gain_fit_error": float(gfe)}
+
+    def eval_set(self):
+        if self.dist.kind == "trajectory":
+            state = self.tube_gen.get_state()
+            self.tube_gen.manual_seed(10_007)  # a fixed tube around the current trajectory
+            out = self._trajectory()
+            self.tube_gen.set_state(state)
+            return out
+        rng_state = self.gen.get_state()
+        self.gen.manual_seed(10_007)  # fixed held-out set, independent of the training draws
+        zs, g = self._random(self.dist.eval_points)
+        if self.p.mode == "flare":  # P depends on gamma: evaluate on an 11-point gamma grid
+            lo, hi = self.dist.gamma_range
+            g = torch.tensor(np.round(lo + (hi - lo) * np.round(
+                (g.numpy() - lo) / (hi - lo) * 10) / 10, 6), dtype=torch.float32)
+        self.gen.set_state(rng_state)
+        return zs, g
+
+    # -- the loop --------------------------------------------------------------------
+    def train(self, *, log=None) -> TrainResult:
+        t0 = time.perf_counter()
+        s = self.s
+        self._eq38 = True  # the first trajectory is flown with eq. 3.8 itself
+        zs, g = self.data()
+        self._eq38 = False
+        self._fit(self.action, self._act_net, zs, g, self.eq38(zs), s.init_steps, 1.0)
+        # output scale of the critic: RMS of the first targets dU/dz (critic starts at zero)
+        with torch.no_grad():
+            t_first = self.critic_targets(zs, g, self.critic)
+            rms = t_first.pow(2).mean(0).sqrt()
+            # components with no direct utility (q) get a floor so the loss weight stays finite
+            self.out_scale = rms.clamp_min(1e-2 * float(rms.max()))
+        result = TrainResult(self.action, self.critic, self.out_scale.numpy())
+        prev_c = prev_a = None
+        for cycle in range(1, s.cycles + 1):
+            if cycle > 1:
+                zs, g = self.data()
+            w = 1.0 / self.out_scale
+            for _ in range(s.critic_sweeps):
+                frozen = copy.deepcopy(self.critic)
+                tc = self.critic_targets(zs, g, frozen)
+                lc = self._fit(self.critic, self._lam_net, zs, g, tc, s.critic_steps, w)
+            ta = self.action_targets(zs, g)
+            la = self._fit(self.action, self._act_net, zs, g, ta, s.action_steps, 1.0)
+            ze, ge = self.eval_set()
+            with torch.no_grad():
+                lc_e, ua_e = self.lam(self.critic, ze, ge), self.act(ze, ge)
+            dc = _rel_change(lc_e, prev_c)
+            da = _rel_change(ua_e, prev_a)
+            prev_c, prev_a = lc_e, ua_e
+            row = {"cycle": cycle, "critic_loss": lc, "action_loss": la,
+                   "critic_target_change": dc, "action_target_change": da,
+                   **self.errors(ze, ge),
+                   "elapsed_s": time.perf_counter() - t0}
+            result.history.append(row)
+            if log:
+                log(row)
+            if dc < s.tol and da < s.tol:
+                break
+        result.seconds = time.perf_counter() - t0
+        return result
+
+
+def _rel_change(new, old) -> float:
+    if old is None or old.shape != new.shape:
+        return float("inf")
+    return float((new - old).norm() / new.norm().clamp_min(1e-12))
+
+
+def rank_bound(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray, rank: int = 2
+               ) -> float:
+    """Lowest relative costate error any critic with a ``rank``-unit last hidden layer can reach.
+
+    Its output ``W h + b`` lies in a ``rank``-dimensional affine subspace whatever the tanh
+    layers do, so (Eckart-Young) the error is at least the relative norm of the singular values
+    of the centred target matrix ``2 Ps Z`` beyond the first ``rank``.
+    """
+    lam, _ = fixed_point(prob, zs, gamma_deg)
+    Y = lam - lam.mean(0)
+    sv = np.linalg.svd(Y, compute_uv=False)
+    return float(math.sqrt((sv[rank:] ** 2).sum()) / np.linalg.norm(lam))

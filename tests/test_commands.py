@@ -1,0 +1,47 @@
+"""Eq. 2.2 commands: glideslope geometry, tangent flare, latched switching, schedule anchor."""
+
+import math
+
+import pytest
+
+from linear_model.commands import CommandGenerator, FlareLaw, GlideslopeChange
+
+V = 235.6
+
+
+def test_paper_geometry():
+    """FACTS section 2: 300 ft on 2.75 deg at x = -6245.6 ft; flare tangent; x_TD = 977 ft."""
+    gen = CommandGenerator(2.75, V)
+    assert gen.update(0, -6245.6, 300.0, V).h_cmd_ft == pytest.approx(300.0, abs=0.01)
+    f = FlareLaw(50.0, -2.5, 2.75, V, x_f_ft=-50 / math.tan(math.radians(2.75)))
+    assert f.x_f_ft == pytest.approx(-1040.9, abs=0.1)
+    assert f.tau_ft == pytest.approx(1336.1, abs=0.1)
+    assert f.x_td_ft == pytest.approx(976.6, abs=0.1)
+    assert f.h_cmd(f.x_f_ft) == pytest.approx(50.0)
+    assert f.dh_dx(f.x_f_ft) == pytest.approx(-math.tan(math.radians(2.75)), rel=1e-12)
+    assert f.dh_dx(f.x_td_ft) * V == pytest.approx(-2.5, rel=1e-9)
+
+
+def test_flare_engages_once_at_h_f_and_stays():
+    gen = CommandGenerator(2.75, V, h_f_ft=50.0)
+    assert gen.update(0, -1100, 50.5, V).mode == "glideslope"
+    assert gen.update(1, -1040, 49.9, V).mode == "flare"
+    assert gen.update(2, -1000, 55.0, V).mode == "flare"  # a gust lifting us does not unlatch
+    assert [e[1] for e in gen.events] == ["flare"]
+
+
+def test_glideslope_change_keeps_the_command_continuous():
+    gen = CommandGenerator(2.75, V, schedule=(GlideslopeChange(150.0, 7.0),))
+    x_s = -150 / math.tan(math.radians(2.75))
+    before = gen.update(0, x_s - 1, 150.05, V)
+    after = gen.update(1, x_s, 149.99, V)
+    assert after.gamma_gs_deg == 7.0 and before.gamma_gs_deg == 2.75
+    assert after.h_cmd_ft == pytest.approx(150.0, abs=0.05)
+    later = gen.update(2, x_s + 100, 140.0, V)
+    assert after.h_cmd_ft - later.h_cmd_ft == pytest.approx(100 * math.tan(math.radians(7.0)))
+    assert later.hdot_cmd_fps == pytest.approx(-V * math.tan(math.radians(7.0)))
+
+
+def test_flare_needs_a_sink_rate_above_touchdown_target():
+    with pytest.raises(ValueError):
+        FlareLaw(50.0, -2.5, 0.5, V)
