@@ -213,7 +213,20 @@ class Comparison:
         d["signals"] = sig
         d["verdicts"] = {v.name: {"value": v.value, "tolerance": v.tolerance, "pass": v.passed,
                                   "detail": v.detail} for v in self.verdicts}
-        return d
+        return _no_nan(d)
+
+
+def _no_nan(obj):
+    """NaN/inf -> None, so the JSON is strict."""
+    if isinstance(obj, dict):
+        return {k: _no_nan(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_no_nan(v) for v in obj]
+    if isinstance(obj, float) and not math.isfinite(obj):
+        return None
+    if isinstance(obj, np.generic):
+        return _no_nan(obj.item())
+    return obj
 
 
 # ----------------------------------------------------------------------------- helpers

@@ -63,7 +63,7 @@ class LinearPlant:
             if X1[4] <= 0.0 < X0[4]:
                 f = X0[4] / (X0[4] - X1[4])
                 self._X = X0 + f * (X1 - X0)
-                self._t += f * h
+                self._t += float(f) * h
                 self._update_state(de)
                 return PlantEvent("touchdown", contact=self._contact())
             self._X = X1

@@ -20,7 +20,7 @@ from .controllers import build_controller
 from .criteria import judge, touchdown_metrics
 from .linear_plant import LinearPlant
 from .log import CORE_COLUMNS
-from .plants import Plant, PlantEvent
+from .plants import Plant
 from .scenario import Scenario
 
 
@@ -103,53 +103,56 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     plant = make_plant(plant_name, scenario)
     columns = CORE_COLUMNS + tuple(plant.extra_columns)
     rows: list[tuple] = []
-    event: PlantEvent | None = None
     reason = ""
     set_mode = getattr(plant, "set_mode", None)
+    rollout_complete = getattr(plant, "rollout_complete", None)
     mode = None
     contact = None
+    de_cmd = 0.0
     try:
         s = plant.reset(scenario.initial_state())
         controller.reset()
         commands.reset()
-        for k in range(n_max):
+        cmd = commands.update(0.0, s.x_ft, s.h_ft, s.xdot_fps)
+        k = 0
+        while True:
             t = k * period
-            cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
-            if cmd.mode != mode:
-                mode = cmd.mode
-                if set_mode is not None:
-                    set_mode(mode)
-            obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
-                              s.hdot_fps, s.xdot_fps, cmd)
-            de_cmd = float(controller(obs, period))
-            if not math.isfinite(de_cmd):
-                reason = "controller output NaN/inf"
-                break
-            event = plant.advance(de_cmd, float(ug[k]), float(wg[k]), period)
-            rows.append((t, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps,
-                         s.dtheta_deg, de_cmd, plant.state.de_deg, cmd.h_cmd_ft,
-                         cmd.hdot_cmd_fps, cmd.mode, cmd.gamma_gs_deg, float(ug[k]),
-                         float(wg[k])) + tuple(plant.extras()))
+            if contact is None:
+                if k >= n_max:
+                    reason = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
+                    break
+                cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
+                if cmd.mode != mode:
+                    mode = cmd.mode
+                    if set_mode is not None:
+                        set_mode(mode)
+                obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
+                                  s.hdot_fps, s.xdot_fps, cmd)
+                de_cmd = float(controller(obs, period))
+                if not math.isfinite(de_cmd):
+                    reason = "controller output NaN/inf"
+                    break
+            # After touchdown (rollout) the elevator is held and the air is calm.
+            ug_k, wg_k = (float(ug[k]), float(wg[k])) if contact is None else (0.0, 0.0)
+            rows.append(_row(s, de_cmd, cmd, ug_k, wg_k, plant))
+            event = plant.advance(de_cmd, ug_k, wg_k, period)
             s = plant.state
-            if event is not None:
-                if event.kind == "touchdown":
-                    contact = event.contact
-                    _rollout(plant, stop["rollout_s"], period, de_cmd)
-                else:
-                    reason = event.reason
+            k += 1
+            if event is not None and event.kind == "failure":
+                reason = event.reason if contact is None else f"after touchdown: {event.reason}"
                 break
+            if event is not None and event.kind == "touchdown" and contact is None:
+                contact = event.contact
+            if contact is not None:
+                if rollout_complete is None or rollout_complete():
+                    break
+                continue
             reason = _diverged(s, stop)
             if reason:
                 break
-        else:
-            reason = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
-        rows.append((s.t_s, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps,
-                     s.dtheta_deg, rows[-1][8] if rows else 0.0, s.de_deg,
-                     rows[-1][10] if rows else 0.0, rows[-1][11] if rows else 0.0,
-                     mode or "glideslope", rows[-1][13] if rows else 0.0, 0.0, 0.0)
-                    + tuple(plant.extras()))
+        rows.append(_row(s, de_cmd, cmd, 0.0, 0.0, plant))
         info = plant.info()
-        details = getattr(plant, "touchdown_details", lambda: {})()
+        details = getattr(plant, "touchdown_details", dict)()
     finally:
         plant.close()
 
@@ -170,11 +173,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     return RunResult(scenario, plant_name, columns, rows, summary, info)
 
 
-def _rollout(plant: Plant, rollout_s: float, period: float, de_deg: float) -> None:
-    """Keep the plant running on the ground (bounce detection is the plant's)."""
-    if rollout_s <= 0 or plant.name == "linear":
-        return
-    for _ in range(int(round(rollout_s / period))):
-        ev = plant.advance(de_deg, 0.0, 0.0, period)
-        if ev is not None and ev.kind == "failure":
-            break
+def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant) -> tuple:
+    return (s.t_s, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps, s.dtheta_deg,
+            de_cmd, s.de_deg, cmd.h_cmd_ft, cmd.hdot_cmd_fps, cmd.mode, cmd.gamma_gs_deg, ug, wg
+            ) + tuple(plant.extras())

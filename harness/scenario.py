@@ -43,8 +43,7 @@ DEFAULTS: dict[str, Any] = {
     "gusts": {"model": "none", "seed": 0, "w20_fps": 25.0},
     "wind": {"tailwind_fps": 0.0},
     "sim": {"dt_s": 0.01, "controller_period_s": 0.05, "t_max_s": 90.0},
-    "stop": {"max_abs_dalpha_deg": 20.0, "max_abs_dtheta_deg": 30.0, "max_h_ft": 3000.0,
-             "rollout_s": 0.0},
+    "stop": {"max_abs_dalpha_deg": 20.0, "max_abs_dtheta_deg": 30.0, "max_h_ft": 3000.0},
     "criteria": "benchmark",
     "outputs": {"plots": True},
     "jsbsim": {},
@@ -232,9 +231,8 @@ def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
 
     st = _merge(DEFAULTS["stop"], raw.get("stop"), file=file, key="stop")
     for k, lo, hi in (("max_abs_dalpha_deg", 0, 90), ("max_abs_dtheta_deg", 0, 90),
-                      ("max_h_ft", 0, 60000), ("rollout_s", 0, 120)):
-        st[k] = require_number(st[k], file=file, key=f"stop.{k}", lo=lo, hi=hi,
-                               lo_open=(k != "rollout_s"))
+                      ("max_h_ft", 0, 60000)):
+        st[k] = require_number(st[k], file=file, key=f"stop.{k}", lo=lo, hi=hi, lo_open=True)
     r["stop"] = st
 
     r["criteria"] = raw.get("criteria", "benchmark")

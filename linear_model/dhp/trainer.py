@@ -195,7 +195,7 @@ class DHPTrainer:
             val, dval = jvp(f, (z1,), (B.expand_as(z1),))
             with torch.no_grad():
                 gval = 2.0 * self.p.Rs * u + val
-                dg = (2.0 * self.p.Rs + dval).clamp_min(1e-6)
+                dg = (2.0 * self.p.Rs + dval).clamp_min(2.0 * self.p.Rs)  # J convex in u
                 u = (u - gval / dg).detach()
         return u[:, None]
 
@@ -214,7 +214,7 @@ class DHPTrainer:
 
             opt.step(closure)
             with torch.no_grad():
-                return float((((x_fn(net, zs, g) - target) * weight) ** 2).mean())
+                    return float((((x_fn(net, zs, g) - target) * weight) ** 2).mean())
         opt = torch.optim.Adam(net.parameters(), lr=self.s.lr)
         n, b = len(zs), self.s.batch
         for _ in range(steps):
@@ -234,6 +234,17 @@ class DHPTrainer:
 
     def _act_net(self, net, zb, gb):
         return net(self._inp(zb, gb))
+
+    @torch.no_grad()
+    def contracting(self, zs, g, steps: int = 40, factor: float = 0.1) -> bool:
+        """Do model rollouts under the current action shrink by ``factor`` in ``steps``?"""
+        if len(zs) > 4096:
+            zs, g = zs[:4096], g[:4096]
+        n0 = zs.norm(dim=1)
+        z = zs
+        for _ in range(steps):  # batched over all states; steps is the only loop
+            z = self.p.step(z, self.act(z, g), g)
+        return bool(torch.isfinite(z).all() and (z.norm(dim=1) <= factor * n0 + 1e-6).all())
 
     # -- metrics ---------------------------------------------------------------------
     @torch.no_grad()
@@ -287,19 +298,25 @@ class DHPTrainer:
             if cycle > 1:
                 zs, g = self.data()
             w = 1.0 / self.out_scale
-            for _ in range(s.critic_sweeps):
+            # One sweep (value iteration) until the action is seen to stabilise the model;
+            # then critic_sweeps sweeps (modified policy iteration). Evaluating a destabilising
+            # greedy policy over several sweeps blows the targets up, so it is never done.
+            zc, gc = self._last_eval if cycle > 1 else (zs, g)
+            sweeps = s.critic_sweeps if self.contracting(zc, gc) else 1
+            for _ in range(sweeps):
                 frozen = copy.deepcopy(self.critic)
                 tc = self.critic_targets(zs, g, frozen)
                 lc = self._fit(self.critic, self._lam_net, zs, g, tc, s.critic_steps, w)
             ta = self.action_targets(zs, g)
             la = self._fit(self.action, self._act_net, zs, g, ta, s.action_steps, 1.0)
             ze, ge = self.eval_set()
+            self._last_eval = (ze, ge)
             with torch.no_grad():
                 lc_e, ua_e = self.lam(self.critic, ze, ge), self.act(ze, ge)
             dc = _rel_change(lc_e, prev_c)
             da = _rel_change(ua_e, prev_a)
             prev_c, prev_a = lc_e, ua_e
-            row = {"cycle": cycle, "critic_loss": lc, "action_loss": la,
+            row = {"cycle": cycle, "sweeps": sweeps, "critic_loss": lc, "action_loss": la,
                    "critic_target_change": dc, "action_target_change": da,
                    **self.errors(ze, ge),
                    "elapsed_s": time.perf_counter() - t0}

@@ -1,0 +1,73 @@
+"""The HTML report: self-contained, with the tables, pass/fail colours and decodable PNGs."""
+
+import base64
+import binascii
+from html.parser import HTMLParser
+from pathlib import Path
+
+from harness.cli import main
+
+REPO = Path(__file__).resolve().parent.parent
+PNG = b"\x89PNG\r\n\x1a\n"
+
+
+class _Parser(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.tables, self.imgs, self.classes, self.h2 = 0, [], [], []
+        self._in_h2 = False
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        if tag == "table":
+            self.tables += 1
+        if tag == "img":
+            self.imgs.append(a.get("src", ""))
+        if "class" in a:
+            self.classes.append(a["class"])
+        self._in_h2 = tag == "h2"
+
+    def handle_data(self, data):
+        if self._in_h2:
+            self.h2.append(data.strip())
+            self._in_h2 = False
+
+
+def _check(path: Path) -> _Parser:
+    p = _Parser()
+    p.feed(path.read_text())
+    p.close()
+    assert p.imgs, "no figures"
+    for src in p.imgs:
+        assert src.startswith("data:image/png;base64,"), src[:40]
+        try:
+            data = base64.b64decode(src.split(",", 1)[1], validate=True)
+        except binascii.Error as exc:  # pragma: no cover - the assertion message
+            raise AssertionError(f"bad base64: {exc}")
+        assert data.startswith(PNG) and len(data) > 1000
+    return p
+
+
+def test_run_report_beside_logs(tmp_path):
+    out = tmp_path / "run"
+    assert main(["run", str(REPO / "scenarios" / "pid_calm.yaml"), "--out", str(out)]) == 0
+    p = _check(out / "report.html")
+    assert {"Summary", "Criteria verdicts", "Events", "Figures"} <= set(p.h2)
+    assert p.tables >= 3 and "pass" in p.classes
+
+
+def test_compare_report(tmp_path):
+    for name in ("pid_calm", "paper_fig4_pid_gust"):
+        assert main(["run", str(REPO / "scenarios" / f"{name}.yaml"), "--out", str(tmp_path),
+                     "--json"]) == 0
+    rep = tmp_path / "cmp" / "report.html"
+    plot = tmp_path / "cmp" / "overlay.png"
+    rc = main(["compare", str(tmp_path / "pid_calm_linear.csv"),
+               str(tmp_path / "paper_fig4_pid_gust_linear.csv"), "--allow-different",
+               "--tol", "rms_h_ft=0.001", "--tol", "t_flare_s=10", "--report", str(rep),
+               "--plot", str(plot)])
+    assert rc == 1  # the rms_h_ft tolerance fails
+    p = _check(rep)
+    assert any(h.startswith("Comparison") for h in p.h2)
+    assert p.tables >= 6 and "fail" in p.classes and "pass" in p.classes
+    assert plot.read_bytes().startswith(PNG)
