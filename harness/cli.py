@@ -41,6 +41,7 @@ def cmd_run(args) -> int:
         payload = {"scenario": scenario.name, "scenario_hash": scenario.hash,
                    "plants": {r.plant: r.summary for r in rs.results}, "files": rs.files,
                    "comparison": rs.comparison.to_dict() if rs.comparison else None,
+                   "comparison_error": rs.comparison_error or None,
                    "report": rs.extra_files.get("report")}
         print(json.dumps(payload, indent=2, default=float))
     else:
@@ -49,6 +50,8 @@ def cmd_run(args) -> int:
             from .compare import comparison_text
 
             print(comparison_text(rs.comparison))
+        if rs.comparison_error:
+            print(f"no comparison: {rs.comparison_error}")
         print(f"files in {out}/")
         print(f"report: {rs.extra_files['report']}")
     return 0

@@ -7,6 +7,8 @@ import json
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from linear_model.validation import InputError
+
 from .compare import Comparison, comparison_text, compare_logs, write_overlay_plots
 from .log import csv_text, load_log, write_atomic, RunLog
 from .report import write_report
@@ -20,6 +22,7 @@ class RunSet:
     logs: list[RunLog]
     comparison: Comparison | None = None
     extra_files: dict[str, str] = field(default_factory=dict)
+    comparison_error: str = ""
 
 
 def write_log(result, out_dir: Path) -> str:
@@ -45,7 +48,11 @@ def run_scenario(scenario, plants: list[str], out_dir: Path, *, report: bool = T
     logs = [load_log(files[r.plant]["csv"]) for r in results]
     rs = RunSet(out_dir, results, files, logs)
     if len(logs) == 2:
-        rs.comparison = compare_logs(logs[0], logs[1])
+        try:
+            rs.comparison = compare_logs(logs[0], logs[1])
+        except InputError as exc:  # e.g. one plant failed before the logs overlap
+            rs.comparison_error = str(exc)
+    if rs.comparison is not None:
         p = out_dir / f"{scenario.name}_compare.json"
         write_atomic(p, json.dumps(rs.comparison.to_dict(), indent=2, default=float) + "\n")
         rs.extra_files["compare_json"] = str(p)

@@ -23,6 +23,7 @@ from linear_model.commands import CommandGenerator, GlideslopeChange
 from linear_model.validation import (InputError, require_choice, require_int, require_mapping,
                                      require_number)
 
+from .checks import parse_checks
 from .criteria import resolve_criteria
 from .plants import InitialState
 
@@ -253,4 +254,5 @@ def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
     r["golden"] = raw.get("golden")
     if r["golden"] is not None and not isinstance(r["golden"], (str, dict)):
         raise InputError(file, "golden", "a path or a mapping", r["golden"])
+    parse_checks(r, file=file)  # compare:, checks:, golden: (InputError naming file and key)
     return Scenario(file=file, resolved=r, aircraft=aircraft)

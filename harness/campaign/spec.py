@@ -25,10 +25,12 @@ Distributions: ``{dist: constant, value}``, ``{dist: uniform, lo, hi}``,
 ``{dist: normal, mean, std[, lo, hi]}`` (``lo``/``hi`` truncate by resampling-free clipping),
 ``{dist: choice, values[, weights]}``.
 
-Seeds. Run ``i`` uses ``ss = np.random.SeedSequence([campaign_seed, i])``: the gust seed is
-``ss.generate_state(1, uint64)[0] >> 1`` (fits the scenario's ``0 <= seed < 2**63``) and the
-dispersions are drawn from ``np.random.default_rng(ss)`` in the fixed order of
-:data:`DISPERSION_KEYS`. A run's draw therefore depends on the campaign seed and its index only:
+Seeds. Run ``i`` has the gust seed
+``np.random.SeedSequence([campaign_seed, i]).generate_state(1, uint64)[0] >> 1`` (fits the
+scenario's ``0 <= seed < 2**63``); dispersion ``key`` is drawn from its own stream
+``np.random.default_rng(np.random.SeedSequence([campaign_seed, i, 1 + j]))`` with ``j`` the
+key's position in :data:`DISPERSION_KEYS`, so adding or removing one dispersion leaves the
+others' draws unchanged. A run's draw therefore depends on the campaign seed and its index only:
 not on the number of runs, workers, executor or on what else the campaign contains. Every
 controller and plant flies the same draw of index ``i`` (common random numbers), so controller
 differences are not masked by sampling noise.
@@ -107,10 +109,9 @@ def parse_dist(raw: Any, *, file: str, key: str) -> dict:
 
 
 def draw(d: dict, rng: np.random.Generator) -> float:
-    """One value of distribution ``d``. Every kind consumes exactly one generator call."""
+    """One value of distribution ``d``."""
     kind = d["dist"]
     if kind == "constant":
-        rng.random()
         return d["value"]
     if kind == "uniform":
         return float(rng.uniform(d["lo"], d["hi"]))
@@ -121,11 +122,16 @@ def draw(d: dict, rng: np.random.Generator) -> float:
     return d["values"][idx]
 
 
-def run_seeds(campaign_seed: int, index: int) -> tuple[int, np.random.Generator]:
-    """(gust seed, dispersion generator) of run ``index`` (see the module docstring)."""
+def gust_seed_for(campaign_seed: int, index: int) -> int:
+    """Gust seed of run ``index`` (see the module docstring)."""
     ss = np.random.SeedSequence([campaign_seed, index])
-    gust_seed = int(ss.generate_state(1, np.uint64)[0] >> np.uint64(1))
-    return gust_seed, np.random.default_rng(ss)
+    return int(ss.generate_state(1, np.uint64)[0] >> np.uint64(1))
+
+
+def dispersion_rng(campaign_seed: int, index: int, key: str) -> np.random.Generator:
+    """The generator dispersion ``key`` of run ``index`` is drawn from."""
+    j = DISPERSION_KEYS.index(key)
+    return np.random.default_rng(np.random.SeedSequence([campaign_seed, index, 1 + j]))
 
 
 @dataclass(frozen=True)
@@ -169,12 +175,10 @@ class Campaign:
         return hashlib.sha256(blob).hexdigest()
 
     def draws(self, index: int) -> tuple[int, dict]:
-        gust_seed, rng = run_seeds(self.resolved["seed"], index)
-        vals = {}
-        for key in DISPERSION_KEYS:
-            if key in self.dispersions:
-                vals[key] = draw(self.dispersions[key], rng)
-        return gust_seed, vals
+        seed = self.resolved["seed"]
+        vals = {key: draw(self.dispersions[key], dispersion_rng(seed, index, key))
+                for key in DISPERSION_KEYS if key in self.dispersions}
+        return gust_seed_for(seed, index), vals
 
     def scenario_for(self, index: int, controller: dict, plant: str) -> tuple[dict, int, dict]:
         """The resolved-scenario mapping of one run (not yet re-validated)."""

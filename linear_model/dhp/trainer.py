@@ -55,7 +55,7 @@ class TrainSettings:
     """Numbers of one DHP training run (see :mod:`.config` for their YAML keys)."""
 
     cycles: int = 12
-    critic_sweeps: int = 10
+    critic_sweeps: int = 1
     critic_steps: int = 100
     action_steps: int = 300
     lr: float = 3e-3

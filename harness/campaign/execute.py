@@ -1,0 +1,326 @@
+"""Running a campaign: the worker, the resumable store, the executors and ``rerun``.
+
+Layout of a campaign folder ``DIR``::
+
+    DIR/campaign.json        the resolved campaign, its base scenario and hash (resume guard)
+    DIR/runs/<run_id>.json   one record per finished run, written atomically: run_id, index,
+                             controller, plant, gust seed, dispersions, the resolved scenario
+                             and its hash, outcome, reason, touchdown metrics, verdicts, events
+    DIR/summary.csv          one row per run (written at the end)
+    DIR/statistics.json      per controller/plant statistics
+    DIR/report.html, *.png   dispersion plots and the side-by-side report
+
+A restarted campaign loads ``runs/*.json`` (skipping unreadable or stale ones, whose scenario
+hash differs from the plan) and only flies what is missing. Records hold no timing or host
+data, so the same campaign gives the same records and summary whichever executor ran it.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import sys
+import time
+import traceback
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+from linear_model.validation import InputError
+
+from ..log import write_atomic
+from ..scenario import load_scenario, parse_scenario, scenario_hash
+from .spec import Campaign, Job
+
+#: Test hook: comma-separated run ids whose worker raises (to test crash recording).
+CRASH_ENV = "AUTOLAND_CAMPAIGN_CRASH"
+
+
+def _jsonable(obj: Any) -> Any:
+    return json.loads(json.dumps(obj, default=float))
+
+
+def execute_job(job: dict) -> dict:
+    """Fly one job (a :meth:`Job.to_dict`); never raises: a crash is a record."""
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+    rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
+                                                "gust_seed", "dispersions")}
+    rec["scenario_hash"] = scenario_hash(job["scenario"])
+    rec["scenario"] = job["scenario"]
+    try:
+        if job["run_id"] in os.environ.get(CRASH_ENV, "").split(","):
+            raise RuntimeError(f"injected crash ({CRASH_ENV})")
+        from ..runner import run
+
+        sc = parse_scenario(job["scenario"], file=job["scenario_file"],
+                            base_dir=Path(job["base_dir"]))
+        s = run(sc, job["plant"]).summary
+        rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
+                   criteria=s["criteria"], events=s["events"],
+                   max_abs_de_deg=s["max_abs_de_deg"],
+                   touchdown_details=s.get("touchdown_details") or {}, error=None)
+    except Exception as exc:  # noqa: BLE001 - a crash is a result, never the campaign's end
+        rec.update(outcome="crashed", reason=f"{type(exc).__name__}: {exc}", touchdown=None,
+                   criteria=_no_touchdown_verdicts(job), events=[], max_abs_de_deg=None,
+                   touchdown_details={}, error=traceback.format_exc())
+    return _jsonable(rec)
+
+
+def _no_touchdown_verdicts(job: dict) -> dict:
+    try:
+        from ..criteria import judge, resolve_criteria
+
+        return judge(None, resolve_criteria(job["scenario"]["criteria"], file="<run>"))
+    except Exception:  # noqa: BLE001
+        return {}
+
+
+def crash_record(job: dict, reason: str) -> dict:
+    rec = {k: job[k] for k in ("run_id", "index", "controller", "plant", "gust_seed",
+                               "dispersions")}
+    rec.update(scenario_hash=scenario_hash(job["scenario"]), scenario=job["scenario"],
+               outcome="crashed", reason=reason, touchdown=None,
+               criteria=_no_touchdown_verdicts(job), events=[], max_abs_de_deg=None,
+               touchdown_details={}, error=reason)
+    return _jsonable(rec)
+
+
+# ---------------------------------------------------------------- the store
+class Store:
+    """Per-run records under ``DIR/runs``, each written atomically."""
+
+    def __init__(self, out_dir: Path):
+        self.dir = Path(out_dir)
+        self.runs = self.dir / "runs"
+        self.runs.mkdir(parents=True, exist_ok=True)
+
+    def claim(self, camp: Campaign) -> None:
+        """Write ``campaign.json``, or refuse a folder holding a different campaign."""
+        path = self.dir / "campaign.json"
+        meta = {"name": camp.name, "hash": camp.hash, "campaign": camp.resolved,
+                "campaign_file": camp.file, "base_scenario": camp.base.resolved,
+                "seed_derivation": "gust seed: SeedSequence([seed, index]).generate_state(1, "
+                "uint64)[0] >> 1; dispersion key j: default_rng(SeedSequence([seed, index, "
+                "1 + j]))", "n_jobs": len(camp.jobs())}
+        if path.is_file():
+            try:
+                old = json.loads(path.read_text())
+            except (OSError, json.JSONDecodeError):
+                old = None
+            if old is not None and old.get("hash") != camp.hash:
+                raise InputError(str(path), "hash", f"{camp.hash[:12]}... (this campaign); "
+                                 "use another --out to start a different campaign",
+                                 str(old.get("hash"))[:12] + "...")
+        write_atomic(path, json.dumps(meta, indent=2) + "\n")
+
+    def write(self, rec: dict) -> None:
+        write_atomic(self.runs / f"{rec['run_id']}.json",
+                     json.dumps(rec, indent=1, sort_keys=True) + "\n")
+
+    def load(self, run_id: str) -> dict | None:
+        try:
+            return json.loads((self.runs / f"{run_id}.json").read_text())
+        except (OSError, json.JSONDecodeError):
+            return None
+
+    def finished(self, jobs: list[Job]) -> dict[str, dict]:
+        """Valid records of the planned jobs (a record of another scenario is stale)."""
+        have = {p.stem for p in self.runs.glob("*.json")}
+        out = {}
+        for j in jobs:
+            if j.run_id in have:
+                rec = self.load(j.run_id)
+                if rec is not None and rec.get("scenario_hash") == scenario_hash(j.scenario):
+                    out[j.run_id] = rec
+        return out
+
+
+# ---------------------------------------------------------------- executors
+OnRecord = Callable[[dict], None]
+
+
+def _ignore_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    os.environ.setdefault("JSBSIM_DEBUG", "0")
+
+
+def run_serial(jobs: list[dict], on_record: OnRecord) -> None:
+    for j in jobs:
+        on_record(execute_job(j))
+
+
+def run_process_pool(jobs: list[dict], on_record: OnRecord, workers: int) -> None:
+    """A local process pool; a worker death (BrokenProcessPool) restarts the pool and the
+    unfinished jobs are resubmitted; a job lost in two pool breaks is recorded as crashed."""
+    from concurrent.futures import ProcessPoolExecutor, as_completed
+    from concurrent.futures.process import BrokenProcessPool
+
+    pending = list(jobs)
+    strikes: dict[str, int] = {}
+    while pending:
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint)
+        retry = []
+        try:
+            futs = {pool.submit(execute_job, j): j for j in pending}
+            for f in as_completed(futs):
+                j = futs[f]
+                try:
+                    rec = f.result()
+                except BrokenProcessPool:
+                    strikes[j["run_id"]] = strikes.get(j["run_id"], 0) + 1
+                    if strikes[j["run_id"]] >= 2:
+                        rec = crash_record(j, "worker process died (BrokenProcessPool)")
+                    else:
+                        retry.append(j)
+                        continue
+                on_record(rec)
+        except BaseException:
+            for p in list(getattr(pool, "_processes", {}).values()):
+                p.terminate()
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        pool.shutdown(wait=True)
+        pending = sorted(retry, key=lambda j: j["run_id"])
+
+
+def run_dask(jobs: list[dict], on_record: OnRecord, address: str) -> None:
+    """Through an existing Dask distributed scheduler at ``address``."""
+    from dask.distributed import Client, as_completed
+
+    try:
+        client = Client(address, timeout="20s")
+    except Exception as exc:  # noqa: BLE001
+        raise InputError("<command line>", "--scheduler", "a reachable Dask scheduler address",
+                         f"{address} ({type(exc).__name__}: {exc})") from None
+    futs = []
+    try:
+        futs = client.map(execute_job, jobs, pure=False,
+                          key=[f"autoland-{j['run_id']}-{os.getpid()}-{time.time_ns()}"
+                               for j in jobs])
+        by_key = {f.key: j for f, j in zip(futs, jobs)}
+        for f in as_completed(futs):
+            try:
+                rec = f.result()
+            except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker
+                rec = crash_record(by_key[f.key], f"dask: {type(exc).__name__}: {exc}")
+            on_record(rec)
+            f.release()
+    except BaseException:
+        if futs:
+            client.cancel(futs)
+        raise
+    finally:
+        client.close()
+
+
+# ---------------------------------------------------------------- the campaign
+def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
+                 scheduler: str | None = None, batch: bool = False, quiet: bool = False,
+                 progress: bool | None = None) -> dict:
+    """Fly every missing run of ``camp`` into ``out_dir``; return the statistics.
+
+    ``workers``: process-pool size (default ``os.cpu_count()``; 0 = in this process).
+    ``scheduler``: a Dask scheduler address instead of the pool. ``batch``: linear-plant PID
+    jobs as one vectorised numpy batch (others go to the pool/Dask).
+    """
+    from tqdm import tqdm
+
+    store = Store(out_dir)
+    store.claim(camp)
+    jobs = camp.jobs()
+    done = store.finished(jobs)
+    todo = [j.to_dict() for j in jobs if j.run_id not in done]
+    if progress is None:
+        progress = not quiet and sys.stderr.isatty()
+    bar = tqdm(total=len(jobs), initial=len(done), unit="run", file=sys.stderr,
+               disable=not progress, smoothing=0.1, desc=camp.name)
+    n_new = 0
+
+    def on_record(rec: dict) -> None:
+        nonlocal n_new
+        store.write(rec)
+        done[rec["run_id"]] = rec
+        n_new += 1
+        bar.update(1)
+
+    try:
+        if batch:
+            from .batch import batchable, run_batch
+
+            vec = [j for j in todo if batchable(j)]
+            todo = [j for j in todo if not batchable(j)]
+            if vec:
+                run_batch(vec, on_record)
+        if todo:
+            if scheduler:
+                run_dask(todo, on_record, scheduler)
+            elif workers == 0:
+                run_serial(todo, on_record)
+            else:
+                run_process_pool(todo, on_record, workers or os.cpu_count() or 1)
+    except KeyboardInterrupt:
+        bar.close()
+        print(f"autoland campaign: interrupted; {len(done)} of {len(jobs)} runs finished and "
+              f"kept in {out_dir}/runs; run the same command again to resume",
+              file=sys.stderr)
+        raise
+    bar.close()
+    return finish(camp, out_dir, [done[j.run_id] for j in jobs])
+
+
+def finish(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
+    """Summary CSV, statistics JSON and the report from the complete set of records."""
+    from .stats import statistics, write_summary
+
+    crit = camp.base.criteria
+    rows = write_summary(out_dir / "summary.csv", records, list(crit))
+    stats = statistics(rows, crit)
+    payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(records),
+               "criteria_bound": "two-sided 95 % Clopper-Pearson upper bound",
+               "groups": stats, "files": {"summary_csv": str(out_dir / "summary.csv"),
+                                          "runs": str(out_dir / "runs")}}
+    if camp.resolved["outputs"]["plots"]:
+        from .report import write_report
+
+        payload["files"].update(write_report(camp, out_dir, rows, stats, crit,
+                                             html=camp.resolved["outputs"]["report"]))
+    write_atomic(out_dir / "statistics.json", json.dumps(payload, indent=2) + "\n")
+    payload["files"]["statistics_json"] = str(out_dir / "statistics.json")
+    return payload
+
+
+# ---------------------------------------------------------------- rerun
+def rerun(out_dir: Path, run_id: str, dest: Path | None = None) -> dict:
+    """Fly one recorded run again from its saved resolved scenario.
+
+    Writes ``<dest>/<run_id>.yaml`` (the scenario exactly as the campaign flew it) and the run's
+    CSV/JSON/PNGs through :func:`harness.outputs.write_run`, i.e. what
+    ``autoland run <dest>/<run_id>.yaml --plant <plant>`` gives. Returns the new summary and
+    whether it matches the record.
+    """
+    import yaml
+
+    from ..outputs import write_run
+    from ..runner import run
+
+    store = Store(out_dir)
+    rec = store.load(run_id)
+    if rec is None:
+        raise InputError(str(store.runs / f"{run_id}.json"), "<file>",
+                         "a finished run of this campaign", "no such run record")
+    dest = Path(dest) if dest else Path(out_dir) / "rerun" / run_id
+    dest.mkdir(parents=True, exist_ok=True)
+    yml = dest / f"{run_id}.yaml"
+    write_atomic(yml, yaml.safe_dump(rec["scenario"], sort_keys=False))
+    sc = load_scenario(yml)
+    if sc.hash != rec["scenario_hash"]:
+        raise InputError(str(yml), "<file>", f"scenario hash {rec['scenario_hash'][:12]}",
+                         sc.hash[:12])
+    res = run(sc, rec["plant"])
+    files = write_run(res, dest)
+    new = _jsonable(res.summary)
+    same = (new["outcome"] == rec["outcome"] and new["touchdown"] == rec["touchdown"]
+            and new["criteria"] == rec["criteria"])
+    return {"run_id": run_id, "plant": rec["plant"], "scenario": str(yml),
+            "matches_record": same, "summary": new, "recorded_outcome": rec["outcome"],
+            "files": files}

@@ -1,0 +1,43 @@
+"""The ``dhp`` controller: the trained action networks behind the Controller protocol.
+
+Each call builds the error-coordinate state of the observation's mode with
+:func:`linear_model.lqr.error_state` (from the command the observation carries, so a
+glideslope change or re-anchored path needs nothing extra), scales it, appends the glideslope
+feature ``(gamma - 4.5)/2.5`` for a multi-trajectory network, and returns
+``dE = U_SCALE * action(zs)``. The glideslope network flies until ``obs.cmd.mode`` is
+``"flare"``, then the flare network (the switch at ``h_f`` made by the command generator).
+``period_s`` is the training sample time.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from ..dynamics import LongitudinalModel
+from ..lqr import error_state
+from ..signals import FLARE, Observation
+from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
+
+
+class DHPController:
+    """Glideslope and flare DHP action networks (see module docstring)."""
+
+    name = "dhp"
+
+    def __init__(self, model: LongitudinalModel, actions: dict, *, period_s: float,
+                 with_gamma: bool):
+        self.model, self.actions = model, actions
+        self.period_s, self.with_gamma = float(period_s), with_gamma
+
+    def reset(self) -> None:
+        pass
+
+    @torch.no_grad()
+    def __call__(self, obs: Observation, dt_s: float) -> float:
+        flare = obs.cmd.mode == FLARE
+        z = error_state(obs, self.model) / (FLARE_SCALE if flare else GS_SCALE)
+        if self.with_gamma:
+            z = np.append(z, gamma_feature(obs.cmd.gamma_gs_deg))
+        net = self.actions["flare" if flare else "glideslope"]
+        return float(net(torch.tensor(z, dtype=torch.float32)[None])[0, 0]) * U_SCALE

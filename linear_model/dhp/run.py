@@ -1,0 +1,73 @@
+"""Train both modes (glideslope, then flare) from a :class:`.config.TrainConfig`.
+
+Distributions (physical units, see :mod:`.problems` for the state definitions):
+
+* single (paper 3.1): glideslope states along the closed-loop trajectory from the paper's
+  ICs at ``gamma_deg`` (``horizon_steps`` samples) plus a tube of ``tube`` Gaussian copies
+  (``tube_sigma`` in scaled units) around it; flare states along the trajectory from the
+  nominal flare entry (:func:`.problems.flare_entry_state`) plus the same tube.
+* multi (paper 3.2): glideslope ``z`` uniform in ``+-GS_SCALE`` = ``dalpha +-2 deg, q +-2 deg/s,
+  theta_e +-3 deg, e +-30 ft``, ``gamma`` uniform in ``gamma_range_deg`` (a constant extra
+  network input); flare ``dalpha +-2, q +-2, dtheta in [-10, 4] deg, e +-10 ft,
+  r = -V tan(gamma) U(0,1)``. ``points`` fresh states per cycle.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import torch
+
+from ..dynamics import LongitudinalModel
+from . import problems as P
+from .config import TrainConfig
+from .networks import MLP
+from .trainer import DHPTrainer, Distribution, TrainResult, TrainSettings, rank_bound
+
+MODES = ("glideslope", "flare")
+
+
+def settings(cfg: TrainConfig) -> TrainSettings:
+    it = cfg.t("fit_iters")
+    return TrainSettings(cycles=cfg.t("cycles"), critic_sweeps=cfg.t("critic_sweeps"),
+                         critic_steps=it, action_steps=it, init_steps=cfg.t("init_iters"),
+                         optimizer="lbfgs", batch=0)
+
+
+def distribution(cfg: TrainConfig, mode: str, model: LongitudinalModel) -> Distribution:
+    if cfg.kind == "single":
+        z0 = (P.paper_initial_state(model, cfg.gamma_deg) if mode == "glideslope"
+              else P.flare_entry_state(model, cfg.gamma_deg, cfg.dt_s))
+        hor = cfg.t("horizon_steps") if mode == "glideslope" else cfg.t("flare_horizon_steps")
+        return Distribution("trajectory", gamma_deg=cfg.gamma_deg, z0=z0, horizon=hor,
+                            tube=cfg.t("tube"), tube_sigma=cfg.t("tube_sigma"))
+    if mode == "glideslope":
+        lo, hi = -P.GS_SCALE, P.GS_SCALE
+    else:
+        lo, hi = np.array([-2.0, -2.0, -10.0, -10.0, 0.0]), np.array([2.0, 2.0, 4.0, 10.0, 0.0])
+    return Distribution("random", lo=lo, hi=hi, gamma_range=cfg.gamma_range_deg,
+                        points=cfg.t("points"), flare_r=(mode == "flare"))
+
+
+def networks(cfg: TrainConfig, n: int, seed: int) -> tuple[MLP, MLP]:
+    """Action ``N(n_in, hidden, 1)`` and critic ``N(n_in, hidden, n)`` (``n_in = n + 1`` multi)."""
+    g = torch.Generator().manual_seed(seed)
+    n_in = n + (1 if cfg.kind == "multi" else 0)
+    action = MLP(n_in, cfg.action_hidden, 1, linear_skip=cfg.linear_skip, zero_output=False,
+                 generator=g)
+    critic = MLP(n_in, cfg.critic_hidden, n, linear_skip=cfg.linear_skip, zero_output=True,
+                 generator=g)
+    return action, critic
+
+
+def train_mode(cfg: TrainConfig, model: LongitudinalModel, mode: str, *, log=None
+               ) -> tuple[DHPTrainer, TrainResult, float]:
+    """Train one mode; returns the trainer, its result and the rank-2 bound on its data."""
+    prob = P.make_problem(mode, model, cfg.dt_s, cfg.weights, cfg.h_f_ft, cfg.hdot_td_fps)
+    seed = cfg.seed + (0 if mode == "glideslope" else 1000)
+    action, critic = networks(cfg, prob.n, seed)
+    tr = DHPTrainer(prob, action, critic, distribution(cfg, mode, model), settings(cfg),
+                    with_gamma=(cfg.kind == "multi"), seed=seed)
+    res = tr.train(log=log)
+    ze, ge = tr.eval_set()
+    bound = rank_bound(prob, ze.double().numpy(), ge.double().numpy(), rank=2)
+    return tr, res, bound
