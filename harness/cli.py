@@ -90,6 +90,18 @@ def cmd_train(args) -> int:
     return run_train(args.config, args.out, quiet=args.quiet)
 
 
+def cmd_campaign(args) -> int:
+    from .campaign.cli import cmd_campaign as run_it
+
+    return run_it(args)
+
+
+def cmd_rerun(args) -> int:
+    from .campaign.cli import cmd_rerun as run_it
+
+    return run_it(args)
+
+
 #: The scenario ``autoland demo`` flies (on DEMO_PLANT). A missing file is an error.
 DEMO_SCENARIO = REPO / "scenarios" / "paper_fig4_pid_gust.yaml"
 DEMO_PLANT = "both"
@@ -141,6 +153,10 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--out", help="output folder (default: the config's output key)")
     t.add_argument("--quiet", action="store_true")
     t.set_defaults(func=cmd_train)
+
+    from .campaign.cli import add_campaign_parsers
+
+    add_campaign_parsers(sub, cmd_campaign, cmd_rerun)
 
     d = sub.add_parser("demo", help="the main job on embedded defaults")
     d.add_argument("--out", default="runs/demo")

@@ -18,6 +18,7 @@ from linear_model.signals import Observation
 
 from .controllers import build_controller
 from .criteria import judge, touchdown_metrics
+from .diagnostics import nonlinear_findings
 from .linear_plant import LinearPlant
 from .log import CORE_COLUMNS
 from .plants import Plant
@@ -170,7 +171,9 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
         "controller": controller.name,
         "max_abs_de_deg": max((abs(row[9]) for row in rows), default=0.0),
     }
-    return RunResult(scenario, plant_name, columns, rows, summary, info)
+    result = RunResult(scenario, plant_name, columns, rows, summary, info)
+    summary["nonlinear_findings"] = nonlinear_findings(result)
+    return result
 
 
 def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant) -> tuple:

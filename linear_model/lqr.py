@@ -65,8 +65,7 @@ def dare_hamiltonian(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray)
         H = \begin{bmatrix} A + G A^{-T} Q & -G A^{-T} \\ -A^{-T} Q & A^{-T} \end{bmatrix},
         \qquad G = B R^{-1} B^T,
 
-    with :math:`[x_k; \lambda_k] = H^{-1}`-free form :math:`[x_{k+1}; \lambda_{k+1}] = H [x_k;
-    \lambda_k]`. Its eigenvalues come in pairs :math:`(\mu, 1/\mu)`. Stacking the eigenvectors
+    so that :math:`[x_{k+1}; \lambda_{k+1}] = H [x_k; \lambda_k]`. Its eigenvalues come in pairs :math:`(\mu, 1/\mu)`. Stacking the eigenvectors
     of the n stable ones (:math:`|\mu| < 1`) as :math:`[U_1; U_2]`, the stable invariant
     subspace is :math:`\lambda = P x` with :math:`P = U_2 U_1^{-1}` (here :math:`\lambda` is
     the costate of the cost :math:`\tfrac12\sum x^TQx + u^TRu`; the costate of
@@ -268,9 +267,10 @@ class LQRController:
     """The LQR of section 3.3 as a :class:`signals.Controller`, glideslope and flare.
 
     ``de = -K_gs z_gs`` on the glideslope; at the flare (``obs.cmd.mode == 'flare'``) the
-    flare-specific LQR ``de = -K_f(tau_x) z_f`` for the flare law in force (its ``tau_x`` is
-    recovered from the command: ``tau_x = V (h_inf - h_cmd)/hdot_cmd``... see ``_tau``).
-    Called every ``period_s`` (the design sample time); the runner holds the output.
+    flare-specific LQR ``de = -K_f z_f`` of :func:`flare_problem`, for the tangent flare law
+    (``h_f_ft``, ``hdot_td_fps``) of the glideslope angle in force (``obs.cmd.gamma_gs_deg``).
+    Its first four gains equal the glideslope gains (``r`` is exogenous); the ``r`` gain is the
+    feed-forward of the exponential command. Called every ``period_s`` (the design sample time); the runner holds the output.
     """
 
     name = "lqr"
@@ -297,3 +297,54 @@ class LQRController:
         z = error_state(obs, self.model)
         K = self.flare_gain(obs.cmd.gamma_gs_deg) if obs.cmd.mode == FLARE else self.gs.K
         return float(-(K @ z)[0])
+
+
+def simulate_closed_loop(model: LongitudinalModel, controller, gamma_deg: float, *,
+                         dt_s: float | None = None, x0_ft: float = -6245.0, h0_ft: float = 300.0,
+                         dalpha0_deg: float | None = None, q0_dps: float = 0.1,
+                         dtheta0_deg: float = 0.01, t_max_s: float = 60.0, flare: bool = True,
+                         h_f_ft: float = 50.0, hdot_td_fps: float = -2.5,
+                         schedule=()) -> dict:
+    """Fly ``controller`` on the exact discrete (ZOH) linear model, no gusts; for figures.
+
+    Starts from the paper's ICs (``w(0) = 1 ft/s`` gives ``dalpha0 = 1/V`` rad) and steps at
+    the controller's ``period_s`` (or ``dt_s``) until ``h <= 0`` (interpolated touchdown) or
+    ``t_max_s``. Returns arrays ``t_s, x_ft, h_ft, h_cmd_ft, de_deg, hdot_fps`` and
+    ``touchdown`` (``x_ft, hdot_fps, t_s`` or None).
+    """
+    from .commands import CommandGenerator
+
+    dt = float(dt_s or getattr(controller, "period_s", 1.0))
+    dm = model.discretize(dt)
+    X = np.array([1.0 / (model.v_fps * D2R) if dalpha0_deg is None else dalpha0_deg,
+                  q0_dps, dtheta0_deg, x0_ft, h0_ft])
+    gen = CommandGenerator(gamma_deg, model.v_fps, h_f_ft=h_f_ft, hdot_td_fps=hdot_td_fps,
+                           schedule=tuple(schedule), flare_enabled=flare)
+    controller.reset()
+    out = {k: [] for k in ("t_s", "x_ft", "h_ft", "h_cmd_ft", "de_deg", "hdot_fps")}
+    td = None
+    for k in range(int(round(t_max_s / dt)) + 1):
+        xdot = float(model.A[3] @ X + model.c[3])
+        hdot = float(model.A[4] @ X + model.c[4])
+        cmd = gen.update(k * dt, X[3], X[4], xdot)
+        obs = Observation(k * dt, X[0], X[1], X[2], X[3], X[4], hdot, xdot, cmd)
+        de = controller(obs, dt)
+        for key, v in zip(out, (k * dt, X[3], X[4], cmd.h_cmd_ft, de, hdot)):
+            out[key].append(v)
+        Xn = dm.Ad @ X + dm.Bd[:, 0] * de + dm.cd
+        if Xn[4] <= 0.0:  # touchdown inside this sample: interpolate linearly in h
+            f = X[4] / (X[4] - Xn[4])
+            td = {"t_s": (k + f) * dt, "x_ft": float(X[3] + f * (Xn[3] - X[3])),
+                  "hdot_fps": float((Xn[4] - X[4]) / dt)}
+            break
+        X = Xn
+    res = {k: np.array(v) for k, v in out.items()}
+    res["touchdown"] = td
+    return res
+
+
+def optimal_paths(model: LongitudinalModel, gammas=(2.75, 5.0, 7.0), dt_s: float = 1.0,
+                  weights: tuple[float, float, float] = (A1, A2, A3), **kw) -> dict:
+    """The LQR optimal flight paths (paper Fig. 7) for ``gammas`` from the paper's ICs."""
+    ctrl = LQRController(model, dt_s, weights)
+    return {g: simulate_closed_loop(model, ctrl, g, **kw) for g in gammas}

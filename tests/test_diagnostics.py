@@ -32,13 +32,13 @@ def _result(n=400, t_td=19.0, *, steep=True, extra=EXTRA):
         sat = 1.0 if steep and 10.0 - 1e-9 <= t < 12.0 - 1e-9 else 0.0
         rsat = 1.0 if steep and 10.0 - 1e-9 <= t < 11.0 - 1e-9 else 0.0
         epos = -17.19 if sat else -7.0
-        core = dict(t_s=t, x_ft=-6000 + 235 * t, h_ft=300 - 15 * t, hdot_fps=-11.0,
-                    xdot_fps=235.0, dalpha_deg=0.0, q_dps=0.0, dtheta_deg=0.0, de_cmd_deg=0.0,
-                    de_deg=0.0, h_cmd_ft=0.0, hdot_cmd_fps=0.0, mode=mode, gamma_gs_deg=2.75,
-                    ug_fps=0.0, wg_fps=0.0)
-        ex = dict(airspeed_fps=v, throttle_norm=thr, thrust_lbs=1000.0 + t, speedbrake_norm=sb,
-                  elevator_pos_deg=epos, elevator_sat=sat, elevator_rate_sat=rsat,
-                  wow_main=float(t >= t_td - 1e-9))
+        core = {"t_s": t, "x_ft": -6000 + 235 * t, "h_ft": 300 - 15 * t, "hdot_fps": -11.0,
+                    "xdot_fps": 235.0, "dalpha_deg": 0.0, "q_dps": 0.0, "dtheta_deg": 0.0, "de_cmd_deg": 0.0,
+                    "de_deg": 0.0, "h_cmd_ft": 0.0, "hdot_cmd_fps": 0.0, "mode": mode, "gamma_gs_deg": 2.75,
+                    "ug_fps": 0.0, "wg_fps": 0.0}
+        ex = {"airspeed_fps": v, "throttle_norm": thr, "thrust_lbs": 1000.0 + t, "speedbrake_norm": sb,
+                  "elevator_pos_deg": epos, "elevator_sat": sat, "elevator_rate_sat": rsat,
+                  "wow_main": float(t >= t_td - 1e-9)}
         rows.append(tuple(core[c] if c in core else ex[c] for c in cols))
     scen = SimpleNamespace(resolved={"sim": {"controller_period_s": DT}},
                            aircraft=SimpleNamespace(condition=SimpleNamespace(vt_fps=V_REF)))

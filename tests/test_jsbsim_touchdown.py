@@ -48,7 +48,7 @@ def _fly_to_contact(p, t_max=60.0):
 
 
 def test_touchdown_is_main_gear_contact_and_rollout_continues():
-    p = _plant(rollout_s=2.0)
+    p = _plant(rollout_s=2.0, retard_time_s=3.0)  # a short ramp: idle before contact
     ev, de = _fly_to_contact(p)
     assert ev.kind == "touchdown", ev
     c, s, td = ev.contact, p.state, p.touchdown_details()

@@ -1,0 +1,13 @@
+# DHP multiple trajectories (paper 3.2): random states, glideslope 2..7 deg as a constant extra
+# input, 10^6 points per cycle. Regenerate: .venv/bin/autoland train configs/dhp_multi_2to7.yaml
+aircraft: aircraft/b737_approach.yaml
+output: checkpoints/dhp_multi_2to7
+seed: 0
+kind: multi
+dt_s: 1.0
+weights: {a1: 0.01, a2: 1.0, a3: 0.009}
+gamma_range_deg: [2.0, 7.0]
+flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
+network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
+training: {cycles: 30, points: 1000000, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
+           threads: 2}

@@ -1,0 +1,69 @@
+"""The ``campaign`` and ``rerun`` subcommands (argument parsing lives here; harness/cli.py
+only registers them)."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from linear_model.validation import InputError
+
+
+def add_campaign_parsers(sub, cmd_campaign, cmd_rerun) -> None:
+    c = sub.add_parser("campaign", help="fly a Monte Carlo campaign (resumable)")
+    c.add_argument("campaign", help="campaign YAML file")
+    c.add_argument("--out", help="campaign folder (default campaigns_out/<name>)")
+    c.add_argument("--workers", type=int,
+                   help="local processes (default: os.cpu_count(); 0 = in this process)")
+    c.add_argument("--scheduler", metavar="ADDRESS",
+                   help="Dask scheduler, e.g. tcp://host:8786, instead of the local pool")
+    c.add_argument("--batch", action="store_true",
+                   help="fly linear-plant PID runs as one vectorised numpy batch")
+    c.add_argument("--json", action="store_true", help="print the statistics as JSON")
+    c.add_argument("--quiet", action="store_true", help="no progress bar")
+    c.set_defaults(func=cmd_campaign)
+    r = sub.add_parser("rerun", help="fly one run of a campaign folder again, with its log")
+    r.add_argument("dir", help="campaign folder")
+    r.add_argument("run_id", help="run id, e.g. 000042-pid-linear (see summary.csv)")
+    r.add_argument("--out", help="output folder (default DIR/rerun/RUN_ID)")
+    r.add_argument("--json", action="store_true")
+    r.set_defaults(func=cmd_rerun)
+
+
+def cmd_campaign(args) -> int:
+    from .execute import run_campaign
+    from .spec import load_campaign
+    from .stats import statistics_text
+
+    if args.workers is not None and args.workers < 0:
+        raise InputError("<command line>", "--workers", "an integer >= 0", args.workers)
+    camp = load_campaign(args.campaign)
+    out = Path(args.out) if args.out else Path("campaigns_out") / camp.name
+    res = run_campaign(camp, out, workers=args.workers, scheduler=args.scheduler,
+                       batch=args.batch, quiet=args.quiet)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        print(statistics_text(res["groups"]))
+        print(f"summary: {res['files']['summary_csv']}")
+        if "report_html" in res["files"]:
+            print(f"report: {res['files']['report_html']}")
+    return 0
+
+
+def cmd_rerun(args) -> int:
+    from .execute import rerun
+
+    res = rerun(Path(args.dir), args.run_id, Path(args.out) if args.out else None)
+    if args.json:
+        print(json.dumps(res, indent=2))
+    else:
+        s = res["summary"]
+        print(f"{res['run_id']} [{res['plant']}]: {s['outcome']} {s['reason']}".rstrip())
+        for m, v in (s["touchdown"] or {}).items():
+            print(f"  {m} = {v}")
+        print(f"matches the campaign record: {'yes' if res['matches_record'] else 'NO'}")
+        print(f"scenario: {res['scenario']}")
+        print(f"log: {res['files']['csv']}")
+    return 0 if res["matches_record"] else 1

@@ -1,0 +1,104 @@
+"""The ``lqr`` and ``dhp`` controllers, built from a scenario's ``controller.params``.
+
+``lqr`` params (all optional)::
+
+    a1: 0.01, a2: 1.0, a3: 0.009   # eq. 3.7 weights
+    dt_s: 1.0                      # design sample time = the controller period
+    h_f_ft: 50.0, hdot_td_fps: -2.5  # the flare law the flare LQR is designed for
+
+``dhp`` params::
+
+    checkpoint: checkpoints/dhp_single_2p75   # a checkpoint directory; relative paths are
+                                              # resolved against the repository root
+    allow_model_mismatch: false               # fly a checkpoint trained on another model
+
+A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
+different sha256, or different derivatives or airspeed, from the one it was trained on,
+unless ``allow_model_mismatch: true``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from aircraft import Aircraft
+from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
+from linear_model.dhp.config import resolve
+from linear_model.dhp.controller import DHPController
+from linear_model.dynamics import model_for_aircraft
+from linear_model.lqr import A1, A2, A3, LQRController
+from linear_model.signals import Controller
+from linear_model.validation import InputError, require_mapping, require_number
+
+_LQR_KEYS = {"a1", "a2", "a3", "dt_s", "h_f_ft", "hdot_td_fps"}
+
+
+def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
+    """The section 3.3 LQR (glideslope + flare), see :class:`linear_model.lqr.LQRController`."""
+    params = params or {}
+    require_mapping(params, file=scenario_file, key="controller.params", allowed=_LQR_KEYS)
+    key = lambda k: f"controller.params.{k}"  # noqa: E731
+    a1 = require_number(params.get("a1", A1), file=scenario_file, key=key("a1"), lo=0.0)
+    a2 = require_number(params.get("a2", A2), file=scenario_file, key=key("a2"), lo=0.0)
+    a3 = require_number(params.get("a3", A3), file=scenario_file, key=key("a3"), lo=0.0,
+                        lo_open=True)
+    dt = require_number(params.get("dt_s", 1.0), file=scenario_file, key=key("dt_s"),
+                        lo=0.001, hi=5.0)
+    h_f = require_number(params.get("h_f_ft", 50.0), file=scenario_file, key=key("h_f_ft"),
+                         lo=1.0, hi=500.0)
+    hdot_td = require_number(params.get("hdot_td_fps", -2.5), file=scenario_file,
+                             key=key("hdot_td_fps"), lo=-20.0, hi=0.0, hi_open=True)
+    try:
+        return LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), h_f, hdot_td)
+    except ValueError as exc:
+        raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
+                         str(exc)) from None
+
+
+def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> None:
+    """Refuse a checkpoint trained on another aircraft file or linear model."""
+    if allow:
+        return
+    sha = sha256_file(aircraft.path)
+    if sha != meta.get("aircraft_sha256"):
+        raise InputError(file, "controller.params.checkpoint",
+                         f"a checkpoint trained on this aircraft file (sha256 {sha[:12]}...; "
+                         "set allow_model_mismatch: true to fly it anyway)",
+                         f"trained on {meta.get('aircraft_file')} "
+                         f"(sha256 {str(meta.get('aircraft_sha256'))[:12]}...)")
+    der = meta.get("derivatives", {})
+    if any(abs(float(der.get(k, float("nan"))) - v) > 1e-12 * max(1.0, abs(v))
+           or k not in der for k, v in aircraft.derivatives.items()) or \
+            abs(meta["trim"]["vt_fps"] - aircraft.condition.vt_fps) > 1e-9:
+        raise InputError(file, "controller.params.checkpoint",
+                         "a checkpoint trained on this linear model (same derivatives and "
+                         "airspeed; set allow_model_mismatch: true to fly it anyway)",
+                         "different derivatives or airspeed")
+
+
+def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
+    """A trained DHP controller from ``params['checkpoint']`` (see module docstring)."""
+    require_mapping(params, file=scenario_file, key="controller.params",
+                    allowed={"checkpoint", "allow_model_mismatch"}, required={"checkpoint"})
+    ck = params["checkpoint"]
+    if not isinstance(ck, str) or not ck:
+        raise InputError(scenario_file, "controller.params.checkpoint",
+                         "a checkpoint directory path", ck)
+    allow = params.get("allow_model_mismatch", False)
+    if not isinstance(allow, bool):
+        raise InputError(scenario_file, "controller.params.allow_model_mismatch",
+                         "true or false", allow)
+    d = resolve(ck)
+    if not ((d / TENSORS).is_file() and (d / META).is_file()):
+        raise InputError(scenario_file, "controller.params.checkpoint",
+                         f"a directory with {TENSORS} and {META}", str(Path(ck)))
+    try:
+        meta, nets = load(d)
+    except Exception as exc:  # corrupt or foreign file: report, do not trace back
+        raise InputError(scenario_file, "controller.params.checkpoint",
+                         "a readable autoland DHP checkpoint", f"{type(exc).__name__}: {exc}"
+                         ) from None
+    check_model(meta, aircraft, file=scenario_file, allow=allow)
+    return DHPController(model_for_aircraft(aircraft),
+                         {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
+                         with_gamma=(meta["kind"] == "multi"))

@@ -1,0 +1,103 @@
+"""``autoland train CONFIG [--out DIR]``: DHP training of both modes and the checkpoint.
+
+Prints one line per adaptive-critic cycle (losses, costate and gain errors against the
+Riccati solution, elapsed time) and writes ``model.safetensors`` + ``metadata.json``
+(:mod:`linear_model.dhp.checkpoint`) into ``--out`` or the config's ``output``.
+"""
+
+from __future__ import annotations
+
+import platform
+import sys
+import time
+
+import torch
+
+from aircraft.model import load_aircraft
+from linear_model.dhp import checkpoint, problems
+from linear_model.dhp.config import load_config, resolve
+from linear_model.dhp.run import MODES, train_mode
+from linear_model.dynamics import model_for_aircraft
+from linear_model.validation import InputError
+
+
+def _rel(path: str) -> str:
+    from linear_model.dhp.config import REPO_ROOT
+    p = resolve(path).resolve()
+    try:
+        return str(p.relative_to(REPO_ROOT))
+    except ValueError:
+        return str(p)
+
+
+def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> int:
+    """Train the config's networks and write the checkpoint; returns the exit code (0).
+
+    Raises
+    ------
+    InputError
+        Bad config or aircraft file (the CLI prints it as one line, exit 2).
+    """
+    cfg = load_config(config_path)
+    ac_path = resolve(cfg.aircraft)
+    if not ac_path.is_file():
+        raise InputError(cfg.file, "aircraft", "an existing aircraft file", cfg.aircraft)
+    ac = load_aircraft(ac_path)
+    model = model_for_aircraft(ac)
+    torch.set_num_threads(cfg.t("threads"))
+    out = resolve(out_dir) if out_dir else resolve(cfg.output)
+    say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
+    t0 = time.perf_counter()
+    nets, results = {}, {}
+    for mode in MODES:
+        say(f"[{mode}] training ({cfg.kind}, dt {cfg.dt_s} s)")
+
+        def log(row, mode=mode):
+            say(f"[{mode}] cycle {row['cycle']:3d}  critic loss {row['critic_loss']:.3e}  "
+                f"action loss {row['action_loss']:.3e}  costate err {row['costate_error']:.4f}  "
+                f"gain err {row['gain_error']:.4f}  elapsed {row['elapsed_s']:.1f} s")
+
+        tr, res, bound = train_mode(cfg, model, mode, log=log)
+        nets[mode] = (res.action, res.critic, torch.as_tensor(res.critic_out_scale))
+        results[mode] = {"final": res.final, "history": res.history, "seconds": res.seconds,
+                         "rank2_costate_error_bound": bound, "cycles_run": len(res.history),
+                         "state_scale": list(tr.p.scale), "critic_out_scale":
+                         [float(v) for v in res.critic_out_scale]}
+    seconds = time.perf_counter() - t0
+    regen = f".venv/bin/autoland train {_rel(config_path)}" + (f" --out {out_dir}" if out_dir else "")
+    meta = {
+        "aircraft_file": _rel(cfg.aircraft), "aircraft_sha256": checkpoint.sha256_file(ac_path),
+        "aircraft_name": ac.name, "derivatives": ac.derivatives,
+        "trim": {"alpha_deg": ac.trim.alpha_deg, "theta_deg": ac.trim.theta_deg,
+                 "gamma_deg": ac.trim.gamma_deg, "vt_fps": ac.condition.vt_fps,
+                 "h_agl_ft": ac.condition.h_agl_ft},
+        "config_file": _rel(config_path), "config_sha256": checkpoint.sha256_file(config_path),
+        "kind": cfg.kind, "dt_s": cfg.dt_s,
+        "weights": dict(zip(("a1", "a2", "a3"), cfg.weights)),
+        "gamma_deg": cfg.gamma_deg if cfg.kind == "single" else None,
+        "gamma_range_deg": list(cfg.gamma_range_deg) if cfg.kind == "multi" else None,
+        "flare": {"h_f_ft": cfg.h_f_ft, "hdot_td_fps": cfg.hdot_td_fps},
+        "state_scaling": {"glideslope": list(problems.GS_SCALE),
+                          "flare": list(problems.FLARE_SCALE), "u_scale_deg": problems.U_SCALE,
+                          "gamma_feature": "(gamma_deg - 4.5) / 2.5"},
+        "network_sizes": {"action_hidden": cfg.action_hidden, "critic_hidden": cfg.critic_hidden,
+                          "linear_skip": cfg.linear_skip},
+        "seed": cfg.seed, "training": {k: cfg.t(k) for k in (
+            "cycles", "points", "horizon_steps", "flare_horizon_steps", "tube", "tube_sigma",
+            "critic_sweeps", "fit_iters", "init_iters", "threads")},
+        "training_time_s": seconds, "modes": results,
+        "final_errors": {m: {k: results[m]["final"].get(k) for k in
+                             ("costate_error", "gain_error", "gain_fit_error")} for m in MODES},
+        "torch_version": torch.__version__, "python": platform.python_version(),
+        "regenerate": regen,
+    }
+    checkpoint.save(out, nets, meta)
+    for m in MODES:
+        fe = meta["final_errors"][m]
+        say(f"[{m}] final costate err {fe['costate_error']:.4f}  gain err {fe['gain_error']:.4f}")
+    say(f"wrote {out} in {seconds:.1f} s")
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover - the CLI wires this
+    sys.exit(run_train(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None))
