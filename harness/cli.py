@@ -171,6 +171,9 @@ def main(argv: list[str] | None = None) -> int:
     except InputError as exc:
         print(f"autoland: error: {exc}", file=sys.stderr)
         return 2
+    except BrokenPipeError:  # e.g. piped into `head`: not an error of ours
+        sys.stderr.close()
+        return 0
     except KeyboardInterrupt:
         print("autoland: interrupted", file=sys.stderr)
         return 130

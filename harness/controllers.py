@@ -14,7 +14,8 @@ def build_pid(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                     allowed=set(PID_DEFAULTS))
     gains = {k: require_number(v, file=scenario_file, key=f"controller.params.{k}", lo=0)
              for k, v in params.items()}
-    return PIDController(v_fps=aircraft.condition.vt_fps, **gains)
+    return PIDController(v_fps=aircraft.condition.vt_fps, gamma0_deg=aircraft.trim.gamma_deg,
+                         **gains)
 
 
 def build_controller(spec: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:

@@ -6,10 +6,11 @@ Inner loop (pitch SAS, proportional plus rate)::
 
 Outer loop (altitude, from h_cmd and hdot_cmd)::
 
-    dtheta_cmd = k_h e_h + k_i int(e_h) dt + k_hdot e_hdot + (180/pi) hdot_cmd / V
+    dtheta_cmd = k_h e_h + k_i int(e_h) dt + k_hdot e_hdot + (180/pi) (hdot_cmd - V sin g0) / (V cos g0)
 
-with ``e_h = h_cmd - h`` (ft) and ``e_hdot = hdot_cmd - hdot`` (ft/s). The last term feeds the
-commanded flight-path angle forward, so the integrator only trims out what the short period's
+with ``e_h = h_cmd - h`` (ft), ``e_hdot = hdot_cmd - hdot`` (ft/s) and ``g0`` the trim
+flight-path angle (0 for the paper's level trim). The last term feeds the commanded
+flight-path angle *relative to the trim's* forward, so the integrator only trims out what the short period's
 alpha change leaves. The integrator is clamped to ``+-i_limit_deg`` of pitch.
 
 The default gains were chosen by a grid search on the 737 linear model (flare 50 ft, target
@@ -39,6 +40,7 @@ class PIDController:
     """Pitch SAS with altitude-hold outer loop; gains in :data:`PID_DEFAULTS` units."""
 
     v_fps: float
+    gamma0_deg: float = 0.0
     k_theta: float = PID_DEFAULTS["k_theta"]
     k_q: float = PID_DEFAULTS["k_q"]
     k_h: float = PID_DEFAULTS["k_h"]
@@ -63,6 +65,8 @@ class PIDController:
         e_hdot = c.hdot_cmd_fps - obs.hdot_fps
         lim = self.i_limit_deg / self.k_i if self.k_i > 0 else 0.0
         self._integral = min(max(self._integral + e_h * dt_s, -lim), lim)
+        g0 = math.radians(self.gamma0_deg)
+        gamma_ff = (c.hdot_cmd_fps - self.v_fps * math.sin(g0)) / (self.v_fps * math.cos(g0))
         theta_cmd = (self.k_h * e_h + self.k_i * self._integral + self.k_hdot * e_hdot
-                     + math.degrees(c.hdot_cmd_fps / self.v_fps))
+                     + math.degrees(gamma_ff))
         return self.k_theta * (obs.dtheta_deg - theta_cmd) + self.k_q * obs.q_dps

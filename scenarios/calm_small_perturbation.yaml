@@ -14,5 +14,5 @@ initial: {w_fps: 0.5, q_dps: 0.05, dtheta_deg: 0.0, x_ft: -6245.0, h_ft: 300.0}
 glideslope: {gamma_deg: 2.75}
 flare: {enabled: true, h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: none}
-# Flare retard over 8 s (not the plant's 3 s): see scenarios/jsbsim_fig4_pid_gust.yaml.
+# Flare retard over 8 s (the plant default): see scenarios/jsbsim_fig4_pid_gust.yaml.
 jsbsim: {retard_time_s: 8.0}

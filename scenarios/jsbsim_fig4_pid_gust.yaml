@@ -8,7 +8,7 @@ controller: {type: pid}
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: dryden2, seed: 1, w20_fps: 25.0}
-# Flare retard over 8 s instead of the plant default 3 s. The flare lasts about 6.7 s, so the
+# Flare retard over 8 s (the plant default, chosen from this measurement). The flare lasts about 6.7 s, so the
 # throttle reaches idle about at contact (as a real autoland's retard does) instead of 3 s into
 # the flare, which bleeds ~10 ft/s of airspeed and lift. Measured on gust seeds 1..10
 # (JSBSim touchdown hdot mean / worst, paired mean (JSBSim - linear), x_td shift; linear

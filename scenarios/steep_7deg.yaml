@@ -17,5 +17,5 @@ initial: {x_ft: -4886.6, h_ft: 600.0}
 glideslope: {gamma_deg: 7.0}
 flare: {h_f_ft: 100.0, hdot_td_fps: -2.5}
 gusts: {model: none}
-# Flare retard over 8 s (not the plant's 3 s): see scenarios/jsbsim_fig4_pid_gust.yaml.
+# Flare retard over 8 s (the plant default): see scenarios/jsbsim_fig4_pid_gust.yaml.
 jsbsim: {speedbrake: auto, retard_time_s: 8.0}

@@ -1,0 +1,39 @@
+"""`autoland rerun DIR RUN_ID` reproduces a run exactly: the CSV is byte-identical to a single
+`autoland run` of the saved resolved scenario, and its summary equals the campaign record."""
+
+import json
+
+from _campaign_util import autoland, write_campaign
+from harness.campaign.execute import run_campaign
+from harness.campaign.spec import load_campaign
+
+
+def test_rerun_is_byte_identical_to_autoland_run(tmp_path):
+    camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=3))
+    out = tmp_path / "camp"
+    run_campaign(camp, out, workers=0, quiet=True)
+    rid = "000002-pid_soft-linear"
+    p = autoland("rerun", out, rid, "--json")
+    assert p.returncode == 0, p.stderr
+    res = json.loads(p.stdout)
+    assert res["matches_record"] is True
+    rec = json.loads((out / "runs" / f"{rid}.json").read_text())
+    assert res["summary"]["touchdown"] == rec["touchdown"]
+    assert res["summary"]["outcome"] == rec["outcome"]
+    single = tmp_path / "single"
+    p2 = autoland("run", res["scenario"], "--plant", "linear", "--out", single)
+    assert p2.returncode == 0, p2.stderr
+    a = (out / "rerun" / rid / f"{rid}_linear.csv").read_bytes()
+    b = (single / f"{rid}_linear.csv").read_bytes()
+    assert a == b and len(a) > 1000
+    # the saved scenario carries the derived seed and the drawn dispersions
+    sc = rec["scenario"]
+    assert sc["gusts"]["seed"] == rec["gust_seed"]
+    assert sc["gusts"]["w20_fps"] == rec["dispersions"]["w20_fps"]
+
+
+def test_rerun_unknown_run_id_is_input_error(tmp_path):
+    camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=1))
+    run_campaign(camp, tmp_path / "camp", workers=0, quiet=True)
+    p = autoland("rerun", tmp_path / "camp", "999999-pid-linear")
+    assert p.returncode == 2 and "no such run record" in p.stderr

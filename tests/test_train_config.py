@@ -1,0 +1,41 @@
+"""Bad training configs are refused with an InputError naming the file and key (issue 3)."""
+
+import pytest
+
+from linear_model.dhp.config import load_config
+from linear_model.validation import InputError
+
+GOOD = """aircraft: aircraft/b737_approach.yaml
+output: /tmp/x
+kind: single
+"""
+
+
+@pytest.mark.parametrize("extra,key", [
+    ("bogus: 1\n", "bogus"),
+    ("network: {action_hiden: [2]}\n", "network.action_hiden"),
+    ("training: {cycles: 0}\n", "training.cycles"),
+    ("weights: {a3: 0}\n", "weights.a3"),
+    ("gamma_range_deg: [2, 7]\n", "gamma_range_deg"),
+    ("network: {critic_hidden: two}\n", "network.critic_hidden"),
+])
+def test_bad_key(tmp_path, extra, key):
+    f = tmp_path / "c.yaml"
+    f.write_text(GOOD + extra)
+    with pytest.raises(InputError) as ei:
+        load_config(str(f))
+    assert ei.value.key == key and ei.value.file == str(f)
+
+
+def test_bad_kind_and_good(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text(GOOD.replace("single", "several"))
+    with pytest.raises(InputError, match="kind"):
+        load_config(str(f))
+    f.write_text(GOOD)
+    assert load_config(str(f)).kind == "single"
+
+
+def test_committed_configs_load():
+    for name in ("configs/dhp_single_2p75.yaml", "configs/dhp_multi_2to7.yaml"):
+        load_config(name)
