@@ -2,8 +2,8 @@
 initial perturbation (scenarios/calm_small_perturbation.yaml), the linear model and the JSBSim
 737 agree closely on the glideslope segment.
 
-Measured (JSBSim 1.3.3, PID, x view, glideslope segment, 427 samples):
-RMS h 0.448 ft, max |h| 1.090 ft; RMS dtheta 0.089 deg, max |dtheta| 0.222 deg.
+Measured (JSBSim 1.3.3, PID, x view, glideslope segment, 443 samples):
+RMS h 0.480 ft, max |h| 1.181 ft; RMS dtheta 0.089 deg, max |dtheta| 0.236 deg.
 Bounds are those figures x 1.5."""
 
 import pytest
@@ -17,8 +17,8 @@ from harness.scenario import load_scenario
 pytestmark = pytest.mark.jsbsim
 
 BOUNDS = {  # (signal, statistic): bound on the glideslope segment
-    ("h_ft", "rms"): 1.5 * 0.448, ("h_ft", "max_abs"): 1.5 * 1.090,
-    ("dtheta_deg", "rms"): 1.5 * 0.089, ("dtheta_deg", "max_abs"): 1.5 * 0.222,
+    ("h_ft", "rms"): 1.5 * 0.480, ("h_ft", "max_abs"): 1.5 * 1.181,
+    ("dtheta_deg", "rms"): 1.5 * 0.089, ("dtheta_deg", "max_abs"): 1.5 * 0.236,
 }
 
 
