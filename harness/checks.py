@@ -42,7 +42,7 @@ import numpy as np
 
 from linear_model.validation import InputError
 
-from .compare import (DERIVED, KNOWN_SIGNALS, SEGMENTS, TOUCHDOWN_METRICS, log_events,
+from .compare import (DERIVED, KNOWN_SIGNALS, TOUCHDOWN_METRICS, log_events,
                       split_signal_segment, validate_tolerances)
 from .criteria import resolve_criteria
 from .log import RunLog

@@ -4,7 +4,6 @@
 
     a1: 0.01, a2: 1.0, a3: 0.009   # eq. 3.7 weights
     dt_s: 1.0                      # design sample time = the controller period
-    h_f_ft: 50.0, hdot_td_fps: -2.5  # the flare law the flare LQR is designed for
 
 ``dhp`` params::
 
@@ -30,7 +29,7 @@ from linear_model.lqr import A1, A2, A3, LQRController
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
-_LQR_KEYS = {"a1", "a2", "a3", "dt_s", "h_f_ft", "hdot_td_fps"}
+_LQR_KEYS = {"a1", "a2", "a3", "dt_s"}
 
 
 def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
@@ -44,12 +43,8 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                         lo_open=True)
     dt = require_number(params.get("dt_s", 1.0), file=scenario_file, key=key("dt_s"),
                         lo=0.001, hi=5.0)
-    h_f = require_number(params.get("h_f_ft", 50.0), file=scenario_file, key=key("h_f_ft"),
-                         lo=1.0, hi=500.0)
-    hdot_td = require_number(params.get("hdot_td_fps", -2.5), file=scenario_file,
-                             key=key("hdot_td_fps"), lo=-20.0, hi=0.0, hi_open=True)
     try:
-        return LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), h_f, hdot_td)
+        return LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3))
     except ValueError as exc:
         raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
                          str(exc)) from None

@@ -1,8 +1,10 @@
 """The one simulation loop: scenario -> (plant, controller, gusts, commands) -> log.
 
-The loop runs at the controller period. Each row of the log is the state at ``t_k`` together
-with the command, the elevator and the gust applied over ``[t_k, t_k + period)``; the last row
-is the state at the end (touchdown, failure or time limit). The plant sub-steps internally.
+The loop runs at ``sim.controller_period_s`` (commands, log, plant advance); a controller with
+its own design sample time (``period_s``: LQR and DHP at 1 s) is called every k-th period and
+its output held. Each row of the log is the state at ``t_k`` together with the command, the
+elevator and the gust applied over ``[t_k, t_k + period)``; the last row is the state at the
+end (touchdown, failure or time limit). The plant sub-steps internally.
 """
 
 from __future__ import annotations
@@ -15,6 +17,7 @@ import numpy as np
 
 from linear_model.gusts import dryden_series
 from linear_model.signals import Observation
+from linear_model.validation import InputError
 
 from .controllers import build_controller
 from .criteria import judge, touchdown_metrics
@@ -65,6 +68,20 @@ def gust_series(scenario: Scenario, period_s: float, n: int):
                          h_ft=np.asarray(h_nom), model=g["model"], wind_fps=wind)
 
 
+def _hold_steps(controller, period: float, file: str) -> int:
+    """Loop periods per controller sample: a controller designed for a sample time (LQR and
+    DHP at 1 s) runs at it, its output held, while commands and the log run every period."""
+    ctrl_period = getattr(controller, "period_s", None)
+    if ctrl_period is None:
+        return 1
+    m = ctrl_period / period
+    if abs(m - round(m)) > 1e-9 or round(m) < 1:
+        raise InputError(file, "sim.controller_period_s",
+                         f"a whole fraction of {ctrl_period} s, the sample time this "
+                         f"{controller.name} controller was designed for", period)
+    return int(round(m))
+
+
 def _diverged(s, stop: dict) -> str:
     vals = (s.dalpha_deg, s.dtheta_deg, s.h_ft, s.x_ft, s.q_dps)
     if not all(math.isfinite(v) for v in vals):
@@ -90,13 +107,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     n_max = int(math.ceil(r["sim"]["t_max_s"] / period - 1e-9))
     controller = build_controller(r["controller"], aircraft=scenario.aircraft,
                                   scenario_file=scenario.file)
-    ctrl_period = getattr(controller, "period_s", None)
-    if ctrl_period is not None and abs(ctrl_period - period) > 1e-9:
-        from linear_model.validation import InputError
-
-        raise InputError(scenario.file, "sim.controller_period_s",
-                         f"{ctrl_period} s, the sample time this {controller.name} controller "
-                         "was designed for", period)
+    hold = _hold_steps(controller, period, scenario.file)
     commands = scenario.command_generator()
     gusts = gust_series(scenario, period, n_max + 1)
     ug, wg = gusts.ug_fps, gusts.wg_fps
@@ -129,7 +140,8 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
                         set_mode(mode)
                 obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                   s.hdot_fps, s.xdot_fps, cmd)
-                de_cmd = float(controller(obs, period))
+                if k % hold == 0:
+                    de_cmd = float(controller(obs, hold * period))
                 if not math.isfinite(de_cmd):
                     reason = "controller output NaN/inf"
                     break

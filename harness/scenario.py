@@ -39,7 +39,7 @@ DEFAULTS: dict[str, Any] = {
     "plant": "linear",
     "controller": {"type": "pid", "params": {}},
     "initial": {"w_fps": 1.0, "q_dps": 0.1, "dtheta_deg": 0.01, "x_ft": -6245.0, "h_ft": 300.0},
-    "glideslope": {"gamma_deg": 2.75, "schedule": []},
+    "glideslope": {"gamma_deg": 2.75, "aim_x_ft": 0.0, "schedule": []},
     "flare": {"enabled": True, "h_f_ft": 50.0, "hdot_td_fps": -2.5, "tau_x_ft": None},
     "gusts": {"model": "none", "seed": 0, "w20_fps": 25.0},
     "wind": {"tailwind_fps": 0.0},
@@ -86,7 +86,7 @@ class Scenario:
             gamma_deg=g["gamma_deg"], v_fps=self.aircraft.condition.vt_fps,
             h_f_ft=f["h_f_ft"], hdot_td_fps=f["hdot_td_fps"], tau_x_ft=f["tau_x_ft"],
             schedule=tuple(GlideslopeChange(c["h_ft"], c["gamma_deg"]) for c in g["schedule"]),
-            flare_enabled=f["enabled"])
+            flare_enabled=f["enabled"], aim_x_ft=g["aim_x_ft"])
 
     def with_overrides(self, **sections: Any) -> "Scenario":
         """A copy with top-level sections replaced (re-validated)."""
@@ -174,6 +174,8 @@ def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
     g = _merge(DEFAULTS["glideslope"], raw.get("glideslope"), file=file, key="glideslope")
     g["gamma_deg"] = require_number(g["gamma_deg"], file=file, key="glideslope.gamma_deg",
                                     lo=0.5, hi=10.0)
+    g["aim_x_ft"] = require_number(g["aim_x_ft"], file=file, key="glideslope.aim_x_ft",
+                                   lo=-20000, hi=20000)
     if not isinstance(g["schedule"], list):
         raise InputError(file, "glideslope.schedule", "a list of {h_ft, gamma_deg}",
                          g["schedule"])
@@ -192,7 +194,12 @@ def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
     f = _merge(DEFAULTS["flare"], raw.get("flare"), file=file, key="flare")
     if not isinstance(f["enabled"], bool):
         raise InputError(file, "flare.enabled", "true or false", f["enabled"])
-    f["h_f_ft"] = require_number(f["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=500)
+    if f["h_f_ft"] is None:
+        if f["tau_x_ft"] is None:
+            raise InputError(file, "flare.h_f_ft", "a height, or null together with "
+                             "flare.tau_x_ft (tangent engagement)", None)
+    else:
+        f["h_f_ft"] = require_number(f["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=500)
     f["hdot_td_fps"] = require_number(f["hdot_td_fps"], file=file, key="flare.hdot_td_fps",
                                       lo=-10, hi=0, hi_open=True)
     if f["tau_x_ft"] is not None:

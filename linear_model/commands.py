@@ -1,7 +1,8 @@
 """Altitude commands of paper eq. 2.2: glideslope, exponential flare, glideslope schedule.
 
-Glideslope: ``h_cmd = h_a - (x - x_a) tan(gamma)``; the first path is anchored at the
-runway aim point (``x_a = 0, h_a = 0``, the paper's ``h_cmd = -x tan gamma``).
+Glideslope: ``h_cmd = h_a - (x - x_a) tan(gamma)``; the first path is anchored at the aim
+point ``(aim_x_ft, 0)``, by default the runway frame origin (the paper's
+``h_cmd = -x tan gamma``).
 
 Glideslope change (paper Fig. 8): when the aircraft's height first falls to ``h_ft`` of a
 schedule entry, the new angle takes over from the *commanded* point at that instant,
@@ -16,6 +17,12 @@ Flare: engaged when ``h <= h_f`` (latched), at ``x_f`` = the aircraft's x at eng
 with ``hdot_TD < 0`` the touchdown sink rate aimed at. By default
 ``tau_x = h_f V / (V tan g + hdot_TD)``, which makes the flare tangent to the glideslope at
 ``x_f`` (FACTS section 2). ``hdot_cmd = (dh_cmd/dx) * xdot`` with the actual ground speed.
+
+Steep glideslopes: the airframe's flight path follows pitch with a lag of about ``1/Z_w``
+(2.3 s for the 737), so a flare whose time constant ``tau_x/V`` is much shorter cannot be
+followed (at 7 deg from 50 ft it is 1.9 s). Giving ``tau_x_ft`` and ``h_f_ft = None`` keeps the
+flare's time constant fixed and engages it at the tangent height
+``h_f = tau_x (V tan g + hdot_TD) / V`` of the glideslope in force.
 """
 
 from __future__ import annotations
@@ -104,11 +111,12 @@ class CommandGenerator:
 
     gamma_deg: float
     v_fps: float
-    h_f_ft: float = 50.0
+    h_f_ft: float | None = 50.0
     hdot_td_fps: float = -2.5
     tau_x_ft: float | None = None
     schedule: tuple[GlideslopeChange, ...] = ()
     flare_enabled: bool = True
+    aim_x_ft: float = 0.0
     events: list = field(default_factory=list, init=False)
 
     def __post_init__(self):
@@ -116,7 +124,7 @@ class CommandGenerator:
 
     def reset(self) -> None:
         self._gamma = self.gamma_deg
-        self._x_a, self._h_a = 0.0, 0.0
+        self._x_a, self._h_a = self.aim_x_ft, 0.0
         self._pending = sorted(self.schedule, key=lambda c: -c.h_ft)
         self._flare: FlareLaw | None = None
         self.events = []
@@ -128,6 +136,13 @@ class CommandGenerator:
     def _glideslope_h(self, x_ft: float) -> float:
         return self._h_a - (x_ft - self._x_a) * math.tan(math.radians(self._gamma))
 
+    def flare_height_ft(self, gamma_deg: float) -> float:
+        """Engagement height: ``h_f_ft``, or the tangent height for ``tau_x_ft`` if it is None."""
+        if self.h_f_ft is not None:
+            return self.h_f_ft
+        sink = self.v_fps * math.tan(math.radians(gamma_deg))
+        return self.tau_x_ft * (sink + self.hdot_td_fps) / self.v_fps
+
     def update(self, t_s: float, x_ft: float, h_ft: float, xdot_fps: float) -> Command:
         """Advance mode logic with the aircraft at ``(x_ft, h_ft)`` and return the command."""
         if self._flare is None:
@@ -136,13 +151,14 @@ class CommandGenerator:
                 self._h_a, self._x_a = self._glideslope_h(x_ft), x_ft
                 self._gamma = change.gamma_deg
                 self.events.append((t_s, "glideslope_change", x_ft, h_ft))
-            if self.flare_enabled and h_ft <= self.h_f_ft:
-                self._flare = FlareLaw(self.h_f_ft, self.hdot_td_fps, self._gamma, self.v_fps,
+            h_f = self.flare_height_ft(self._gamma)
+            if self.flare_enabled and h_ft <= h_f:
+                self._flare = FlareLaw(h_f, self.hdot_td_fps, self._gamma, self.v_fps,
                                        x_f_ft=x_ft, tau_x_ft=self.tau_x_ft)
                 self.events.append((t_s, "flare", x_ft, h_ft))
         if self._flare is not None:
             f = self._flare
-            return Command(f.h_cmd(x_ft), f.dh_dx(x_ft) * xdot_fps, FLARE, self._gamma)
+            return Command(f.h_cmd(x_ft), f.dh_dx(x_ft) * xdot_fps, FLARE, self._gamma, f.tau_ft)
         tan_g = math.tan(math.radians(self._gamma))
         return Command(self._glideslope_h(x_ft), -tan_g * xdot_fps, GLIDESLOPE, self._gamma)
 

@@ -266,36 +266,34 @@ def paper_state_map(model: LongitudinalModel, gamma_deg: float) -> np.ndarray:
 class LQRController:
     """The LQR of section 3.3 as a :class:`signals.Controller`, glideslope and flare.
 
-    ``de = -K_gs z_gs`` on the glideslope; at the flare (``obs.cmd.mode == 'flare'``) the
-    flare-specific LQR ``de = -K_f z_f`` of :func:`flare_problem`, for the tangent flare law
-    (``h_f_ft``, ``hdot_td_fps``) of the glideslope angle in force (``obs.cmd.gamma_gs_deg``).
-    Its first four gains equal the glideslope gains (``r`` is exogenous); the ``r`` gain is the
-    feed-forward of the exponential command. Called every ``period_s`` (the design sample time); the runner holds the output.
+    ``de = -K_gs z_gs`` on the glideslope; in the flare (``obs.cmd.mode == 'flare'``) the
+    flare-specific LQR ``de = -K_f z_f`` of :func:`flare_problem` for the distance constant of
+    the flare law in force (``obs.cmd.tau_x_ft``). Its first four gains equal the glideslope
+    gains (``r`` is exogenous); the ``r`` gain is the feed-forward of the exponential command.
+    Called every ``period_s`` (the design sample time); the runner holds the output.
     """
 
     name = "lqr"
 
     def __init__(self, model: LongitudinalModel, dt_s: float = 1.0,
-                 weights: tuple[float, float, float] = (A1, A2, A3), h_f_ft: float = 50.0,
-                 hdot_td_fps: float = -2.5):
+                 weights: tuple[float, float, float] = (A1, A2, A3)):
         self.model, self.period_s, self.weights = model, float(dt_s), tuple(weights)
-        self.h_f_ft, self.hdot_td_fps = h_f_ft, hdot_td_fps
         self.gs = glideslope_problem(model, dt_s, weights)
         self._flare_K: dict[float, np.ndarray] = {}
 
     def reset(self) -> None:
         pass
 
-    def flare_gain(self, gamma_deg: float) -> np.ndarray:
-        key = round(gamma_deg, 6)
+    def flare_gain(self, tau_x_ft: float) -> np.ndarray:
+        key = round(tau_x_ft, 6)
         if key not in self._flare_K:
-            tau = flare_tau_ft(self.model, gamma_deg, self.h_f_ft, self.hdot_td_fps)
-            self._flare_K[key] = flare_problem(self.model, self.period_s, tau, self.weights).K
+            self._flare_K[key] = flare_problem(self.model, self.period_s, tau_x_ft,
+                                               self.weights).K
         return self._flare_K[key]
 
     def __call__(self, obs: Observation, dt_s: float) -> float:
         z = error_state(obs, self.model)
-        K = self.flare_gain(obs.cmd.gamma_gs_deg) if obs.cmd.mode == FLARE else self.gs.K
+        K = self.flare_gain(obs.cmd.tau_x_ft) if obs.cmd.mode == FLARE else self.gs.K
         return float(-(K @ z)[0])
 
 

@@ -35,6 +35,7 @@ class Command:
     hdot_cmd_fps: float
     mode: str  # GLIDESLOPE or FLARE
     gamma_gs_deg: float  # glideslope angle in force, positive descending
+    tau_x_ft: float = 0.0  # flare distance constant in force (0 on the glideslope)
 
 
 @dataclass(frozen=True, slots=True)

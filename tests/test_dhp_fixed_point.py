@@ -20,8 +20,8 @@ def test_single_trajectory_reaches_fixed_point():
     g = torch.Generator().manual_seed(0)
     action = MLP(4, [2, 2], 1, linear_skip=True, zero_output=False, generator=g)
     critic = MLP(4, [2, 2], 4, linear_skip=True, zero_output=True, generator=g)
-    dist = Distribution("trajectory", z0=P.paper_initial_state(model), horizon=40, tube=8)
-    s = TrainSettings(cycles=26, critic_steps=30, action_steps=30, init_steps=50,
+    dist = Distribution("trajectory", z0=P.paper_initial_state(model), horizon=40, tube=20)
+    s = TrainSettings(cycles=26, critic_steps=50, action_steps=50, init_steps=100,
                       optimizer="lbfgs")
     res = DHPTrainer(prob, action, critic, dist, s, with_gamma=False, seed=0).train()
     assert res.final["costate_error"] <= 0.02, res.final

@@ -1,10 +1,13 @@
-"""What the paper's N(n,2,2,n) critic can do: its 2-unit bottleneck cannot hold lambda = 2Pz.
+"""What the paper's N(n,2,2,n) critic can do with its 2-unit bottleneck.
 
-The output of a critic whose last hidden layer has 2 units lies in a 2-D affine subspace, so
-its relative costate error is at least the Eckart-Young bound of the (rank-4) fixed point on
-the training distribution. The test trains the paper architecture (no skip path) briefly
-and checks the trained critic indeed stays above that bound, and that the bound exceeds the
-2 % target: the reason the default adds a linear skip path.
+A critic whose last hidden layer has 2 units has its output in a 2-D affine subspace, so
+it cannot represent the full-rank (rank 4) map lambda = 2Pz exactly: its relative costate
+error is at least the Eckart-Young bound of the fixed point on the training distribution.
+Measured in the scaled coordinates of the metric, P is dominated by one direction, so the
+bound is small (about 1e-4 on the single trajectory, 0.6 % on the multi-trajectory box):
+the rank is not what limits the paper architecture; the tanh units (which must stay in their
+linear range) are. The test trains the paper architecture (no skip path) briefly and checks
+the trained critic is above the bound and the bound is what the docstring says.
 """
 
 import torch
@@ -23,12 +26,16 @@ def test_bottleneck_error_is_bounded_below():
     g = torch.Generator().manual_seed(0)
     action = MLP(4, [2, 2], 1, linear_skip=False, zero_output=False, generator=g)
     critic = MLP(4, [2, 2], 4, linear_skip=False, zero_output=True, generator=g)
-    dist = Distribution("trajectory", z0=P.paper_initial_state(model), horizon=40, tube=8)
-    s = TrainSettings(cycles=8, critic_steps=30, action_steps=30, init_steps=50,
+    dist = Distribution("trajectory", z0=P.paper_initial_state(model), horizon=40, tube=20)
+    s = TrainSettings(cycles=8, critic_steps=50, action_steps=50, init_steps=100,
                       optimizer="lbfgs")
     tr = DHPTrainer(prob, action, critic, dist, s, with_gamma=False, seed=0)
     res = tr.train()
     ze, ge = tr.eval_set()
     bound = rank_bound(prob, ze.double().numpy(), ge.double().numpy(), rank=2)
-    assert bound > 0.02
-    assert res.final["costate_error"] >= bound - 1e-6
+    assert 0 < bound < 0.01
+    assert bound - 1e-6 <= res.final["costate_error"]
+    z = torch.rand(20000, 4, generator=g).double().numpy() * 2 - 1  # the multi-trajectory box
+    box = rank_bound(prob, z, z[:, 0] * 0 + 4.0, rank=2)
+    assert 0.001 < box < 0.02
+    assert rank_bound(prob, z, z[:, 0] * 0 + 4.0, rank=1) > 0.1

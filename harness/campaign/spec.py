@@ -10,6 +10,8 @@ A campaign YAML::
     plants: [linear]                           # any of linear, jsbsim
     controllers:                               # compared on the same draws
       - {name: pid, type: pid, params: {}}
+      - {name: dhp, type: dhp, params: {checkpoint: ...}, sim: {controller_period_s: 1.0}}
+                                               # sim: per-controller overrides of the base's sim
     gust_model: dryden2                        # optional: override the base's gusts.model
     dispersions:                               # every key optional
       w20_fps:      {dist: uniform, lo: 0, hi: 30}
@@ -188,6 +190,7 @@ class Campaign:
         raw["plant"] = plant
         raw["controller"] = {"type": controller["type"], "params": copy.deepcopy(
             controller["params"])}
+        raw["sim"].update(copy.deepcopy(controller.get("sim") or {}))
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
@@ -278,7 +281,7 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     controllers, names = [], set()
     for n, c in enumerate(ctrls):
         k = f"controllers[{n}]"
-        require_mapping(c, file=file, key=k, allowed={"name", "type", "params"},
+        require_mapping(c, file=file, key=k, allowed={"name", "type", "params", "sim"},
                         required={"type"})
         if c["type"] not in CONTROLLERS:
             raise InputError(file, f"{k}.type", f"one of {list(CONTROLLERS)}", c["type"])
@@ -291,7 +294,9 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         params = c.get("params", {}) or {}
         if not isinstance(params, dict):
             raise InputError(file, f"{k}.params", "a mapping", params)
-        controllers.append({"name": name, "type": c["type"], "params": params})
+        sim = c.get("sim", {}) or {}
+        require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
+        controllers.append({"name": name, "type": c["type"], "params": params, "sim": sim})
     r["controllers"] = controllers
     gm = raw.get("gust_model")
     if gm is not None and gm not in ("none", "dryden1", "dryden2"):
@@ -340,7 +345,14 @@ def validate_up_front(camp: Campaign) -> None:
         raw, _, _ = camp.scenario_for(0, c, camp.resolved["plants"][0])
         try:
             sc = parse_scenario(raw, file=file, base_dir=base_dir)
-            build_controller(sc.resolved["controller"], aircraft=sc.aircraft, scenario_file=file)
+            ctrl = build_controller(sc.resolved["controller"], aircraft=sc.aircraft,
+                                    scenario_file=file)
+            period = getattr(ctrl, "period_s", None)
+            have = sc.resolved["sim"]["controller_period_s"]
+            if period is not None and abs(period - have) > 1e-9:
+                raise InputError(file, "sim.controller_period_s", f"{period} s, the sample "
+                                 f"time this {ctrl.name} controller was designed for (set "
+                                 f"controllers[{n}].sim.controller_period_s)", have)
         except InputError as exc:
             raise InputError(file, f"controllers[{n}]: {exc.key}", exc.expected,
                              exc.found) from None

@@ -10,7 +10,8 @@ Keys (paths relative to the repository root unless absolute)::
     weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7
     gamma_deg: 2.75                         # single: the glideslope trained on
     gamma_range_deg: [2.0, 7.0]             # multi: the glideslope range (constant extra input)
-    flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}  # the flare law trained on (tangent tau_x)
+    flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}  # the flare law trained on (tangent tau_x), or
+    flare: {tau_x_ft: 1178.0, hdot_td_fps: -2.5}  # a fixed distance constant (h_f follows gamma)
     network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
     training: {cycles: 30, points: 1000000, horizon_steps: 40, flare_horizon_steps: 30,
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
@@ -48,8 +49,9 @@ class TrainConfig:
     weights: tuple[float, float, float] = (0.01, 1.0, 0.009)
     gamma_deg: float = 2.75
     gamma_range_deg: tuple[float, float] = (2.0, 7.0)
-    h_f_ft: float = 50.0
+    h_f_ft: float | None = 50.0
     hdot_td_fps: float = -2.5
+    tau_x_ft: float | None = None
     action_hidden: list = field(default_factory=lambda: [2, 2])
     critic_hidden: list = field(default_factory=lambda: [2, 2])
     linear_skip: bool = True
@@ -112,7 +114,14 @@ def load_config(path: str) -> TrainConfig:
         hi = require_number(g[1], file=file, key="gamma_range_deg[1]", lo=lo, hi=10.0)
         cfg.gamma_range_deg = (lo, hi)
     fl = require_mapping(raw.get("flare", {}), file=file, key="flare",
-                         allowed={"h_f_ft", "hdot_td_fps"})
+                         allowed={"h_f_ft", "hdot_td_fps", "tau_x_ft"})
+    if "tau_x_ft" in fl:
+        if "h_f_ft" in fl:
+            raise InputError(file, "flare.tau_x_ft", "either flare.h_f_ft or flare.tau_x_ft",
+                             "both")
+        cfg.tau_x_ft = require_number(fl["tau_x_ft"], file=file, key="flare.tau_x_ft", lo=100,
+                                      hi=10000)
+        cfg.h_f_ft = None
     if "h_f_ft" in fl:
         cfg.h_f_ft = require_number(fl["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=200)
     if "hdot_td_fps" in fl:

@@ -64,8 +64,9 @@ class ScaledProblem:
     Bs: torch.Tensor
     Qs: torch.Tensor
     Rs: float
-    h_f_ft: float = 50.0
+    h_f_ft: float | None = 50.0
     hdot_td_fps: float = -2.5
+    tau_x_ft: float | None = None  # a fixed flare distance constant (h_f then follows gamma)
 
     @property
     def n(self) -> int:
@@ -74,8 +75,11 @@ class ScaledProblem:
     def _r_column(self, gamma_deg: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Per-sample scaled ``(As[3,4], As[4,4])`` of the flare for ``gamma_deg`` (deg)."""
         V = self.model.v_fps
-        sink = V * torch.tan(gamma_deg * D2R)
-        tau = self.h_f_ft * V / (sink + self.hdot_td_fps)
+        if self.tau_x_ft is not None:
+            tau = torch.full_like(gamma_deg, self.tau_x_ft)
+        else:
+            sink = V * torch.tan(gamma_deg * D2R)
+            tau = self.h_f_ft * V / (sink + self.hdot_td_fps)
         a = V / tau
         a44 = torch.exp(-a * self.dt_s)
         a34 = -(1.0 - a44) / a
@@ -111,19 +115,21 @@ class ScaledProblem:
         """The same problem in physical units, solved by :func:`lqr.dare_hamiltonian`."""
         if self.mode == "glideslope":
             return lqr.glideslope_problem(self.model, self.dt_s, self.weights)
-        tau = lqr.flare_tau_ft(self.model, gamma_deg, self.h_f_ft, self.hdot_td_fps)
+        tau = (self.tau_x_ft if self.tau_x_ft is not None else
+               lqr.flare_tau_ft(self.model, gamma_deg, self.h_f_ft, self.hdot_td_fps))
         return lqr.flare_problem(self.model, self.dt_s, tau, self.weights)
 
 
 def make_problem(mode: str, model: LongitudinalModel, dt_s: float,
-                 weights: tuple[float, float, float], h_f_ft: float = 50.0,
-                 hdot_td_fps: float = -2.5) -> ScaledProblem:
+                 weights: tuple[float, float, float], h_f_ft: float | None = 50.0,
+                 hdot_td_fps: float = -2.5, tau_x_ft: float | None = None) -> ScaledProblem:
     """Scale the error-coordinate problem of ``mode`` (see module docstring)."""
     if mode == "glideslope":
         p, s = lqr.glideslope_problem(model, dt_s, weights), GS_SCALE
         A = p.A
     else:
-        tau = lqr.flare_tau_ft(model, 3.0, h_f_ft, hdot_td_fps)
+        tau = tau_x_ft if tau_x_ft is not None else lqr.flare_tau_ft(model, 3.0, h_f_ft,
+                                                                      hdot_td_fps)
         p, s = lqr.flare_problem(model, dt_s, tau, weights), FLARE_SCALE
         A = p.A.copy()
         A[:, 4] = 0.0  # gamma-dependent column, added per sample in step()
@@ -133,7 +139,7 @@ def make_problem(mode: str, model: LongitudinalModel, dt_s: float,
     Qs = S @ p.Q @ S
     t = lambda M: torch.tensor(M, dtype=torch.float32)  # noqa: E731
     return ScaledProblem(mode, model, dt_s, tuple(weights), s, t(As), t(Bs), t(Qs),
-                         float(p.R[0, 0]) * U_SCALE ** 2, h_f_ft, hdot_td_fps)
+                         float(p.R[0, 0]) * U_SCALE ** 2, h_f_ft, hdot_td_fps, tau_x_ft)
 
 
 def fixed_point(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray

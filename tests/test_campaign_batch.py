@@ -1,0 +1,50 @@
+"""The vectorised linear batch gives the per-run path's results: same outcomes, reasons and
+events, touchdown metrics within 1e-9 (numpy's array exp/tan/matmul may round the last bit
+differently from math and the per-run 5x5 products; the closed loop keeps that at ~1e-12)."""
+
+import pytest
+
+from _campaign_util import SMALL, write_campaign
+from harness.campaign.batch import simulate
+from harness.campaign.execute import execute_job, run_campaign
+from harness.campaign.spec import load_campaign
+
+
+def test_batch_equals_per_run(tmp_path):
+    camp = load_campaign(write_campaign(
+        tmp_path / "c.yaml", runs=8, dispersions={
+            **SMALL["dispersions"],
+            "gamma_deg": {"dist": "choice", "values": [2.5, 2.75, 3.0, 4.0]},
+            "w20_fps": {"dist": "uniform", "lo": 0.0, "hi": 60.0}}))
+    jobs = [j.to_dict() for j in camp.jobs()]
+    batch = simulate([j for j in jobs if j["controller"] == "pid"]) + \
+        simulate([j for j in jobs if j["controller"] == "pid_soft"])
+    per_run = {r["run_id"]: r for r in (execute_job(j) for j in jobs)}
+    assert len(batch) == len(per_run) == 16
+    for b in batch:
+        r = per_run[b["run_id"]]
+        assert (b["outcome"], b["reason"]) == (r["outcome"], r["reason"])
+        assert b["scenario_hash"] == r["scenario_hash"]
+        assert [e["event"] for e in b["events"]] == [e["event"] for e in r["events"]]
+        for eb, er in zip(b["events"], r["events"]):
+            assert eb["t_s"] == er["t_s"]
+            assert eb["x_ft"] == pytest.approx(er["x_ft"], abs=1e-9)
+        if r["touchdown"] is None:
+            assert b["touchdown"] is None
+            continue
+        for m, v in r["touchdown"].items():
+            assert b["touchdown"][m] == pytest.approx(v, abs=1e-9), m
+        assert {c: d["pass"] for c, d in b["criteria"].items()} == \
+            {c: d["pass"] for c, d in r["criteria"].items()}
+        assert b["max_abs_de_deg"] == pytest.approx(r["max_abs_de_deg"], abs=1e-9)
+
+
+def test_batch_executor_through_run_campaign(tmp_path):
+    camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=4))
+    a = run_campaign(camp, tmp_path / "batch", batch=True, quiet=True)
+    b = run_campaign(camp, tmp_path / "pool", workers=0, quiet=True)
+    for g in a["groups"]:
+        assert a["groups"][g]["outcomes"] == b["groups"][g]["outcomes"]
+        for m, d in b["groups"][g]["metrics"].items():
+            for k, v in d.items():
+                assert a["groups"][g]["metrics"][m][k] == pytest.approx(v, abs=1e-9)
