@@ -116,15 +116,68 @@ _ROOTS: dict[str, Path] = {}
 _TMP: Path | None = None
 
 
+BALLAST_MASSES = 3
+
+
+def _add_ballast(root: ET.Element) -> None:
+    """Append :data:`BALLAST_MASSES` zero-weight point masses at the empty-weight CG.
+
+    They are the handle for weight and CG dispersions
+    (``inertia/pointmass-weight-lbs[i]``, ``inertia/pointmass-location-X-inches[i]``): at zero
+    weight they change nothing. Indices follow any point masses the model already has.
+    """
+    mb = root.find("mass_balance")
+    if mb is None:
+        return
+    cg = mb.find("location[@name='CG']")
+    xyz = [cg.findtext(k, "0").strip() if cg is not None else "0" for k in "xyz"]
+    unit = cg.get("unit", "IN") if cg is not None else "IN"
+    for i in range(BALLAST_MASSES):
+        pm = ET.SubElement(mb, "pointmass", name=f"autoland-ballast-{i}")
+        ET.SubElement(pm, "weight", unit="LBS").text = "0"
+        loc = ET.SubElement(pm, "location", unit=unit)
+        for k, v in zip("xyz", xyz):
+            ET.SubElement(loc, k).text = v
+
+
 def _sanitize_xml(src: Path, dst: Path) -> int:
-    """Copy an aircraft XML without its top-level I/O blocks; return how many were removed."""
+    """Copy an aircraft XML without its top-level I/O blocks, with ballast point masses added;
+    return how many I/O blocks were removed."""
     tree = ET.parse(src)
     root = tree.getroot()
     io = [el for el in root if el.tag in _IO_TAGS]
     for el in io:
         root.remove(el)
+    _add_ballast(root)
     tree.write(dst, encoding="utf-8", xml_declaration=True)
     return len(io)
+
+
+def n_point_masses(model_name: str) -> int:
+    """Point masses of the stock model (the ballast masses are numbered after them)."""
+    src = Path(jsbsim.get_default_root_dir()) / "aircraft" / model_name / f"{model_name}.xml"
+    mb = ET.parse(src).getroot().find("mass_balance")
+    return 0 if mb is None else len(mb.findall("pointmass"))
+
+
+def set_mass_dispersion(fdm, model_name: str, *, weight_delta_lbs: float,
+                        cg_delta_in: float, lever_in: float = 100.0) -> tuple[float, float]:
+    """Add ``weight_delta_lbs`` at the current CG and shift the CG aft by ``cg_delta_in``.
+
+    The weight goes in ballast mass 0 at the loaded CG; the CG shift is a weightless couple
+    (``+m`` at ``cg + lever``, ``-m`` at ``cg - lever``) with ``2 m lever = dcg W``. Returns
+    the resulting (weight_lbs, cg_x_in) after an ``run_ic``.
+    """
+    fdm.run_ic()
+    w0, cg0 = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
+    i0 = n_point_masses(model_name)
+    m = cg_delta_in * (w0 + weight_delta_lbs) / (2.0 * lever_in)
+    for i, (w, x) in enumerate(((weight_delta_lbs, cg0), (m, cg0 + lever_in),
+                                (-m, cg0 - lever_in))):
+        fdm[f"inertia/pointmass-weight-lbs[{i0 + i}]"] = w
+        fdm[f"inertia/pointmass-location-X-inches[{i0 + i}]"] = x
+    fdm.run_ic()
+    return fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
 
 
 def stock_io_blocks(model_name: str) -> int:

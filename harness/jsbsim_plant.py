@@ -94,6 +94,8 @@ JSBSIM_OPTION_DEFAULTS: dict[str, Any] = {
     "theta_min_deg": -20.0,        # excessive pitch: absolute theta below this
     "theta_max_deg": 25.0,         # excessive pitch: absolute theta above this
     "h_max_ft": 3000.0,            # h_ft above this: diverged
+    "weight_delta_lbs": 0.0,       # ballast added at the loaded CG before the trim (lbs)
+    "cg_delta_in": 0.0,            # CG shift aft before the trim (in), a weightless couple
 }
 
 _BOOLS = ("autothrottle", "flare_retard", "ground_spoilers")
@@ -131,7 +133,8 @@ def resolve_jsbsim_options(options: dict | None, *, scenario_file: str) -> dict[
            "speedbrake_margin_fps": (0.0, 100.0, False), "milspec_w20_fps": (0.0, 150.0, False),
            "rollout_s": (0.0, 120.0, False), "bounce_min_s": (0.0, 10.0, False), "alpha_max_deg": (5.0, 40.0, False),
            "theta_min_deg": (-90.0, 0.0, False), "theta_max_deg": (0.0, 90.0, False),
-           "h_max_ft": (10.0, 60000.0, False)}
+           "h_max_ft": (10.0, 60000.0, False), "weight_delta_lbs": (-30000.0, 40000.0, False),
+           "cg_delta_in": (-40.0, 40.0, False)}
     for name, (lo, hi, lo_open) in num.items():
         out[name] = require_number(out[name], file=f, key=k(name), lo=lo, hi=hi, lo_open=lo_open)
     out["turbulence_seed"] = require_int(out["turbulence_seed"], file=f, key=k("turbulence_seed"),
@@ -239,10 +242,17 @@ class JSBSimPlant:
         fdm = fdm_mod.make_fdm(self.model_name, dt_s=self.dt_s)
         self.fdm = fdm
         self._pm = fdm.get_property_manager()
+        if o["weight_delta_lbs"] or o["cg_delta_in"]:
+            # Dispersed mass: the plant trims (and references its perturbations) at the new
+            # weight and CG, as a trimmed autopilot would; the controller keeps its model.
+            fdm_mod.set_mass_dispersion(
+                fdm, self.model_name, weight_delta_lbs=o["weight_delta_lbs"],
+                cg_delta_in=o["cg_delta_in"])
         h_cg = initial.h_ft + self.cg_height_on_gear_ft
         h_trim = h_cg if o["trim_height"] == "initial" else None
         tr = fdm_mod.trim(fdm, cond, h_agl_ft=h_trim)
         self.trim_result = tr
+        self.weight_lbs, self.cg_x_in = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
         # Reference from the trimmed state itself, so that zero perturbation maps to zero.
         self.alpha0_deg = math.atan2(fdm["velocities/w-fps"], fdm["velocities/u-fps"]) * R2D
         self.theta0_deg = fdm["attitude/theta-rad"] * R2D
@@ -604,6 +614,7 @@ class JSBSimPlant:
             "runway_heading_deg": 0.0, "height_reference": "CG AGL minus cg_height_on_gear_ft",
             "cg_height_on_gear_ft": self.cg_height_on_gear_ft,
             "rollout_s": self.options["rollout_s"],
+            "weight_lbs": getattr(self, "weight_lbs", None), "cg_x_in": getattr(self, "cg_x_in", None),
             "alpha": "inertial atan2(w, u); aero alpha in extra column alpha_aero_deg",
         }
         if tr is not None:

@@ -48,3 +48,25 @@ def test_batch_executor_through_run_campaign(tmp_path):
         for m, d in b["groups"][g]["metrics"].items():
             for k, v in d.items():
                 assert a["groups"][g]["metrics"][m][k] == pytest.approx(v, abs=1e-9)
+
+
+def test_batch_equals_per_run_with_tau_flare_and_aim_point(tmp_path):
+    """Steep-approach commands: flare height from a fixed tau_x, aim point moved back."""
+    base = tmp_path / "steep.yaml"
+    base.write_text("controller: {type: pid}\n"
+                    "glideslope: {gamma_deg: 5.0, aim_x_ft: -900.0}\n"
+                    "initial: {x_ft: -4329.0, h_ft: 300.0}\n"
+                    "flare: {h_f_ft: null, tau_x_ft: 1178.0}\n")
+    camp = load_campaign(write_campaign(
+        tmp_path / "c.yaml", runs=4, base_scenario=str(base),
+        dispersions={"gamma_deg": {"dist": "choice", "values": [4.0, 5.0, 6.0]},
+                     "w20_fps": {"dist": "uniform", "lo": 0.0, "hi": 30.0}}))
+    jobs = [j for j in (j.to_dict() for j in camp.jobs()) if j["controller"] == "pid"]
+    assert len(jobs) == 4
+    batch = {b["run_id"]: b for b in simulate(jobs)}
+    for r in (execute_job(j) for j in jobs):
+        b = batch[r["run_id"]]
+        assert [e["event"] for e in b["events"]] == [e["event"] for e in r["events"]]
+        assert r["touchdown"] is not None
+        for m, v in r["touchdown"].items():
+            assert b["touchdown"][m] == pytest.approx(v, abs=1e-9), m

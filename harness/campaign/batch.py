@@ -43,14 +43,16 @@ def batchable(job: dict) -> bool:
 class VecCommands:
     """:class:`linear_model.commands.CommandGenerator` over N runs (arrays in, arrays out)."""
 
-    def __init__(self, gamma0: np.ndarray, v: float, flare: dict, schedule: list[dict]):
+    def __init__(self, gamma0: np.ndarray, v: float, flare: dict, schedule: list[dict],
+                 aim_x: np.ndarray | None = None):
         self.v, self.h_f, self.hdot_td = v, flare["h_f_ft"], flare["hdot_td_fps"]
         self.tau_x, self.enabled = flare["tau_x_ft"], flare["enabled"]
         self.sched = sorted(schedule, key=lambda c: -c["h_ft"])
         n = len(gamma0)
         self.gamma = np.array(gamma0, dtype=float)
         self.tan_g = np.array([math.tan(math.radians(g)) for g in gamma0])
-        self.x_a, self.h_a = np.zeros(n), np.zeros(n)
+        self.x_a = np.zeros(n) if aim_x is None else np.array(aim_x, dtype=float)
+        self.h_a = np.zeros(n)
         self.pend = np.zeros(n, dtype=int)
         self.flare = np.zeros(n, dtype=bool)
         self.x_f, self.sink, self.tau, self.k = (np.zeros(n) for _ in range(4))
@@ -69,13 +71,16 @@ class VecCommands:
                 if log_events:
                     self.events[i].append((t, "glideslope_change", float(x[i]), float(h[i])))
         if self.enabled:
-            m = nf & (h <= self.h_f)
+            # h_f None: the tangent engagement height of the fixed tau_x (CommandGenerator).
+            h_f = (np.full(len(x), self.h_f) if self.h_f is not None else
+                   self.tau_x * (self.v * self.tan_g + self.hdot_td) / self.v)
+            m = nf & (h <= h_f)
             for i in np.flatnonzero(m):
                 sink = self.v * self.tan_g[i]
                 tau = (self.tau_x if self.tau_x is not None
-                       else self.h_f * self.v / (sink + self.hdot_td))
+                       else h_f[i] * self.v / (sink + self.hdot_td))
                 self.x_f[i], self.sink[i], self.tau[i] = x[i], sink, tau
-                self.k[i] = self.h_f / (sink + self.hdot_td)
+                self.k[i] = h_f[i] / (sink + self.hdot_td)
                 self.flare[i] = True
                 if log_events:
                     self.events[i].append((t, "flare", float(x[i]), float(h[i])))
@@ -91,7 +96,8 @@ def _nominal_heights(scs: list[dict], v: float, period: float, n: int) -> np.nda
     """:meth:`CommandGenerator.nominal_heights` for every run, shape (n, N)."""
     s0 = scs[0]
     cmd = VecCommands([s["glideslope"]["gamma_deg"] for s in scs], v, s0["flare"],
-                      s0["glideslope"]["schedule"])
+                      s0["glideslope"]["schedule"],
+                      [s["glideslope"]["aim_x_ft"] for s in scs])
     x0 = np.array([s["initial"]["x_ft"] for s in scs])
     h = np.array([s["initial"]["h_ft"] for s in scs], dtype=float)
     xdot = v + np.array([s["wind"]["tailwind_fps"] for s in scs])
@@ -132,7 +138,8 @@ def simulate(jobs: list[dict]) -> list[dict]:
                    s["initial"]["dtheta_deg"], s["initial"]["x_ft"], s["initial"]["h_ft"]]
                   for s in scs], dtype=float)
     cmd = VecCommands([s["glideslope"]["gamma_deg"] for s in scs], v, s0["flare"],
-                      s0["glideslope"]["schedule"])
+                      s0["glideslope"]["schedule"],
+                      [s["glideslope"]["aim_x_ft"] for s in scs])
     AT, GT = A.T.copy(), G.T.copy()
     wind_col = np.zeros((N, 5))
     wind_col[:, 3] = wind
