@@ -8,9 +8,8 @@ seed: 1997
 plants: [linear]
 controllers:
   - {name: pid, type: pid}
-  - {name: lqr, type: lqr, params: {dt_s: 0.05}}
-  - {name: dhp, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75},
-     sim: {controller_period_s: 1.0}}   # the period the checkpoint was trained at
+  - {name: lqr, type: lqr}            # the paper's 1 s design, held between samples
+  - {name: dhp, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

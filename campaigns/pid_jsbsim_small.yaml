@@ -16,5 +16,6 @@ dispersions:
   dh0_ft: {dist: normal, mean: 0.0, std: 10.0, lo: -30.0, hi: 30.0}
   dx0_ft: {dist: uniform, lo: -200.0, hi: 200.0}
   dw0_fps: {dist: normal, mean: 0.0, std: 2.0, lo: -6.0, hi: 6.0}
-# Aircraft weight and CG are not dispersed: the JSBSim plant has no option for them yet
-# (dispersions.weight_delta_lbs / cg_delta_in are refused until it has).
+  # JSBSim only: ballast at the CG and a CG shift, applied before the trim.
+  weight_delta_lbs: {dist: uniform, lo: -8000.0, hi: 8000.0}
+  cg_delta_in: {dist: normal, mean: 0.0, std: 5.0, lo: -12.0, hi: 12.0}

@@ -7,7 +7,9 @@ kind: multi
 dt_s: 1.0
 weights: {a1: 0.01, a2: 1.0, a3: 0.009}
 gamma_range_deg: [2.0, 7.0]
-flare: {tau_x_ft: 1178.0, hdot_td_fps: -2.5}  # 5 s flare time constant at any angle (h_f follows gamma)
+# The flare keeps a 5 s time constant at every angle (tau_x = 1178 ft; it engages at the
+# tangent height, which follows gamma): see scenarios/paper_fig7_dhp_multi_7.yaml.
+flare: {tau_x_ft: 1178.0}
 network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
 training: {cycles: 30, points: 1000000, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
            threads: 2}

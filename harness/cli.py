@@ -102,19 +102,36 @@ def cmd_rerun(args) -> int:
     return run_it(args)
 
 
-#: The scenario ``autoland demo`` flies (on DEMO_PLANT). A missing file is an error.
-DEMO_SCENARIO = REPO / "scenarios" / "paper_fig4_pid_gust.yaml"
+#: The main job: the Fig. 8 scenario (online glideslope change, DHP) on both plants, with
+#: the DHP checkpoint it flies trained first when it is missing.
+DEMO_SCENARIO = REPO / "scenarios" / "paper_fig8_dhp_gs_change.yaml"
 DEMO_PLANT = "both"
+DEMO_CHECKPOINT = REPO / "checkpoints" / "dhp_multi_2to7"
+DEMO_CONFIG = REPO / "configs" / "dhp_multi_2to7.yaml"
 
 
 def cmd_demo(args) -> int:
-    # TODO(fig8): switch DEMO_SCENARIO to scenarios/paper_fig8_dhp_gs_change.yaml and ensure
-    # the committed DHP checkpoint exists first (train it when missing).
+    from .train import run_train
+
+    if not (DEMO_CHECKPOINT / "metadata.json").is_file():
+        print(f"{DEMO_CHECKPOINT} is missing: training it from {DEMO_CONFIG} (minutes)")
+        rc = run_train(str(DEMO_CONFIG), str(DEMO_CHECKPOINT), quiet=False)
+        if rc != 0:
+            return rc
     args.scenario = str(DEMO_SCENARIO)
     args.plant = DEMO_PLANT
     args.json = False
     args.update_golden = False
     return cmd_run(args)
+
+
+def cmd_figure(args) -> int:
+    from .figures import fig7, fig7_table
+
+    out = Path(args.out) if args.out else Path("runs") / args.name
+    payload = fig7(out)
+    print(json.dumps(payload, indent=2, default=float) if args.json else fig7_table(payload))
+    return 0
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -157,6 +174,12 @@ def build_parser() -> argparse.ArgumentParser:
     from .campaign.cli import add_campaign_parsers
 
     add_campaign_parsers(sub, cmd_campaign, cmd_rerun)
+
+    fg = sub.add_parser("figure", help="paper figures made of several runs (fig7)")
+    fg.add_argument("name", choices=["fig7"])
+    fg.add_argument("--out", help="output folder (default runs/<name>)")
+    fg.add_argument("--json", action="store_true")
+    fg.set_defaults(func=cmd_figure)
 
     d = sub.add_parser("demo", help="the main job on embedded defaults")
     d.add_argument("--out", default="runs/demo")

@@ -8,8 +8,8 @@ Riccati solution, elapsed time) and writes ``model.safetensors`` + ``metadata.js
 from __future__ import annotations
 
 import platform
-import sys
 import time
+from pathlib import Path
 
 import torch
 
@@ -45,7 +45,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
     ac = load_aircraft(ac_path)
     model = model_for_aircraft(ac)
     torch.set_num_threads(cfg.t("threads"))
-    out = resolve(out_dir) if out_dir else resolve(cfg.output)
+    out = Path(out_dir) if out_dir else resolve(cfg.output)  # --out: relative to the cwd
     say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
     t0 = time.perf_counter()
     nets, results = {}, {}
@@ -99,6 +99,3 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
     say(f"wrote {out} in {seconds:.1f} s")
     return 0
 
-
-if __name__ == "__main__":  # pragma: no cover - the CLI wires this
-    sys.exit(run_train(sys.argv[1], sys.argv[2] if len(sys.argv) > 2 else None))

@@ -6,12 +6,13 @@ Inner loop (pitch SAS, proportional plus rate)::
 
 Outer loop (altitude, from h_cmd and hdot_cmd)::
 
-    dtheta_cmd = k_h e_h + k_i int(e_h) dt + k_hdot e_hdot + (180/pi) (hdot_cmd - V sin g0) / (V cos g0)
+    dtheta_cmd = k_h e_h + k_i int(e_h) dt + k_hdot e_hdot + gamma_ff
+    gamma_ff = (180/pi) (hdot_cmd - V sin g0) / (V cos g0)
 
 with ``e_h = h_cmd - h`` (ft), ``e_hdot = hdot_cmd - hdot`` (ft/s) and ``g0`` the trim
-flight-path angle (0 for the paper's level trim). The last term feeds the commanded
-flight-path angle *relative to the trim's* forward, so the integrator only trims out what the short period's
-alpha change leaves. The integrator is clamped to ``+-i_limit_deg`` of pitch.
+flight-path angle (0 for the paper's level trim). ``gamma_ff`` feeds the commanded
+flight-path angle *relative to the trim's* forward, so the integrator only trims out what the
+short period's alpha change leaves. The integrator is clamped to ``+-i_limit_deg`` of pitch.
 
 The default gains were chosen by a grid search on the 737 linear model (flare 50 ft, target
 sink 2.5 ft/s, W20 = 25 ft/s, gust seeds 1-10): 7 of those 10 landings fall inside the

@@ -7,9 +7,11 @@ Conventions (written here once; everything else refers to this module):
   ``alpha`` is the *inertial* angle of attack (body w over u relative to the ground), so that
   ``hdot = V sin(theta - alpha)`` holds on both plants; gusts enter the forces, not the state.
 * Position is in the runway frame: ``x_ft`` along track, positive towards and past the
-  glideslope aim point at ``x_ft = 0``; ``h_ft`` is the height of the **centre of gravity**
-  above the runway minus the CG height with the aircraft resting on its gear, so ``h_ft = 0``
-  means "wheels on the ground" on both plants (see ``aircraft`` file ``geometry.cg_height_on_gear_ft``).
+  runway frame origin at ``x_ft = 0`` (the glideslope aim point unless a scenario moves it);
+  ``h_ft`` is the height of the **centre of gravity** above the runway minus the CG height
+  with the main wheels just touching (aircraft level, struts uncompressed), so ``h_ft = 0``
+  means "wheels on the ground" on both plants (aircraft file
+  ``geometry.cg_height_on_gear_ft``).
 * ``de_deg`` is the elevator perturbation from trim, **positive trailing edge down = nose
   down** (JSBSim's sign). ``ELEVATOR_POSITIVE`` below states it for code and tests.
 * Gusts: ``ug_fps`` positive along +x (a tailwind component), ``wg_fps`` positive downwards

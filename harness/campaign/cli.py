@@ -4,7 +4,6 @@ only registers them)."""
 from __future__ import annotations
 
 import json
-import sys
 from pathlib import Path
 
 from linear_model.validation import InputError

@@ -20,7 +20,8 @@ A campaign YAML::
       dh0_ft:       {dist: normal, mean: 0, std: 10}     # offset added to initial.h_ft
       dx0_ft:       {dist: uniform, lo: -200, hi: 200}   # offset added to initial.x_ft
       dw0_fps:      {dist: normal, mean: 0, std: 2}      # offset added to initial.w_fps (alpha)
-      weight_delta_lbs / cg_delta_in: JSBSim only, refused while the plant has no such option
+      weight_delta_lbs: {dist: uniform, lo: -8000, hi: 8000}   # JSBSim only: ballast at the CG
+      cg_delta_in:      {dist: normal, mean: 0, std: 5}        # JSBSim only: CG shift aft (in)
     outputs: {plots: true, report: true}
 
 Distributions: ``{dist: constant, value}``, ``{dist: uniform, lo, hi}``,
@@ -308,12 +309,6 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
             for k in DISPERSION_KEYS if k in disp_raw}
     for k in JSBSIM_ONLY:
         if k in disp:
-            from ..jsbsim_plant import JSBSIM_OPTION_DEFAULTS
-
-            if k not in JSBSIM_OPTION_DEFAULTS:
-                raise InputError(file, f"dispersions.{k}",
-                                 f"nothing: the JSBSim plant has no jsbsim.{k} option yet",
-                                 disp_raw[k])
             if "jsbsim" not in r["plants"]:
                 raise InputError(file, f"dispersions.{k}", "plants to include jsbsim",
                                  r["plants"])
