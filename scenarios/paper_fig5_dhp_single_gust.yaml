@@ -16,3 +16,6 @@ controller:
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: dryden2, seed: 6, w20_fps: 25.0}
+checks:
+  plants: [linear]
+  criteria: true

@@ -11,3 +11,9 @@ controller:
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: none}
+checks:
+  plants: [linear]
+  criteria: true
+  limits:
+    max_abs_de_deg: [15.0, 24.1]   # the large early push-over deflection (Fig. 6)
+    max_abs_h_err_ft_glideslope: 20.0

@@ -16,3 +16,11 @@ def test_other_seed_differs(repo_root):
     other = sc.with_overrides(gusts={**sc.resolved["gusts"], "seed": 2})
     a, b = run(sc, "linear"), run(other, "linear")
     assert csv_text(a.columns, a.rows) != csv_text(b.columns, b.rows)
+
+
+def test_jsbsim_same_seed_byte_identical(repo_root):
+    """Issue 4: two JSBSim runs of one scenario give byte-identical logs (fresh FGFDMExec)."""
+    sc = load_scenario(repo_root / "scenarios/paper_fig4_pid_gust.yaml")
+    a, b = run(sc, "jsbsim"), run(sc, "jsbsim")
+    assert a.summary["touchdown"] is not None
+    assert csv_text(a.columns, a.rows) == csv_text(b.columns, b.rows)
