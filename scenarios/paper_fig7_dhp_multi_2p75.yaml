@@ -26,3 +26,6 @@ initial: {x_ft: -6617.5, h_ft: 300.0}
 glideslope: {gamma_deg: 2.75, aim_x_ft: -371.8}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: none}
+checks:
+  plants: [linear]
+  criteria: true

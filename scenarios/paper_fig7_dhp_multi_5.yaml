@@ -26,3 +26,6 @@ initial: {x_ft: -4413.3, h_ft: 300.0}
 glideslope: {gamma_deg: 5.0, aim_x_ft: -984.3}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: none}
+checks:
+  plants: [linear]
+  criteria: true

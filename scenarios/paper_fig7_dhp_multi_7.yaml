@@ -26,3 +26,6 @@ initial: {x_ft: -3794.0, h_ft: 300.0}
 glideslope: {gamma_deg: 7.0, aim_x_ft: -1350.7}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: none}
+checks:
+  plants: [linear]
+  criteria: true

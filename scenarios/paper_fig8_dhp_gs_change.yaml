@@ -25,3 +25,8 @@ glideslope:
   schedule: [{h_ft: 150.0, gamma_deg: 7.0}]
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: dryden2, seed: 1, w20_fps: 25.0}
+checks:
+  plants: [linear]
+  criteria: true
+  limits:
+    t_glideslope_change_s: [12.0, 15.0]
