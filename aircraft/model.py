@@ -26,9 +26,12 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-import yaml
-
-from linear_model.validation import InputError, require_mapping, require_number
+from linear_model.validation import (
+    InputError,
+    read_yaml,
+    require_mapping,
+    require_number,
+)
 
 DERIVATIVE_KEYS = ("Xu", "Xw", "Xq", "Zu", "Zw", "Zq", "Mu", "Mw", "Mq",
                    "XdE", "ZdE", "MdE", "XdT", "ZdT", "MdT")
@@ -104,7 +107,8 @@ def _section(raw: dict, key: str, file: str, allowed: set[str], required: set[st
     return require_mapping(raw.get(key, {}), file=file, key=key, allowed=allowed, required=required)
 
 
-def _numbers(sec: dict, prefix: str, file: str, **bounds: tuple[float | None, float | None]) -> dict:
+def _numbers(sec: dict, prefix: str, file: str,
+             **bounds: tuple[float | None, float | None]) -> dict:
     out = {}
     for k, v in sec.items():
         if isinstance(v, bool) or k in ("gear_down",):
@@ -125,12 +129,7 @@ def load_aircraft(path: str | Path) -> Aircraft:
     """
     file = str(path)
     p = Path(path)
-    if not p.is_file():
-        raise InputError(file, "<file>", "an existing aircraft YAML file", "no such file")
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(file, "<file>", "valid YAML", str(exc).splitlines()[0]) from None
+    raw = read_yaml(p, what="aircraft")
     require_mapping(raw, file=file, key="", allowed=_TOP,
                     required={"name", "condition", "trim", "derivatives", "elevator"})
     if not isinstance(raw["name"], str):

@@ -16,12 +16,16 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import yaml
-
 from aircraft import AIRCRAFT_DIR, Aircraft, load_aircraft
 from linear_model.commands import CommandGenerator, GlideslopeChange
-from linear_model.validation import (InputError, require_choice, require_int, require_mapping,
-                                     require_number)
+from linear_model.validation import (
+    InputError,
+    read_yaml,
+    require_choice,
+    require_int,
+    require_mapping,
+    require_number,
+)
 
 from .checks import parse_checks
 from .criteria import resolve_criteria
@@ -105,12 +109,7 @@ def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario file."""
     file = str(path)
     p = Path(path)
-    if not p.is_file():
-        raise InputError(file, "<file>", "an existing scenario YAML file", "no such file")
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(file, "<file>", "valid YAML", str(exc).splitlines()[0]) from None
+    raw = read_yaml(p, what="scenario")
     if raw is None:
         raw = {}
     raw = require_mapping(raw, file=file, key="", allowed=set(DEFAULTS))

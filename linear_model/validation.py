@@ -9,7 +9,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
+
+import yaml
 
 
 @dataclass
@@ -97,3 +100,22 @@ def require_choice(value: Any, *, file: str, key: str, choices: tuple[str, ...] 
     if not isinstance(value, str) or value not in choices:
         raise InputError(file, key, f"one of {list(choices)}", value)
     return value
+
+
+def read_yaml(path: str | Path, *, what: str) -> Any:
+    """Parse a user's YAML file with ``yaml.safe_load`` (never executes tags).
+
+    ``what`` names the kind of file for the error ("scenario", "aircraft", ...). A missing
+    file, an unreadable one or a syntax error is an :class:`InputError` on key ``<file>``.
+    """
+    file = str(path)
+    p = Path(path)
+    if not p.is_file():
+        raise InputError(file, "<file>", f"an existing {what} YAML file", "no such file")
+    try:
+        return yaml.safe_load(p.read_text())
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(file, "<file>", f"a readable {what} YAML file",
+                         type(exc).__name__) from None
+    except yaml.YAMLError as exc:
+        raise InputError(file, "<file>", "valid YAML", str(exc).splitlines()[0]) from None

@@ -50,9 +50,8 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
-from linear_model.validation import InputError, require_int, require_mapping
+from linear_model.validation import InputError, read_yaml, require_int, require_mapping
 
 from ..scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
 
@@ -239,12 +238,7 @@ def load_campaign(path: str | Path) -> Campaign:
     """Read and validate a campaign file (InputError naming the file and key)."""
     file = str(path)
     p = Path(path)
-    if not p.is_file():
-        raise InputError(file, "<file>", "an existing campaign YAML file", "no such file")
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(file, "<file>", "valid YAML", str(exc).splitlines()[0]) from None
+    raw = read_yaml(p, what="campaign")
     return parse_campaign(raw, file=file, base_dir=p.parent, stem=p.stem)
 
 

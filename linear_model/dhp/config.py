@@ -16,6 +16,7 @@ Keys (paths relative to the repository root unless absolute)::
     network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
     training: {cycles: 30, points: 1000000, horizon_steps: 40, flare_horizon_steps: 30,
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
+               l2: 1.0e-6,  # penalty on the tanh branch's output weights (stabilises L-BFGS)
                threads: 2}
 """
 
@@ -24,10 +25,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import yaml
-
-from ..validation import (InputError, require_choice, require_int, require_mapping,
-                          require_number)
+from ..validation import (
+    InputError,
+    read_yaml,
+    require_choice,
+    require_int,
+    require_mapping,
+    require_number,
+)
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 _TOP = {"aircraft", "output", "seed", "kind", "dt_s", "weights", "gamma_deg", "gamma_range_deg",
@@ -61,7 +66,7 @@ class TrainConfig:
     def t(self, key: str):
         defaults = {"cycles": 30, "points": 1_000_000, "horizon_steps": 40,
                     "flare_horizon_steps": 30, "tube": 20, "tube_sigma": 0.3, "critic_sweeps": 1,
-                    "fit_iters": 50, "init_iters": 100, "threads": 2}
+                    "fit_iters": 50, "init_iters": 100, "threads": 2, "l2": 1e-6}
         return self.training.get(key, defaults[key])
 
 
@@ -82,12 +87,7 @@ def load_config(path: str) -> TrainConfig:
     """Load and validate a training config; raises :class:`InputError` naming file and key."""
     file = str(path)
     p = Path(path)
-    if not p.is_file():
-        raise InputError(file, "<file>", "an existing training config YAML file", "no such file")
-    try:
-        raw = yaml.safe_load(p.read_text())
-    except yaml.YAMLError as exc:
-        raise InputError(file, "<file>", "valid YAML", str(exc).splitlines()[0]) from None
+    raw = read_yaml(p, what="training config")
     require_mapping(raw, file=file, key="", allowed=_TOP, required={"aircraft", "output", "kind"})
     for k in ("aircraft", "output"):
         if not isinstance(raw[k], str) or not raw[k]:
@@ -142,11 +142,13 @@ def load_config(path: str) -> TrainConfig:
             raise InputError(file, "network.linear_skip", "true or false", net["linear_skip"])
         cfg.linear_skip = net["linear_skip"]
     tr = require_mapping(raw.get("training", {}), file=file, key="training",
-                         allowed=set(_TRAIN_INT) | {"tube_sigma"})
+                         allowed=set(_TRAIN_INT) | {"tube_sigma", "l2"})
     out = {}
     for k, v in tr.items():
         if k == "tube_sigma":
             out[k] = require_number(v, file=file, key="training.tube_sigma", lo=0.0, hi=10.0)
+        elif k == "l2":
+            out[k] = require_number(v, file=file, key="training.l2", lo=0.0, hi=1.0)
         else:
             lo, hi = _TRAIN_INT[k]
             out[k] = require_int(v, file=file, key=f"training.{k}", lo=lo, hi=hi)

@@ -62,6 +62,10 @@ class MLP(nn.Module):
             y = y + self.skip(x)
         return y
 
+    def nonlinear_norm2(self) -> torch.Tensor:
+        """Squared norm of the tanh branch's output weights (zero for a purely linear map)."""
+        return self.out.weight.pow(2).sum()
+
     def spec(self) -> dict:
         return {"n_in": self.n_in, "hidden": self.hidden, "n_out": self.n_out,
                 "linear_skip": self.linear_skip}

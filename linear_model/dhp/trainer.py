@@ -64,6 +64,7 @@ class TrainSettings:
     tol: float = 1e-4
     init_steps: int = 300
     optimizer: str = "adam"  # or "lbfgs" (full batch)
+    l2: float = 0.0  # penalty on the tanh branch's output weights
 
 
 @dataclass
@@ -209,6 +210,7 @@ class DHPTrainer:
             def closure():
                 opt.zero_grad(set_to_none=True)
                 loss = (((x_fn(net, zs, g) - target) * weight) ** 2).mean()
+                loss = loss + self.s.l2 * net.nonlinear_norm2()
                 loss.backward()
                 return loss
 
