@@ -10,5 +10,9 @@ for script in sorted(here.glob("bench_*.py")):
     if only and script.stem not in only:
         continue
     print(f"== {script.stem} ==", flush=True)
-    runpy.run_path(str(script), run_name="__main__")
+    try:
+        runpy.run_path(str(script), run_name="__main__")
+    except SystemExit as exc:  # a script's sys.exit(main()) must not end the others
+        if exc.code not in (None, 0):
+            print(f"{script.stem} exited with {exc.code}", flush=True)
     print(flush=True)

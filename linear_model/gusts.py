@@ -37,7 +37,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.signal import lfilter
-from scipy.special import gammainc
 
 MODELS = ("none", "dryden1", "dryden2")
 
@@ -157,6 +156,25 @@ def _ar1(a: np.ndarray, c: np.ndarray, x0: float, e: np.ndarray, loop: bool) -> 
     return np.asarray(out)
 
 
+def w_noise_cholesky(U: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Cholesky factor ``[[l11, 0], [l21, l22]]`` of the dryden2 w noise covariance ``Qd``.
+
+    ``Qd = [[P(1,2U)/2, P(2,2U)/4], [., P(3,2U)/4]]`` with the regularised incomplete gamma
+    ``P`` in closed form for integer order: ``P(1,x) = 1 - e^-x``, ``P(2,x) = P(1,x) - x e^-x``,
+    ``P(3,x) = P(2,x) - x^2/2 e^-x`` (``expm1`` keeps the small-x accuracy; this is several
+    times cheaper than ``scipy.special.gammainc`` on long batches).
+    """
+    x = 2.0 * U
+    ex = np.exp(-x)
+    p1 = -np.expm1(-x)
+    p2 = p1 - x * ex
+    p3 = p2 - 0.5 * x * x * ex
+    l11 = np.sqrt(0.5 * p1)
+    l21 = 0.25 * p2 / l11
+    l22 = np.sqrt(np.maximum(0.25 * p3 - l21 * l21, 0.0))
+    return l11, l21, l22
+
+
 def _dryden2_w(U: np.ndarray, xi: np.ndarray, loop: bool) -> np.ndarray:
     """Unit-variance Dryden w process, exactly discretised.
 
@@ -169,12 +187,7 @@ def _dryden2_w(U: np.ndarray, xi: np.ndarray, loop: bool) -> np.ndarray:
     """
     n = U.shape[0]
     e = np.exp(-U)
-    q11 = 0.5 * gammainc(1.0, 2.0 * U)
-    q12 = 0.25 * gammainc(2.0, 2.0 * U)
-    q22 = 0.25 * gammainc(3.0, 2.0 * U)
-    l11 = np.sqrt(q11)
-    l21 = q12 / l11
-    l22 = np.sqrt(np.maximum(q22 - l21 * l21, 0.0))
+    l11, l21, l22 = w_noise_cholesky(U)
     (p11, _), (p21, p22) = _P_CHOL
     x1_0 = p11 * xi[0, 0]
     x2_0 = p21 * xi[0, 0] + p22 * xi[0, 1]

@@ -259,8 +259,6 @@ def gust_arrays(scs, v, period, H, wind):
     """(ug, wg), shape (n, N): dryden2 vectorised over the runs with the same recursions,
     coefficients and random streams as :func:`dryden_series` (which is used per run for the
     other models and for a run whose heights are all equal, where it switches to lfilter)."""
-    from scipy.special import gammainc
-
     from linear_model import gusts as gm
 
     n, N = H.shape
@@ -277,8 +275,13 @@ def gust_arrays(scs, v, period, H, wind):
     cols = np.flatnonzero(vec)
     if cols.size == 0:
         return UG, WG
-    h = np.ascontiguousarray(hc[:, cols])
+    h_all = hc[:, cols]
     M = cols.size
+    # After the nominal touchdown every height is clipped to the same value: the coefficients
+    # are constant there, so they are computed up to row kc only and row kc is reused.
+    varying = np.flatnonzero(np.any(h_all != h_all[-1], axis=1))
+    kc = int(varying[-1]) + 1 if varying.size else 0
+    h = np.ascontiguousarray(h_all[:kc + 1])
     w20 = np.array([float(scs[i]["gusts"]["w20_fps"]) for i in cols])
     base = 0.177 + 0.000823 * h
     sigma_w = np.empty_like(h)
@@ -297,9 +300,7 @@ def gust_arrays(scs, v, period, H, wind):
     nu, xa, xb = (np.ascontiguousarray(a.T) for a in (nu, xa, xb))
     au, cu = np.exp(-Uu), np.sqrt(-np.expm1(-2.0 * Uu))
     e = np.exp(-Uw)
-    l11 = np.sqrt(0.5 * gammainc(1.0, 2.0 * Uw))
-    l21 = 0.25 * gammainc(2.0, 2.0 * Uw) / l11
-    l22 = np.sqrt(np.maximum(0.25 * gammainc(3.0, 2.0 * Uw) - l21 * l21, 0.0))
+    l11, l21, l22 = gm.w_noise_cholesky(Uw)
     (p11, _), (p21, p22) = gm._P_CHOL
     u = nu[0].copy()
     a1 = p11 * xa[0]
@@ -307,10 +308,13 @@ def gust_arrays(scs, v, period, H, wind):
     xu, x1, x2 = np.empty((n, M)), np.empty((n, M)), np.empty((n, M))
     xu[0], x1[0], x2[0] = u, a1, a2
     for k in range(1, n):
-        u = au[k] * u + cu[k] * nu[k]
-        a1, a2 = (e[k] * a1 + l11[k] * xa[k],
-                  e[k] * (Uw[k] * a1 + a2) + l21[k] * xa[k] + l22[k] * xb[k])
+        c = min(k, kc)
+        u = au[c] * u + cu[c] * nu[k]
+        a1, a2 = (e[c] * a1 + l11[c] * xa[k],
+                  e[c] * (Uw[c] * a1 + a2) + l21[c] * xa[k] + l22[c] * xb[k])
         xu[k], x1[k], x2[k] = u, a1, a2
+    rows = np.minimum(np.arange(n), kc)
+    sigma_u, sigma_w = sigma_u[rows], sigma_w[rows]
     UG[:, cols] = sigma_u * xu
     WG[:, cols] = sigma_w * (gm._C_W[0] * x1 + gm._C_W[1] * x2)
     return UG, WG

@@ -114,8 +114,9 @@ class Store:
         write_atomic(path, json.dumps(meta, indent=2) + "\n")
 
     def write(self, rec: dict) -> None:
+        # Compact: json's C encoder (an indented dump is pure Python and dominated big batches).
         write_atomic(self.runs / f"{rec['run_id']}.json",
-                     json.dumps(rec, indent=1, sort_keys=True) + "\n")
+                     json.dumps(rec, sort_keys=True, separators=(",", ":")) + "\n")
 
     def load(self, run_id: str) -> dict | None:
         try:
