@@ -68,7 +68,7 @@ def gust_series(scenario: Scenario, period_s: float, n: int):
                          h_ft=np.asarray(h_nom), model=g["model"], wind_fps=wind)
 
 
-def _hold_steps(controller, period: float, file: str) -> int:
+def hold_steps(controller, period: float, file: str) -> int:
     """Loop periods per controller sample: a controller designed for a sample time (LQR and
     DHP at 1 s) runs at it, its output held, while commands and the log run every period."""
     ctrl_period = getattr(controller, "period_s", None)
@@ -107,7 +107,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     n_max = int(math.ceil(r["sim"]["t_max_s"] / period - 1e-9))
     controller = build_controller(r["controller"], aircraft=scenario.aircraft,
                                   scenario_file=scenario.file)
-    hold = _hold_steps(controller, period, scenario.file)
+    hold = hold_steps(controller, period, scenario.file)
     commands = scenario.command_generator()
     gusts = gust_series(scenario, period, n_max + 1)
     ug, wg = gusts.ug_fps, gusts.wg_fps

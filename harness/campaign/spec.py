@@ -327,6 +327,7 @@ def validate_up_front(camp: Campaign) -> None:
     value), with an error naming the campaign file and ``dispersions.<key>``.
     """
     from ..controllers import build_controller
+    from ..runner import hold_steps
 
     file = camp.file
     base_dir = Path(camp.base.file).parent
@@ -336,12 +337,7 @@ def validate_up_front(camp: Campaign) -> None:
             sc = parse_scenario(raw, file=file, base_dir=base_dir)
             ctrl = build_controller(sc.resolved["controller"], aircraft=sc.aircraft,
                                     scenario_file=file)
-            period = getattr(ctrl, "period_s", None)
-            have = sc.resolved["sim"]["controller_period_s"]
-            if period is not None and abs(period - have) > 1e-9:
-                raise InputError(file, "sim.controller_period_s", f"{period} s, the sample "
-                                 f"time this {ctrl.name} controller was designed for (set "
-                                 f"controllers[{n}].sim.controller_period_s)", have)
+            hold_steps(ctrl, sc.resolved["sim"]["controller_period_s"], file)
         except InputError as exc:
             raise InputError(file, f"controllers[{n}]: {exc.key}", exc.expected,
                              exc.found) from None
