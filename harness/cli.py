@@ -135,7 +135,9 @@ def cmd_figure(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="autoland", description=__doc__)
+    p = argparse.ArgumentParser(
+        prog="autoland", description="Adaptive-critic autolanding (Saini & Balakrishnan 1997) on "
+        "the linear model and on the nonlinear JSBSim 737: scenarios, comparison, campaigns.")
     sub = p.add_subparsers(dest="command", required=True)
 
     r = sub.add_parser("run", help="fly a scenario file")
