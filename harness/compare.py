@@ -196,6 +196,11 @@ class Comparison:
     def passed(self) -> bool:
         return all(v.passed for v in self.verdicts)
 
+    @property
+    def signal_names(self) -> list[str]:
+        """Compared signals in first-seen order."""
+        return list(dict.fromkeys(d.signal for d in self.signals))
+
     def diff(self, signal: str, view: str = "x", segment: str = "all") -> SignalDiff | None:
         for d in self.signals:
             if d.signal == signal and d.view == view and d.segment == segment:
@@ -465,11 +470,7 @@ def comparison_text(c: Comparison) -> str:
              f"t [{c.t_range_s[0]:.2f}, {c.t_range_s[1]:.2f}] s",
              f"  {'signal (B-A)':<16}{'rms@x':>10}{'max@x':>10}{'at x ft':>9}{'at t s':>8}"
              f"{'rms@t':>10}{'max@t':>10}"]
-    names = []
-    for d in c.signals:
-        if d.signal not in names:
-            names.append(d.signal)
-    for n in names:
+    for n in c.signal_names:
         dx, dt = c.diff(n, "x"), c.diff(n, "t")
         lines.append(f"  {n:<16}{_f(dx and dx.rms):>10}{_f(dx and dx.max_abs):>10}"
                      f"{_f(dx and dx.at_x_ft, '.0f'):>9}{_f(dx and dx.at_t_s, '.2f'):>8}"

@@ -142,12 +142,8 @@ def comparison_html(c: Comparison) -> str:
              f"{'same scenario' if c.same_scenario else '<b>different scenarios</b>'}; "
              f"overlap x [{c.x_range_ft[0]:.0f}, {c.x_range_ft[1]:.0f}] ft, "
              f"t [{c.t_range_s[0]:.2f}, {c.t_range_s[1]:.2f}] s</p>"]
-    names = []
-    for d in c.signals:
-        if d.signal not in names:
-            names.append(d.signal)
     rows = []
-    for n in names:
+    for n in c.signal_names:
         dx, dt = c.diff(n, "x"), c.diff(n, "t")
         dg, df = c.diff(n, "x", "glideslope"), c.diff(n, "x", "flare")
         rows.append([_e(n), _n(dx and dx.rms), _n(dx and dx.max_abs),

@@ -195,11 +195,12 @@ def simulate(jobs: list[dict]) -> list[dict]:
             if cur.size == 0:
                 break
             X0 = Xl[cur]
-            u, gu, cw_cur = de[cur], gust[cur], cw[idx[cur]]
-            k1 = X0 @ AT + u[:, None] * B + gu @ GT + cw_cur
-            k2 = (X0 + 0.5 * hsub * k1) @ AT + u[:, None] * B + gu @ GT + cw_cur
-            k3 = (X0 + 0.5 * hsub * k2) @ AT + u[:, None] * B + gu @ GT + cw_cur
-            k4 = (X0 + hsub * k3) @ AT + u[:, None] * B + gu @ GT + cw_cur
+            # elevator, gust and drift are held over the step: their sum once, not per stage
+            F = de[cur][:, None] * B + gust[cur] @ GT + cw[idx[cur]]
+            k1 = X0 @ AT + F
+            k2 = (X0 + 0.5 * hsub * k1) @ AT + F
+            k3 = (X0 + 0.5 * hsub * k2) @ AT + F
+            k4 = (X0 + hsub * k3) @ AT + F
             X1 = X0 + (hsub / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
             nan = ~np.all(np.isfinite(X1), axis=1)
             td = ~nan & (X1[:, 4] <= 0.0) & (0.0 < X0[:, 4])
