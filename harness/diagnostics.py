@@ -228,10 +228,12 @@ def _notes(f: dict[str, Any]) -> list[str]:
     if sat:
         notes.append(f"elevator at its surface limit for {100 * sat:.1f} % of the flight "
                      f"({f['elevator_sat_time_s']:.2f} s; max |surface| "
-                     f"{f['elevator_pos_max_abs_deg']:.1f} deg): the linear model is unlimited")
+                     f"{f['elevator_pos_max_abs_deg']:.1f} deg; the linear plant clips at the "
+                     "same position limits)")
     rs = f.get("elevator_rate_sat_fraction")
     if rs:
-        notes.append(f"elevator rate-limited for {100 * rs:.1f} % of the flight")
+        notes.append(f"elevator rate-limited for {100 * rs:.1f} % of the flight "
+                     "(the linear plant has no rate limit)")
     if not notes:
         notes.append("no speed, thrust, speedbrake or elevator-limit effect: the nonlinear "
                      "plant stayed where the linear model holds")

@@ -111,4 +111,10 @@ def summary_table(results: list[RunResult]) -> str:
         td = s["touchdown"]
         if td:
             lines.append(f"  t_td_s = {td['t_td_s']:.2f}, max |de| = {s['max_abs_de_deg']:.2f} deg")
+        det = s.get("touchdown_details") or {}
+        if det.get("bounced"):
+            lines.append(f"  bounced {det['bounce_count']} time(s), up to "
+                         f"{det['max_bounce_h_ft']:.1f} ft")
+        for note in (s.get("nonlinear_findings") or {}).get("notes", []):
+            lines.append(f"  note: {note}")
     return "\n".join(lines)
