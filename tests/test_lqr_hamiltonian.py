@@ -1,5 +1,7 @@
 """The Hamiltonian (symplectic eigenvector) DARE solution agrees with scipy (issue 3)."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from scipy.linalg import solve_discrete_are
@@ -30,6 +32,10 @@ def test_unit_circle_refused():
 
 
 def test_lqr_lands_on_linear_model():
-    r = lqr.simulate_closed_loop(MODEL, lqr.LQRController(MODEL, 1.0), 2.75)
-    td = r["touchdown"]
-    assert td is not None and -300 <= td["x_ft"] <= 1000 and -3.0 <= td["hdot_fps"] <= 0.0
+    """The 1 s LQR, held between samples by the runner, lands from the paper's ICs."""
+    from harness.runner import run
+    from harness.scenario import parse_scenario
+
+    sc = parse_scenario({"name": "lqr", "controller": {"type": "lqr"}}, file="lqr.yaml",
+                        base_dir=Path("."))
+    assert run(sc, "linear").summary["outcome"] == "landed"
