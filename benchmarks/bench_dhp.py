@@ -45,5 +45,6 @@ if __name__ == "__main__":
     bench("single 2.75 paper N(4,2,2,n)", "configs/dhp_single_2p75.yaml",
           network={"linear_skip": False})
     if "--skip-multi" not in sys.argv:
-        bench("multi 2..7, 1e6 x 17 (paper size)", "configs/dhp_multi_2to7.yaml",
-              training={"cycles": 17})
+        bench("multi 2..7, 1e6 x 17 (paper size)", "configs/dhp_multi_2to7.yaml")
+        bench("multi 1e6 x 17, eq. 3.9 only, 1 sweep", "configs/dhp_multi_2to7.yaml",
+              training={"critic_sweeps": 1, "critic_target": "eq39"})

@@ -11,5 +11,8 @@ gamma_range_deg: [2.0, 7.0]
 # tangent height, which follows gamma): see scenarios/paper_fig7_dhp_multi_7.yaml.
 flare: {tau_x_ft: 1178.0}
 network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
-training: {cycles: 30, points: 1000000, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
-           threads: 2}
+# The paper's size: 10^6 points, 17 cycles. Two critic sweeps per cycle once the action
+# stabilises the model, with the full critic target (eq. 3.9 plus the action-Jacobian term),
+# which eq. 3.9 alone does not survive (see linear_model/dhp/trainer.py).
+training: {cycles: 17, points: 1000000, critic_sweeps: 2, critic_target: full, fit_iters: 50,
+           init_iters: 100, threads: 2}

@@ -85,7 +85,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
                           "linear_skip": cfg.linear_skip},
         "seed": cfg.seed, "training": {k: cfg.t(k) for k in (
             "cycles", "points", "horizon_steps", "flare_horizon_steps", "tube", "tube_sigma",
-            "critic_sweeps", "fit_iters", "init_iters", "threads", "l2")},
+            "critic_sweeps", "fit_iters", "init_iters", "threads", "l2", "critic_target")},
         "training_time_s": seconds, "modes": results,
         "final_errors": {m: {k: results[m]["final"].get(k) for k in
                              ("costate_error", "gain_error", "gain_fit_error")} for m in MODES},

@@ -16,8 +16,10 @@ Keys (paths relative to the repository root unless absolute)::
     network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
     training: {cycles: 30, points: 1000000, horizon_steps: 40, flare_horizon_steps: 30,
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
-               l2: 1.0e-6,  # penalty on the tanh branch's output weights (stabilises L-BFGS)
-               threads: 2}
+               threads: 2,
+               l2: 1.0e-6,           # penalty on the tanh branch's output weights (L-BFGS)
+               critic_target: eq39}  # or "full": + (du/dz)^T (dU/du + B^T lambda'), needed
+                                     # for critic_sweeps > 1
 """
 
 from __future__ import annotations
@@ -66,7 +68,8 @@ class TrainConfig:
     def t(self, key: str):
         defaults = {"cycles": 30, "points": 1_000_000, "horizon_steps": 40,
                     "flare_horizon_steps": 30, "tube": 20, "tube_sigma": 0.3, "critic_sweeps": 1,
-                    "fit_iters": 50, "init_iters": 100, "threads": 2, "l2": 1e-6}
+                    "fit_iters": 50, "init_iters": 100, "threads": 2, "l2": 1e-6,
+                    "critic_target": "eq39"}
         return self.training.get(key, defaults[key])
 
 
@@ -142,13 +145,16 @@ def load_config(path: str) -> TrainConfig:
             raise InputError(file, "network.linear_skip", "true or false", net["linear_skip"])
         cfg.linear_skip = net["linear_skip"]
     tr = require_mapping(raw.get("training", {}), file=file, key="training",
-                         allowed=set(_TRAIN_INT) | {"tube_sigma", "l2"})
+                         allowed=set(_TRAIN_INT) | {"tube_sigma", "l2", "critic_target"})
     out = {}
     for k, v in tr.items():
         if k == "tube_sigma":
             out[k] = require_number(v, file=file, key="training.tube_sigma", lo=0.0, hi=10.0)
         elif k == "l2":
             out[k] = require_number(v, file=file, key="training.l2", lo=0.0, hi=1.0)
+        elif k == "critic_target":
+            out[k] = require_choice(v, file=file, key="training.critic_target",
+                                    choices=("eq39", "full"))
         else:
             lo, hi = _TRAIN_INT[k]
             out[k] = require_int(v, file=file, key=f"training.{k}", lo=lo, hi=hi)

@@ -30,7 +30,8 @@ def settings(cfg: TrainConfig) -> TrainSettings:
     it = cfg.t("fit_iters")
     return TrainSettings(cycles=cfg.t("cycles"), critic_sweeps=cfg.t("critic_sweeps"),
                          critic_steps=it, action_steps=it, init_steps=cfg.t("init_iters"),
-                         optimizer="lbfgs", batch=0, l2=cfg.t("l2"))
+                         optimizer="lbfgs", batch=0, l2=cfg.t("l2"),
+                         full_target=cfg.t("critic_target") == "full")
 
 
 def distribution(cfg: TrainConfig, mode: str, model: LongitudinalModel) -> Distribution:

@@ -56,6 +56,7 @@ class TrainSettings:
 
     cycles: int = 12
     critic_sweeps: int = 1
+    full_target: bool = False  # add the action-Jacobian term to the critic target (see train)
     critic_steps: int = 100
     action_steps: int = 300
     lr: float = 3e-3
@@ -180,10 +181,31 @@ class DHPTrainer:
             self.dist.points)
 
     # -- targets ---------------------------------------------------------------------
-    @torch.no_grad()
     def critic_targets(self, zs, g, critic_frozen):
-        z1 = self.p.step(zs, self.act(zs, g), g)
-        return self.p.transpose_step(self.lam(critic_frozen, z1, g), g) + self.p.dU_dz(zs)
+        """Eq. 3.9 ``lambda* = A^T lambda(t+1) + dU/dz``; with ``full_target`` also
+        ``(du/dz)^T (dU/du + B^T lambda(t+1))``, the total derivative for the *current* action.
+
+        Eq. 3.9 drops that term, which is exact only for an action greedy with respect to the
+        critic. Refitting the critic several times per cycle (``critic_sweeps``) evaluates a
+        fixed, not yet greedy action; without the term those sweeps converge to a biased
+        costate and the next action update diverges (measured on 10^6 points).
+        """
+        if not self.s.full_target:
+            with torch.no_grad():
+                z1 = self.p.step(zs, self.act(zs, g), g)
+                return (self.p.transpose_step(self.lam(critic_frozen, z1, g), g)
+                        + self.p.dU_dz(zs))
+        with torch.enable_grad():
+            zg = zs.detach().clone().requires_grad_(True)
+            us = self.act(zg, g)
+        with torch.no_grad():
+            z1 = self.p.step(zs, us.detach(), g)
+            lam1 = self.lam(critic_frozen, z1, g)
+            resid = 2.0 * self.p.Rs * us[:, 0].detach() + lam1 @ self.p.Bs[:, 0]
+        with torch.enable_grad():
+            (du_term,) = torch.autograd.grad((us[:, 0] * resid).sum(), zg)
+        with torch.no_grad():
+            return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs) + du_term
 
     def action_targets(self, zs, g):
         """Solve ``2 Rs u + Bs^T lambda(As zs + Bs u) = 0`` by Newton (scaled units)."""
