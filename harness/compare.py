@@ -507,6 +507,16 @@ def plant_label(log: RunLog, k: int) -> str:
     return p
 
 
+def labelled_logs(logs: list[RunLog]) -> tuple[dict, dict]:
+    """Arrays and events of each log keyed by a unique plant label (for overlay plots)."""
+    labels: list[str] = []
+    for k, lg in enumerate(logs):
+        lab = plant_label(lg, k)
+        labels.append(lab if lab not in labels else f"{lab}#{k + 1}")
+    return ({lab: log_dict(lg) for lab, lg in zip(labels, logs)},
+            {lab: log_events(lg) for lab, lg in zip(labels, logs)})
+
+
 def write_overlay_plots(logs: list[RunLog], stem_path, title: str) -> dict[str, str]:
     """``<stem>_h_x.png`` (h vs x with the commanded path) and ``<stem>_signals.png``."""
     from pathlib import Path
@@ -514,12 +524,7 @@ def write_overlay_plots(logs: list[RunLog], stem_path, title: str) -> dict[str, 
     from .plots import plot_h_x, plot_signals
 
     stem = Path(stem_path)
-    labels = []
-    for k, lg in enumerate(logs):
-        lab = plant_label(lg, k)
-        labels.append(lab if lab not in labels else f"{lab}#{k + 1}")
-    arrays = {lab: log_dict(lg) for lab, lg in zip(labels, logs)}
-    events = {lab: log_events(lg) for lab, lg in zip(labels, logs)}
+    arrays, events = labelled_logs(logs)
     out = {"h_x_png": str(stem.with_name(stem.name + "_h_x.png")),
            "signals_png": str(stem.with_name(stem.name + "_signals.png"))}
     plot_h_x(arrays, events, Path(out["h_x_png"]), title)

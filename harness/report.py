@@ -15,7 +15,7 @@ import math
 import tempfile
 from pathlib import Path
 
-from .compare import Comparison, log_dict, log_events, overlay_signals, plant_label
+from .compare import Comparison, labelled_logs, log_events, overlay_signals, plant_label
 from .log import RunLog, write_atomic
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:1100px}
@@ -58,12 +58,7 @@ def figures(logs: list[RunLog], title: str) -> dict[str, bytes]:
     """PNG bytes of the h-x overlay and the signal overlays."""
     from .plots import plot_h_x, plot_signals
 
-    labels = []
-    for k, lg in enumerate(logs):
-        lab = plant_label(lg, k)
-        labels.append(lab if lab not in labels else f"{lab}#{k + 1}")
-    arrays = {lab: log_dict(lg) for lab, lg in zip(labels, logs)}
-    events = {lab: log_events(lg) for lab, lg in zip(labels, logs)}
+    arrays, events = labelled_logs(logs)
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
         p = Path(tmp) / "h_x.png"
