@@ -51,14 +51,15 @@ class Autothrottle:
     idle, max_norm : float
         Command limits (0..1).
     retard_time_s : float
-        Duration of the linear ramp to idle after :meth:`retard` (s).
+        Duration of the linear ramp to idle after :meth:`retard` (s); the plant's default is
+        ``JSBSIM_OPTION_DEFAULTS['retard_time_s']`` (the one place it is set).
     """
 
     __slots__ = ("v_ref", "trim", "kp", "ki", "idle", "max", "retard_time_s",
                  "integral", "cmd", "retarding", "_retard_rate", "at_idle_s")
 
     def __init__(self, v_ref_fps: float, throttle_trim: float, *, kp: float, ki: float,
-                 idle: float = 0.0, max_norm: float = 1.0, retard_time_s: float = 3.0):
+                 idle: float = 0.0, max_norm: float = 1.0, retard_time_s: float):
         self.v_ref = float(v_ref_fps)
         self.trim = float(throttle_trim)
         self.kp, self.ki = float(kp), float(ki)

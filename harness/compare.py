@@ -49,6 +49,7 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
 
 from .log import CORE_COLUMNS, TEXT_COLUMNS, RunLog
@@ -563,7 +564,5 @@ def write_comparison_plot(a: RunLog, b: RunLog, path, title: str) -> None:
     fig.tight_layout()
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_name(f".{p.name}.tmp.png")
-    fig.savefig(tmp, dpi=100)
+    write_atomic(p, lambda tmp: fig.savefig(tmp, dpi=100, format="png"))
     plt.close(fig)
-    tmp.replace(p)

@@ -27,6 +27,8 @@ CRITERIA_SETS: dict[str, dict[str, tuple[float, float]]] = {
     # Structural limit only (14 CFR 25.473 design limit descent velocity).
     "structural": {"hdot_td_fps": (-10.0, 0.0)},
 }
+#: The runway window along track that the plots shade (the benchmark's x_TD criterion).
+X_TD_WINDOW_FT = CRITERIA_SETS["benchmark"]["x_td_ft"]
 
 
 def touchdown_metrics(contact: Contact) -> dict[str, float]:

@@ -17,6 +17,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 from .compare import compare_logs  # noqa: E402
+from .criteria import X_TD_WINDOW_FT  # noqa: E402
 from .log import load_log, write_atomic  # noqa: E402
 from .pipeline import write_log  # noqa: E402
 from .runner import run  # noqa: E402
@@ -62,17 +63,15 @@ def _plot(paths, png: Path) -> None:
                 label=f"LQR {gamma:g} deg")
         ax.plot(dhp["x_ft"], dhp["h_cmd_ft"], ":", color="0.4", lw=0.8)
     ax.axhline(0, color="0.5", lw=0.8)
-    ax.axvspan(-300, 1000, ymax=0.04, color="tab:green", alpha=0.3, label="x_TD window")
+    ax.axvspan(*X_TD_WINDOW_FT, ymax=0.04, color="tab:green", alpha=0.3, label="x_TD window")
     ax.set_xlabel("x (ft)")
     ax.set_ylabel("h (ft)")
     ax.set_title("Fig. 7: multi-trajectory DHP against the LQR optimum (dotted: commanded)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
     fig.tight_layout()
-    tmp = png.with_name(f".{png.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
+    write_atomic(png, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
-    tmp.replace(png)
 
 
 def fig7_table(payload: dict) -> str:

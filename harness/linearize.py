@@ -42,7 +42,6 @@ from __future__ import annotations
 
 import math
 import os
-import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
 from typing import Any
@@ -52,7 +51,8 @@ import yaml
 
 from aircraft.model import load_aircraft
 from harness import fdm as fdmlib
-from linear_model.validation import InputError
+from linear_model.atomic import write_atomic
+from linear_model.validation import InputError, read_yaml
 
 RTOL = 1e-6
 ATOL = 1e-9
@@ -165,7 +165,7 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
     """
     path = str(aircraft_path)
     ac = load_aircraft(path)
-    raw = yaml.safe_load(Path(path).read_text())
+    raw = read_yaml(path, what="aircraft")
     if ac.jsbsim is None:
         raise InputError(path, "jsbsim", "a jsbsim: {model: NAME} section to linearize against",
                          "no jsbsim section")
@@ -269,19 +269,6 @@ def dump(data: dict[str, Any]) -> str:
     return _HEADER.format(cmd=data["provenance"]["regenerate"]) + body
 
 
-def write_atomic(path: str | Path, text: str) -> None:
-    """Write ``text`` to ``path`` via a temp file in the same directory and ``os.replace``."""
-    p = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent)
-    try:
-        with os.fdopen(fd, "w") as fh:
-            fh.write(text)
-        os.replace(tmp, p)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-
-
 def diff(new: Any, old: Any, key: str = "") -> list[str]:
     """Dotted keys where ``old`` differs from ``new`` beyond :data:`RTOL`/:data:`ATOL`."""
     if isinstance(new, dict) and isinstance(old, dict):
@@ -315,7 +302,7 @@ def run_linearize(path: str | Path, check: bool = False) -> int:
     """
     new = linearize(path)
     if check:
-        old = yaml.safe_load(Path(path).read_text())
+        old = read_yaml(path, what="aircraft")
         # The regenerate command echoes the path as typed; it documents, it is not a result.
         for d in (new, old):
             if isinstance(d.get("provenance"), dict):

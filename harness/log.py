@@ -9,14 +9,13 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from linear_model.atomic import write_atomic  # noqa: F401  (re-exported for the writers)
 from linear_model.validation import InputError
 
 #: Columns every plant logs, in order. ``mode`` is text; everything else is a float.
@@ -24,20 +23,6 @@ CORE_COLUMNS = ("t_s", "x_ft", "h_ft", "hdot_fps", "xdot_fps", "dalpha_deg", "q_
                 "dtheta_deg", "de_cmd_deg", "de_deg", "h_cmd_ft", "hdot_cmd_fps", "mode",
                 "gamma_gs_deg", "ug_fps", "wg_fps")
 TEXT_COLUMNS = ("mode",)
-
-
-def write_atomic(path: Path, data: str | bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder."""
-    path = Path(path)
-    mode = "wb" if isinstance(data, bytes) else "w"
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, mode) as fh:
-            fh.write(data)
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
 
 
 def csv_text(columns: tuple[str, ...], rows: list[tuple]) -> str:

@@ -11,12 +11,14 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from linear_model.atomic import write_atomic  # noqa: E402
+
+from .criteria import X_TD_WINDOW_FT  # noqa: E402
+
 
 def _save(fig, path: Path) -> None:
-    tmp = path.with_name(f".{path.name}.tmp.png")
-    fig.savefig(tmp, dpi=110)
+    write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
-    tmp.replace(path)
 
 
 def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], path: Path,
@@ -34,7 +36,7 @@ def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], pa
             ax.plot(ev["x_ft"], ev["h_ft"], marker, ms=6, mfc="none",
                     label=f"{ev['event']} ({plant}) t={ev['t_s']:.1f} s")
     ax.axhline(0, color="0.5", lw=0.8)
-    ax.axvspan(-300, 1000, ymax=0.04, color="tab:green", alpha=0.3, label="x_TD window")
+    ax.axvspan(*X_TD_WINDOW_FT, ymax=0.04, color="tab:green", alpha=0.3, label="x_TD window")
     ax.set_xlabel("x (ft)")
     ax.set_ylabel("h (ft)")
     ax.set_title(title)

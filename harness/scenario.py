@@ -110,8 +110,6 @@ def load_scenario(path: str | Path) -> Scenario:
     file = str(path)
     p = Path(path)
     raw = read_yaml(p, what="scenario")
-    if raw is None:
-        raw = {}
     raw = require_mapping(raw, file=file, key="", allowed=set(DEFAULTS))
     raw.setdefault("name", p.stem)
     return parse_scenario(raw, file=file, base_dir=p.parent)

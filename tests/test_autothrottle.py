@@ -6,7 +6,7 @@ from harness.autothrottle import Autothrottle, Speedbrake
 
 
 def test_pi_pushes_throttle_against_the_speed_error_and_does_not_wind_up():
-    at = Autothrottle(235.6, 0.6, kp=0.03, ki=0.005)
+    at = Autothrottle(235.6, 0.6, kp=0.03, ki=0.005, retard_time_s=8.0)
     assert at.update(235.6, 0.05) == pytest.approx(0.6)
     assert at.update(230.6, 0.05) > 0.6  # slow: more throttle
     for _ in range(2000):  # 100 s far too fast: pinned at idle, integral frozen

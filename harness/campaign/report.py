@@ -42,7 +42,7 @@ def plot_scatter(rows, crit, path: Path, title: str, plant: str) -> None:
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
     fig.tight_layout()
-    fig.savefig(path, dpi=90)
+    write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=90, format="png"))
     plt.close(fig)
 
 
@@ -64,7 +64,7 @@ def plot_hists(rows, crit, path: Path, title: str, plant: str) -> None:
     axes.flat[0].legend(fontsize=8)
     fig.suptitle(f"{title}: touchdown histograms, {plant}")
     fig.tight_layout()
-    fig.savefig(path, dpi=80)
+    write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=80, format="png"))
     plt.close(fig)
 
 

@@ -13,13 +13,12 @@ from __future__ import annotations
 
 import hashlib
 import json
-import os
-import tempfile
 from pathlib import Path
 
 import torch
 from safetensors.torch import load_file, save_file
 
+from ..atomic import write_atomic
 from .networks import MLP, build
 
 TENSORS, META = "model.safetensors", "metadata.json"
@@ -27,18 +26,6 @@ TENSORS, META = "model.safetensors", "metadata.json"
 
 def sha256_file(path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
-
-
-def _atomic(path: Path, write) -> None:
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    os.close(fd)
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
 
 
 def save(out_dir, nets: dict[str, tuple[MLP, MLP, torch.Tensor]], metadata: dict) -> Path:
@@ -53,8 +40,8 @@ def save(out_dir, nets: dict[str, tuple[MLP, MLP, torch.Tensor]], metadata: dict
         tensors[f"{mode}.critic_out_scale"] = torch.as_tensor(scale, dtype=torch.float32)
         specs[mode] = {"action": action.spec(), "critic": critic.spec()}
     meta = dict(metadata, networks=specs, format="autoland-dhp-1")
-    _atomic(out / TENSORS, lambda p: save_file(tensors, p))
-    _atomic(out / META, lambda p: Path(p).write_text(json.dumps(meta, indent=1, default=float)))
+    write_atomic(out / TENSORS, lambda p: save_file(tensors, p))
+    write_atomic(out / META, json.dumps(meta, indent=1, default=float))
     return out
 
 

@@ -1,0 +1,174 @@
+"""Issue 13: mutated user files either run or are refused cleanly.
+
+Property (hypothesis): for a committed document of each file type, mutated (values replaced by
+other types, NaN and infinities, keys deleted or added, values nested deep, other encodings),
+the command either runs (exit 0 or 1) or refuses it with exit 2 and one line on stderr naming
+the file, with no traceback and no output folder. Any other exception fails the test.
+
+Scenarios, campaigns and aircraft files go through the whole ``autoland`` command (a campaign
+with ``--workers 0``); a training config through its loader only, since a valid one would
+start a training run. ``make test`` runs a bounded example count; ``pytest -m fuzz_long
+tests/test_fuzz_user_files.py`` runs the long profile.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+import io
+import tempfile
+from pathlib import Path
+
+import pytest
+import yaml
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from harness.cli import main
+from linear_model.dhp.config import load_config
+from linear_model.validation import InputError
+
+REPO = Path(__file__).resolve().parent.parent
+SHORT, LONG = 12, 400
+
+SCENARIO = {"name": "fz", "controller": {"type": "pid", "params": {"k_h": 0.3}},
+            "initial": {"h_ft": 300.0, "x_ft": -6245.0},
+            "glideslope": {"gamma_deg": 2.75, "schedule": [{"h_ft": 150.0, "gamma_deg": 3.0}]},
+            "flare": {"h_f_ft": 50.0, "hdot_td_fps": -2.5},
+            "gusts": {"model": "dryden2", "seed": 3, "w20_fps": 25.0},
+            "sim": {"dt_s": 0.02, "controller_period_s": 0.1, "t_max_s": 40.0},
+            "criteria": "benchmark", "outputs": {"plots": False}}
+CAMPAIGN = {"name": "fzc", "base_scenario": "base.yaml", "runs": 2, "seed": 5,
+            "plants": ["linear"], "controllers": [{"name": "pid", "type": "pid"}],
+            "gust_model": "dryden2",
+            "dispersions": {"w20_fps": {"dist": "uniform", "lo": 0.0, "hi": 30.0},
+                            "dh0_ft": {"dist": "normal", "mean": 0.0, "std": 5.0,
+                                       "lo": -10.0, "hi": 10.0}}}
+AIRCRAFT = yaml.safe_load((REPO / "aircraft" / "b737_approach.yaml").read_text())
+CONFIG = yaml.safe_load((REPO / "configs" / "dhp_single_2p75.yaml").read_text())
+CONFIG["aircraft"] = str(REPO / CONFIG["aircraft"])
+
+leaf = st.one_of(st.none(), st.booleans(), st.integers(-10**6, 10**6),
+                 st.floats(allow_nan=True, allow_infinity=True), st.text(max_size=8),
+                 st.sampled_from(["linear", "jsbsim", "pid", "dhp", "uniform", "benchmark"]))
+value = st.recursive(leaf, lambda c: st.lists(c, max_size=3)
+                     | st.dictionaries(st.text(max_size=6), c, max_size=3), max_leaves=6)
+
+
+def _paths(doc, prefix=()):
+    yield prefix
+    items = doc.items() if isinstance(doc, dict) else (
+        enumerate(doc) if isinstance(doc, list) else ())
+    for k, v in items:
+        yield from _paths(v, prefix + (k,))
+
+
+@st.composite
+def mutated(draw, base: dict) -> bytes:
+    doc = copy.deepcopy(base)
+    for _ in range(draw(st.integers(1, 3))):
+        paths = [p for p in _paths(doc) if p]
+        if not paths:
+            break
+        path = draw(st.sampled_from(paths))
+        parent = doc
+        for k in path[:-1]:
+            parent = parent[k]
+        op = draw(st.sampled_from(["replace", "delete", "add", "nest"]))
+        if op == "replace":
+            parent[path[-1]] = draw(value)
+        elif op == "delete":
+            del parent[path[-1]]
+        elif op == "add" and isinstance(parent, dict):
+            parent[draw(st.text(min_size=1, max_size=8))] = draw(value)
+        elif op == "nest":
+            v = parent[path[-1]]
+            for _ in range(draw(st.integers(1, 40))):
+                v = [v]
+            parent[path[-1]] = v
+    text = yaml.safe_dump(doc, sort_keys=False)
+    enc = draw(st.sampled_from(["utf-8", "utf-8", "utf-8", "utf-16", "latin-1", "junk"]))
+    if enc == "junk":
+        return text.encode() + draw(st.binary(min_size=1, max_size=8))
+    return text.encode(enc, errors="replace")
+
+
+def _cli(argv: list[str]) -> tuple[int, str]:
+    err = io.StringIO()
+    with contextlib.redirect_stderr(err), contextlib.redirect_stdout(io.StringIO()):
+        rc = main(argv)
+    return rc, err.getvalue()
+
+
+def _clean(rc: int, err: str, file: Path, out: Path) -> None:
+    assert rc in (0, 1, 2), (rc, err)
+    if rc == 2:
+        assert err.count("\n") == 1 and err.startswith("autoland: error: "), err
+        assert str(file) in err and "Traceback" not in err, err
+        assert not out.exists(), f"refused input left {out}"
+
+
+def _scenario_case(data: bytes) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        f, out = Path(d) / "s.yaml", Path(d) / "out"
+        f.write_bytes(data)
+        _clean(*_cli(["run", str(f), "--plant", "linear", "--out", str(out)]), f, out)
+
+
+def _campaign_case(data: bytes) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        (Path(d) / "base.yaml").write_text(yaml.safe_dump(SCENARIO))
+        f, out = Path(d) / "c.yaml", Path(d) / "out"
+        f.write_bytes(data)
+        _clean(*_cli(["campaign", str(f), "--workers", "0", "--quiet", "--out", str(out)]),
+               f, out)
+
+
+def _aircraft_case(data: bytes) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        ac, out = Path(d) / "ac.yaml", Path(d) / "out"
+        ac.write_bytes(data)
+        sc = Path(d) / "s.yaml"
+        sc.write_text(yaml.safe_dump(dict(SCENARIO, aircraft=str(ac))))
+        rc, err = _cli(["run", str(sc), "--plant", "linear", "--out", str(out)])
+        _clean(rc, err, ac if str(ac) in err else sc, out)
+
+
+def _config_case(data: bytes) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "cfg.yaml"
+        f.write_bytes(data)
+        try:
+            load_config(str(f))
+        except InputError as exc:
+            msg = str(exc)
+            assert "\n" not in msg and msg.startswith(str(f)), msg
+
+
+CASES = {"scenario": (SCENARIO, _scenario_case), "campaign": (CAMPAIGN, _campaign_case),
+         "aircraft": (AIRCRAFT, _aircraft_case), "training_config": (CONFIG, _config_case)}
+
+
+def _fuzz(kind: str, n: int) -> None:
+    base, case = CASES[kind]
+
+    @settings(max_examples=n, deadline=None, derandomize=True, database=None,
+              suppress_health_check=list(HealthCheck))
+    @given(mutated(base))
+    def check(data):
+        case(data)
+
+    check()
+
+
+@pytest.mark.parametrize("kind", sorted(CASES))
+def test_mutated_files_run_or_are_refused_cleanly(kind):
+    _fuzz(kind, SHORT)
+
+
+@pytest.mark.fuzz_long
+@pytest.mark.parametrize("kind", sorted(CASES))
+def test_mutated_files_long_profile(kind, request):
+    if "fuzz_long" not in (request.config.option.markexpr or ""):
+        pytest.skip("long fuzz profile: pytest -m fuzz_long")
+    _fuzz(kind, LONG)
