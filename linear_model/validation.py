@@ -37,7 +37,14 @@ class InputError(Exception):
     found: Any
 
     def __str__(self) -> str:
-        return f"{self.file}: {self.key}: expected {self.expected}, found {self.found!r}"
+        file, key, expected = (_printable(str(v)) for v in (self.file, self.key, self.expected))
+        return f"{file}: {key}: expected {expected}, found {self.found!r}"
+
+
+def _printable(text: str) -> str:
+    """``text`` with control characters escaped, so a message stays one line whatever a key
+    in the user's file contains (found by the fuzz test: a key holding a newline)."""
+    return text if text.isprintable() else text.encode("unicode_escape").decode("ascii")
 
 
 def require_number(value: Any, *, file: str, key: str, lo: float | None = None,
@@ -174,11 +181,13 @@ def read_yaml(path: str | Path, *, what: str) -> Any:
     if not p.is_file():
         raise InputError(file, "<file>", f"an existing {what} YAML file", "no such file")
     try:
-        loader = _DepthLimitedLoader(p.read_text(encoding="utf-8"))
+        text = p.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError) as exc:
         raise InputError(file, "<file>", f"a readable UTF-8 {what} YAML file",
                          type(exc).__name__) from None
+    loader = None
     try:
+        loader = _DepthLimitedLoader(text)  # the reader already refuses control characters
         node = loader.get_single_node()
         if node is None:
             raise _Refused("<file>", f"a {what} YAML document", "an empty file")
@@ -192,4 +201,5 @@ def read_yaml(path: str | Path, *, what: str) -> Any:
         raise InputError(file, "<file>", f"a {what} YAML document",
                          f"{type(exc).__name__}: {exc}") from None
     finally:
-        loader.dispose()
+        if loader is not None:
+            loader.dispose()

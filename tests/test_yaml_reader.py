@@ -22,6 +22,8 @@ CASES = {
     "bool_key": ("sim: {yes: 3}\n", "sim", "string keys"),
     "deep_nesting": (NESTED, "<file>", f"at most {YAML_MAX_DEPTH} levels"),
     "alias_bomb": (LAUGHS, "a", f"at most {YAML_MAX_NODES}"),
+    # Found by the long fuzz profile: the reader's own check raised outside the error path.
+    "nul_byte": ("name: a\n\x00\n", "<file>", "special characters"),
     "python_tag": ("name: !!python/object/apply:os.system [ls]\n", "<file>", "valid YAML"),
 }
 
@@ -60,3 +62,12 @@ def test_small_aliases_and_plain_documents_still_read(tmp_path):
     p.write_text("base: &b {w20_fps: 25}\nother: *b\nlist: [1, 2.5, null, true]\n")
     assert read_yaml(p, what="campaign") == {
         "base": {"w20_fps": 25}, "other": {"w20_fps": 25}, "list": [1, 2.5, None, True]}
+
+
+def test_a_key_holding_a_newline_is_still_one_line(tmp_path, capsys):
+    """Found by the long fuzz profile: the unknown-key message printed the key raw."""
+    p = tmp_path / "bad.yaml"
+    p.write_text('"na\\nme": 1\n')
+    assert main(["run", str(p), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "na\\nme" in err and "unknown key" in err, err
