@@ -79,7 +79,7 @@ def parse_dist(raw: Any, *, file: str, key: str) -> dict:
     if not isinstance(raw, dict) or "dist" not in raw:
         raise InputError(file, key, f"a mapping with dist: one of {sorted(DISTS)}", raw)
     kind = raw["dist"]
-    if kind not in DISTS:
+    if not isinstance(kind, str) or kind not in DISTS:  # a list is unhashable (fuzz)
         raise InputError(file, f"{key}.dist", f"one of {sorted(DISTS)}", kind)
     req, opt = DISTS[kind]
     require_mapping(raw, file=file, key=key, allowed=req | opt | {"dist"}, required=req)
