@@ -204,9 +204,10 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
                              tols)
         clean = {}
         for sig, v in tols.items():
-            if sig not in KNOWN_SIGNALS:
+            if sig not in KNOWN_SIGNALS and sig not in TOUCHDOWN_METRICS:
                 raise InputError(file, f"{k}.tolerances.{sig}",
-                                 "a log signal (e.g. h_ft, de_deg, dtheta_deg)", "unknown metric")
+                                 "a log signal (e.g. h_ft, de_deg, dtheta_deg) or a touchdown "
+                                 f"metric {list(TOUCHDOWN_METRICS[:5])}", "unknown metric")
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
                     or v < 0:
                 raise InputError(file, f"{k}.tolerances.{sig}", "a finite number >= 0", v)
@@ -310,3 +311,57 @@ def check_limit(log: RunLog, lim: Limit) -> CheckOutcome:
     val = "not available (no touchdown/event/column)" if v is None else f"{v:.6g}"
     return CheckOutcome(lim.metric, False, f"metric {lim.metric}: value {val}, limit "
                         f"{lim.text()}; log: {log.path}")
+
+
+# ----------------------------------------------------------------------------- run verdict
+def run_verdict(scenario, logs: list[RunLog], comparison=None,
+                comparison_error: str = "") -> list[CheckOutcome]:
+    """Every failing criterion, check and tolerance of a flown scenario (empty: all pass).
+
+    What ``autoland run`` judges (its exit status): per flown plant the scenario's
+    ``criteria`` (the summary's verdicts); for the plants ``checks:`` names, its ``limits``,
+    a ``criteria`` set that differs from the scenario's, and the ``golden`` envelope; and for
+    two plants every ``compare`` tolerance of the comparison (a comparison that could not be
+    made, ``comparison_error``, fails when the scenario has tolerances). Each outcome's ``name`` is
+    ``<plant>::<item>`` or ``compare::<tolerance>``, the pytest plugin's item names.
+    """
+    from .golden import check_golden
+
+    checks = parse_checks(scenario.resolved, file=scenario.file)
+    out: list[CheckOutcome] = []
+    for log in logs:
+        plant = log.meta["plant"]
+        s = log.meta.get("summary") or {}
+        for m, v in (s.get("criteria") or {}).items():
+            if not v["pass"]:
+                val = "no touchdown" if v["value"] is None else f"{v['value']:.4g}"
+                out.append(CheckOutcome(f"{plant}::criteria", False,
+                                        f"criterion {m} = {val} (limit [{v['lo']:g}, "
+                                        f"{v['hi']:g}])" + (f"; run: {s['reason']}"
+                                                           if s.get("reason") else "")))
+        pc = checks.per_plant.get(plant)
+        if pc is not None:
+            if pc.criteria and pc.criteria != scenario.criteria:
+                o = check_criteria(log, pc.criteria)
+                if not o.passed:
+                    out.append(CheckOutcome(f"{plant}::criteria", False, o.message))
+            for lim in pc.limits.values():
+                o = check_limit(log, lim)
+                if not o.passed:
+                    out.append(CheckOutcome(f"{plant}::{lim.metric}", False, o.message))
+        if plant in checks.golden:
+            try:
+                res = check_golden(log, checks.golden[plant])
+                if not res.passed:
+                    out.append(CheckOutcome(f"{plant}::golden", False, res.message()))
+            except InputError as exc:
+                out.append(CheckOutcome(f"{plant}::golden", False, f"golden: {exc}"))
+    if comparison is None and comparison_error and len(logs) == 2 and checks.compare:
+        out.append(CheckOutcome("compare", False, f"no comparison: {comparison_error}"))
+    if comparison is not None:
+        for v in comparison.verdicts:
+            if not v.passed:
+                val = "not available" if v.value is None else f"{v.value:.4g}"
+                out.append(CheckOutcome(f"compare::{v.name}", False,
+                                        f"compare {v.name} = {val} (limit <= {v.tolerance:g})"))
+    return out

@@ -21,6 +21,9 @@ def _plants(scenario, override: str | None) -> list[str]:
 
 
 def cmd_run(args) -> int:
+    """Fly a scenario. Exit 0 when every criterion, check and tolerance passes, 1 when any
+    fails (listed under ``verdict``), 2 for bad input; ``--no-fail``: 0 whatever the verdict."""
+    from .checks import run_verdict
     from .outputs import summary_table
     from .scenario import load_scenario
 
@@ -37,12 +40,15 @@ def cmd_run(args) -> int:
 
     out = Path(args.out) if args.out else Path("runs") / scenario.name
     rs = run_scenario(scenario, plants, out)
+    fails = run_verdict(scenario, rs.logs, rs.comparison, rs.comparison_error)
+    verdict = {"passed": not fails,
+               "failures": [{"item": f.name, "message": f.message} for f in fails]}
     if args.json:
         payload = {"scenario": scenario.name, "scenario_hash": scenario.hash,
                    "plants": {r.plant: r.summary for r in rs.results}, "files": rs.files,
                    "comparison": rs.comparison.to_dict() if rs.comparison else None,
                    "comparison_error": rs.comparison_error or None,
-                   "report": rs.extra_files.get("report")}
+                   "report": rs.extra_files.get("report"), "verdict": verdict}
         print(json.dumps(payload, indent=2, default=float))
     else:
         print(summary_table(rs.results))
@@ -54,7 +60,14 @@ def cmd_run(args) -> int:
             print(f"no comparison: {rs.comparison_error}")
         print(f"files in {out}/")
         print(f"report: {rs.extra_files['report']}")
-    return 0
+        if fails:
+            print(f"verdict: FAIL ({len(fails)})" + ("; --no-fail: exit status 0"
+                                                     if args.no_fail else ""))
+            for f in fails:
+                print(f"  {f.name}: {f.message}")
+        else:
+            print("verdict: PASS")
+    return 1 if fails and not args.no_fail else 0
 
 
 def cmd_compare(args) -> int:
@@ -122,6 +135,7 @@ def cmd_demo(args) -> int:
     args.plant = DEMO_PLANT
     args.json = False
     args.update_golden = False
+    args.no_fail = True  # the demo shows the verdict; `autoland run` is the gate
     return cmd_run(args)
 
 
@@ -147,6 +161,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--json", action="store_true", help="print the summary as JSON")
     r.add_argument("--update-golden", action="store_true",
                    help="rewrite the scenario's golden CSV(s) and nothing else")
+    r.add_argument("--no-fail", action="store_true",
+                   help="exit 0 even when a criterion, check or tolerance fails")
     r.set_defaults(func=cmd_run)
 
     c = sub.add_parser("compare", help="compare two run logs (B against A)")

@@ -11,6 +11,7 @@ the log CSV format); it writes no other output.
 
 from __future__ import annotations
 
+import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -20,8 +21,8 @@ import numpy as np
 from linear_model.validation import InputError
 
 from .checks import GoldenSpec, parse_golden
-from .compare import DERIVED, increasing_mask
-from .log import csv_text, load_log, write_atomic, RunLog
+from .compare import DERIVED, TOUCHDOWN_METRICS, increasing_mask
+from .log import csv_text, load_log, sidecar_path, write_atomic, RunLog
 
 MIN_COVERAGE = 0.95
 
@@ -56,7 +57,10 @@ class GoldenResult:
             parts.append(f"run covers {100 * self.coverage:.0f}% of the golden x range "
                          f"(limit {100 * MIN_COVERAGE:.0f}%)")
         for e in self.excursions:
-            if not e.passed:
+            if not e.passed and e.signal in TOUCHDOWN_METRICS:
+                parts.append(f"touchdown {e.signal}: |run - golden| {e.max_excursion:.4g} > "
+                             f"{e.tolerance:g}")
+            elif not e.passed:
                 parts.append(f"signal {e.signal}: max excursion {e.max_excursion:.4g} > "
                              f"envelope {e.tolerance:g} at x = {e.at_x_ft:.0f} ft, "
                              f"t = {e.at_t_s:.2f} s")
@@ -76,10 +80,15 @@ def check_golden(log: RunLog, spec: GoldenSpec) -> GoldenResult:
     if not spec.file.is_file():
         raise InputError(str(spec.file), "<file>", "a golden log (create it with autoland run "
                          "SCENARIO --update-golden)", "no such file")
-    need = tuple(sorted({"t_s", "x_ft"} | {c for s in spec.tolerances
-                                           for c in DERIVED.get(s, (s,))}))
+    signals = {s: t for s, t in spec.tolerances.items() if s not in TOUCHDOWN_METRICS}
+    need = tuple(sorted({"t_s", "x_ft"} | {c for s in signals for c in DERIVED.get(s, (s,))}))
     gold = load_log(spec.file, require=need)
-    for s in spec.tolerances:
+    td_gold = (gold.meta.get("summary") or {}).get("touchdown")
+    if len(signals) < len(spec.tolerances) and not gold.meta:
+        raise InputError(str(sidecar_path(spec.file)), "<file>", "the golden touchdown "
+                         "sidecar (rewrite with autoland run SCENARIO --update-golden)",
+                         "no such file")
+    for s in signals:
         for c in DERIVED.get(s, (s,)):
             if c not in log.columns:
                 raise InputError(log.path, "<columns>", f"column {c} (golden tolerance)",
@@ -92,7 +101,16 @@ def check_golden(log: RunLog, spec: GoldenSpec) -> GoldenResult:
     sel = (xg >= lo) & (xg <= hi)
     xs, ts = xg[sel], gold["t_s"][mg][sel]
     exc = []
-    for s, tol in spec.tolerances.items():
+    td_run = (log.meta.get("summary") or {}).get("touchdown")
+    for m, tol in spec.tolerances.items():
+        if m in TOUCHDOWN_METRICS:
+            a = None if not td_run else td_run.get(m)
+            b = None if not td_gold else td_gold.get(m)
+            d = math.inf if a is None or b is None else abs(float(a) - float(b))
+            exc.append(Excursion(m, d if math.isfinite(d) else math.inf, tol,
+                                 math.nan if not td_run else td_run["x_td_ft"],
+                                 math.nan if not td_run else td_run["t_td_s"]))
+    for s, tol in signals.items():
         if len(xs) == 0:
             exc.append(Excursion(s, math.inf, tol, math.nan, math.nan))
             continue
@@ -125,6 +143,10 @@ def update_golden(scenario, plants: list[str] | None = None) -> list[tuple[str, 
         path = specs[p].file
         path.parent.mkdir(parents=True, exist_ok=True)
         write_atomic(path, csv_text(res.columns, res.rows))
+        if set(specs[p].tolerances) & set(TOUCHDOWN_METRICS):
+            side = {"scenario_name": scenario.name, "plant": p, "summary": {
+                "outcome": res.summary["outcome"], "touchdown": res.summary["touchdown"]}}
+            write_atomic(sidecar_path(path), json.dumps(side, indent=1, default=float) + "\n")
         out.append((p, str(path), res.summary))
     return out
 

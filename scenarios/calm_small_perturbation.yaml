@@ -16,3 +16,32 @@ flare: {enabled: true, h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: none}
 # Flare retard over 8 s (the plant default): see scenarios/jsbsim_fig4_pid_gust.yaml.
 jsbsim: {retard_time_s: 8.0}
+# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare): the measured
+# difference x 1.2 (x_TD: x 1.2 + 5 ft; t_flare: x 1.2, at least + 0.1 s), rounded up.
+compare:
+  tolerances: {rms_h_ft: 1.38, rms_dtheta_deg: 0.36, x_td_ft: 63.25, t_flare_s: 0.2}
+# Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
+# by `autoland run scenarios/calm_small_perturbation.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
+# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
+# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
+# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+checks:
+  plants: [linear, jsbsim]
+  compare: true
+  linear:
+    criteria: true
+    limits:
+      x_td_ft: [655.67, 705.67]   # measured 680.67
+      hdot_td_fps: [-2.21, -1.91]   # measured -2.06
+      theta_td_deg: [2.14, 2.64]   # measured 2.39
+      t_flare_s: [21.85, 22.45]   # measured 22.15
+      max_abs_h_err_ft_glideslope: 2.0   # measured 0.49
+  jsbsim:
+    criteria: false   # out of the window on this seed: the limits pin the touchdown
+    limits:
+      x_td_ft: [704.21, 754.21]   # measured 729.21
+      hdot_td_fps: [-3.18, -2.88]   # measured -3.03
+      theta_td_deg: [1.71, 2.21]   # measured 1.96
+      xdot_td_fps: [220.83, 223.83]   # measured 222.33
+      t_flare_s: [21.95, 22.55]   # measured 22.25
+      max_abs_h_err_ft_glideslope: 2.7   # measured 1.21

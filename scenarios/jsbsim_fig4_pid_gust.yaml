@@ -8,7 +8,8 @@ controller: {type: pid}
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: dryden2, seed: 1, w20_fps: 25.0}
-# Flare retard over 8 s (the plant default, chosen from this measurement). The flare lasts about 6.7 s, so the
+# Flare retard over 8 s (the plant default, chosen from this measurement; reproduce it with
+# scripts/sweep_retard_time.py). The flare lasts about 6.7 s, so the
 # throttle reaches idle about at contact (as a real autoland's retard does) instead of 3 s into
 # the flare, which bleeds ~10 ft/s of airspeed and lift. Measured on gust seeds 1..10
 # (JSBSim touchdown hdot mean / worst, paired mean (JSBSim - linear), x_td shift; linear
@@ -18,6 +19,10 @@ gusts: {model: dryden2, seed: 1, w20_fps: 25.0}
 #   retard 10 s -2.55 / -4.20, -0.34 ft/s,  +45 ft (x_td > 1000 ft on 1/10)
 #   flare_retard false: -2.14 / -3.75, +0.07 ft/s, but floats +1029 ft (x_td > 1000 on 10/10)
 jsbsim: {retard_time_s: 8.0}
-# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare).
+# Linear-vs-JSBSim tolerances: the same flight as scenarios/paper_fig4_pid_gust.yaml, whose
+# checks pin both plants' touchdowns; the tolerances (measured x 1.2, see there) are checked here.
 compare:
-  tolerances: {rms_h_ft: 8.0, rms_dtheta_deg: 1.5, x_td_ft: 400.0, t_flare_s: 2.0}
+  tolerances: {rms_h_ft: 2.09, rms_dtheta_deg: 0.56, x_td_ft: 38.39, t_flare_s: 0.3}
+checks:
+  plants: [linear, jsbsim]
+  compare: true

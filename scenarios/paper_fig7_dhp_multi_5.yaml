@@ -26,6 +26,32 @@ initial: {x_ft: -4413.3, h_ft: 300.0}
 glideslope: {gamma_deg: 5.0, aim_x_ft: -984.3}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: none}
+# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare): the measured
+# difference x 1.2 (x_TD: x 1.2 + 5 ft; t_flare: x 1.2, at least + 0.1 s), rounded up.
+compare:
+  tolerances: {rms_h_ft: 5.89, rms_dtheta_deg: 2.17, x_td_ft: 146.22, t_flare_s: 0.26}
+# Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
+# by `autoland run scenarios/paper_fig7_dhp_multi_5.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
+# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
+# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
+# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
-  plants: [linear]
-  criteria: true
+  plants: [linear, jsbsim]
+  compare: true
+  linear:
+    criteria: true
+    limits:
+      x_td_ft: [392.64, 442.64]   # measured 417.64
+      hdot_td_fps: [-2.64, -2.34]   # measured -2.49
+      theta_td_deg: [-0.54, -0.04]   # measured -0.29
+      t_flare_s: [10.45, 11.05]   # measured 10.75
+      max_abs_h_err_ft_glideslope: 33.3   # measured 31.81
+  jsbsim:
+    criteria: false   # out of the window on this seed: the limits pin the touchdown
+    limits:
+      x_td_ft: [274.96, 324.96]   # measured 299.96
+      hdot_td_fps: [-4.54, -4.24]   # measured -4.39
+      theta_td_deg: [-0.48, 0.02]   # measured -0.23
+      xdot_td_fps: [218.11, 221.11]   # measured 219.61
+      t_flare_s: [10.60, 11.20]   # measured 10.90
+      max_abs_h_err_ft_glideslope: 37.4   # measured 35.88

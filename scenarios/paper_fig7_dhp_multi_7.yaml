@@ -26,6 +26,32 @@ initial: {x_ft: -3794.0, h_ft: 300.0}
 glideslope: {gamma_deg: 7.0, aim_x_ft: -1350.7}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 gusts: {model: none}
+# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare): the measured
+# difference x 1.2 (x_TD: x 1.2 + 5 ft; t_flare: x 1.2, at least + 0.1 s), rounded up.
+compare:
+  tolerances: {rms_h_ft: 13.25, rms_dtheta_deg: 4.25, x_td_ft: 140.44, t_flare_s: 1.08}
+# Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
+# by `autoland run scenarios/paper_fig7_dhp_multi_7.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
+# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
+# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
+# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
-  plants: [linear]
-  criteria: true
+  plants: [linear, jsbsim]
+  compare: true
+  linear:
+    criteria: true
+    limits:
+      x_td_ft: [196.29, 246.29]   # measured 221.29
+      hdot_td_fps: [-3.03, -2.73]   # measured -2.88
+      theta_td_deg: [-0.57, -0.07]   # measured -0.32
+      t_flare_s: [6.40, 7.00]   # measured 6.70
+      max_abs_h_err_ft_glideslope: 51.9   # measured 50.44
+  jsbsim:
+    criteria: false   # out of the window on this seed: the limits pin the touchdown
+    limits:
+      x_td_ft: [309.15, 359.15]   # measured 334.15
+      hdot_td_fps: [-4.64, -4.34]   # measured -4.49
+      theta_td_deg: [-0.41, 0.09]   # measured -0.16
+      xdot_td_fps: [217.20, 220.20]   # measured 218.70
+      t_flare_s: [5.50, 6.10]   # measured 5.80
+      max_abs_h_err_ft_glideslope: 57.3   # measured 55.79

@@ -3,20 +3,41 @@ name: pid_calm
 description: PID baseline, 2.75 deg glideslope, calm air.
 controller: {type: pid}
 gusts: {model: none}
-# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare).
+# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare): the measured
+# difference x 1.2 (x_TD: x 1.2 + 5 ft; t_flare: x 1.2, at least + 0.1 s), rounded up.
 compare:
-  tolerances: {rms_h_ft: 5.0, max_h_ft: 15.0, rms_dtheta_deg: 1.0, x_td_ft: 300.0, t_flare_s: 1.5}
-# Checks collected by the pytest plugin (pytest scenarios/). Add jsbsim to plants and
-# `compare: true` once the JSBSim plant flies this scenario.
+  tolerances: {rms_h_ft: 1.81, rms_dtheta_deg: 0.49, x_td_ft: 34.91, t_flare_s: 0.16}
+# Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
+# by `autoland run scenarios/pid_calm.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
+# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
+# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
+# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
-  plants: [linear]
-  criteria: true
-  limits:
-    max_abs_h_err_ft_glideslope: 20.0
-    max_abs_h_err_ft_flare: 10.0
-    max_abs_de_deg: 25.0
-    t_flare_s: [20.0, 24.0]
+  plants: [linear, jsbsim]
+  compare: true
+  linear:
+    criteria: true
+    limits:
+      x_td_ft: [675.81, 725.81]   # measured 700.81
+      hdot_td_fps: [-2.18, -1.88]   # measured -2.03
+      theta_td_deg: [-0.66, -0.16]   # measured -0.41
+      t_flare_s: [21.80, 22.40]   # measured 22.10
+      max_abs_h_err_ft_glideslope: 18.0   # measured 16.53
+  jsbsim:
+    criteria: true
+    limits:
+      x_td_ft: [650.89, 700.89]   # measured 675.89
+      hdot_td_fps: [-3.07, -2.77]   # measured -2.92
+      theta_td_deg: [-1.03, -0.53]   # measured -0.78
+      xdot_td_fps: [221.01, 224.01]   # measured 222.51
+      t_flare_s: [21.75, 22.35]   # measured 22.05
+      max_abs_h_err_ft_glideslope: 19.5   # measured 18.03
+# Golden logs (autoland run FILE --update-golden): the runs are bit-identical on one machine;
+# the envelopes leave room only for floating-point differences across machines.
 golden:
   linear:
     file: golden/pid_calm_linear.csv
-    tolerances: {h_ft: 2.0, de_deg: 1.0, dtheta_deg: 0.5}
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
+  jsbsim:
+    file: golden/pid_calm_jsbsim.csv
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}

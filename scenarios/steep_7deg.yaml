@@ -19,3 +19,32 @@ flare: {h_f_ft: 100.0, hdot_td_fps: -2.5}
 gusts: {model: none}
 # Flare retard over 8 s (the plant default): see scenarios/jsbsim_fig4_pid_gust.yaml.
 jsbsim: {speedbrake: auto, retard_time_s: 8.0}
+# Linear-vs-JSBSim tolerances (autoland run --plant both / autoland compare): the measured
+# difference x 1.2 (x_TD: x 1.2 + 5 ft; t_flare: x 1.2, at least + 0.1 s), rounded up.
+compare:
+  tolerances: {rms_h_ft: 8.21, rms_dtheta_deg: 2.03, x_td_ft: 414.25, t_flare_s: 0.9}
+# Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
+# by `autoland run scenarios/steep_7deg.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
+# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
+# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
+# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+checks:
+  plants: [linear, jsbsim]
+  compare: true
+  linear:
+    criteria: true
+    limits:
+      x_td_ft: [369.81, 419.81]   # measured 394.81
+      hdot_td_fps: [-3.04, -2.74]   # measured -2.89
+      theta_td_deg: [1.45, 1.95]   # measured 1.70
+      t_flare_s: [17.00, 17.60]   # measured 17.30
+      max_abs_h_err_ft_glideslope: 51.3   # measured 49.76
+  jsbsim:
+    criteria: false   # out of the window on this seed: the limits pin the touchdown
+    limits:
+      x_td_ft: [28.76, 78.76]   # measured 53.76
+      hdot_td_fps: [-13.19, -12.89]   # measured -13.04
+      theta_td_deg: [3.27, 3.77]   # measured 3.52
+      xdot_td_fps: [236.97, 239.97]   # measured 238.47
+      t_flare_s: [16.25, 16.85]   # measured 16.55
+      max_abs_h_err_ft_glideslope: 56.9   # measured 55.39
