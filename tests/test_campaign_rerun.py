@@ -21,7 +21,7 @@ def test_rerun_is_byte_identical_to_autoland_run(tmp_path):
     assert res["summary"]["touchdown"] == rec["touchdown"]
     assert res["summary"]["outcome"] == rec["outcome"]
     single = tmp_path / "single"
-    p2 = autoland("run", res["scenario"], "--plant", "linear", "--out", single)
+    p2 = autoland("run", res["scenario"], "--plant", "linear", "--out", single, "--no-fail")
     assert p2.returncode == 0, p2.stderr
     a = (out / "rerun" / rid / f"{rid}_linear.csv").read_bytes()
     b = (single / f"{rid}_linear.csv").read_bytes()

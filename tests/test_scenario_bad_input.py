@@ -66,5 +66,6 @@ def test_bad_aircraft_file_named_in_the_error(tmp_path, capsys):
 def test_good_scenario_runs(tmp_path):
     path = tmp_path / "good.yaml"
     path.write_text(GOOD)
-    assert main(["run", str(path), "--out", str(tmp_path / "o")]) == 0
+    # a 5 s run does not land: exit 1 since issue 12; this test is about the input
+    assert main(["run", str(path), "--out", str(tmp_path / "o"), "--no-fail"]) == 0
     assert (tmp_path / "o" / "t_linear.csv").is_file()

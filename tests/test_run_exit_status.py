@@ -1,0 +1,78 @@
+"""``autoland run`` exit status (issue 12): 0 all pass, 1 any criterion/check/tolerance fails
+(the summary names it), 2 bad input; ``--no-fail`` keeps 0; the demo reports, exit 0."""
+
+import json
+
+from harness.cli import main
+
+BASE = """\
+name: ex
+controller: {type: pid}
+gusts: {model: none}
+"""
+
+
+def _write(tmp_path, extra=""):
+    f = tmp_path / "ex.yaml"
+    f.write_text(BASE + extra)
+    return str(f)
+
+
+def test_all_pass_exits_0(tmp_path, capsys):
+    f = _write(tmp_path, "checks: {plants: [linear], limits: {x_td_ft: [600, 800]}}\n")
+    assert main(["run", f, "--out", str(tmp_path / "o")]) == 0
+    assert "verdict: PASS" in capsys.readouterr().out
+
+
+def test_failing_criterion_exits_1_and_names_it(tmp_path, capsys):
+    f = _write(tmp_path, "criteria: {hdot_td_fps: [-1.0, 0.0]}\n")
+    assert main(["run", f, "--out", str(tmp_path / "o")]) == 1
+    out = capsys.readouterr().out
+    assert "verdict: FAIL (1)" in out and "linear::criteria: criterion hdot_td_fps" in out
+    assert (tmp_path / "o" / "ex_linear.csv").is_file()  # the outputs are still written
+    assert main(["run", f, "--out", str(tmp_path / "o2"), "--no-fail"]) == 0
+    assert "--no-fail: exit status 0" in capsys.readouterr().out
+
+
+def test_failing_check_limit_exits_1(tmp_path, capsys):
+    f = _write(tmp_path, "checks: {plants: [linear], limits: {x_td_ft: [0, 100]}}\n")
+    assert main(["run", f, "--out", str(tmp_path / "o"), "--json"]) == 1
+    v = json.loads(capsys.readouterr().out)["verdict"]
+    assert v["passed"] is False
+    assert [x["item"] for x in v["failures"]] == ["linear::x_td_ft"]
+    assert "limit in [0, 100]" in v["failures"][0]["message"]
+
+
+def test_failing_compare_tolerance_exits_1(tmp_path, capsys):
+    f = _write(tmp_path, "compare: {tolerances: {x_td_ft: 1.0, rms_h_ft: 100.0}}\n")
+    assert main(["run", f, "--plant", "both", "--out", str(tmp_path / "o")]) == 1
+    out = capsys.readouterr().out
+    assert "compare::x_td_ft" in out and "compare::rms_h_ft" not in out
+
+
+def test_failing_golden_exits_1(tmp_path, capsys):
+    f = _write(tmp_path, "golden: {linear: {file: g.csv, tolerances: {x_td_ft: 0.5}}}\n")
+    assert main(["run", f, "--update-golden"]) == 0
+    assert main(["run", f, "--out", str(tmp_path / "o")]) == 0
+    # k_h 10 % up: the golden touchdown point catches it
+    (tmp_path / "ex.yaml").write_text(
+        BASE.replace("{type: pid}", "{type: pid, params: {k_h: 0.33}}")
+        + "golden: {linear: {file: g.csv, tolerances: {x_td_ft: 0.5}}}\n")
+    capsys.readouterr()
+    assert main(["run", f, "--out", str(tmp_path / "o2")]) == 1
+    assert "linear::golden: golden envelope left: touchdown x_td_ft" in capsys.readouterr().out
+
+
+def test_bad_input_exits_2(tmp_path, capsys):
+    f = _write(tmp_path, "checks: {limits: {no_such_metric: 1}}\n")
+    assert main(["run", f, "--out", str(tmp_path / "o")]) == 2
+    assert "checks.limits.no_such_metric" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+
+
+def test_demo_reports_but_exits_0(tmp_path, capsys):
+    """The demo's JSBSim Fig. 8 lands out of the window: it says so, and still exits 0."""
+    assert main(["demo", "--out", str(tmp_path / "demo")]) == 0
+    out = capsys.readouterr().out
+    assert "verdict: FAIL" in out and "jsbsim::criteria" in out
+    assert "--no-fail: exit status 0" in out
