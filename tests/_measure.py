@@ -60,7 +60,59 @@ def call(target: str) -> dict:
 
 
 def dig(obj, path: str):
-    """``a.b.c`` into nested mappings (string keys)."""
-    for part in path.split("."):
-        obj = obj[part]
+    """``a.b.c`` into nested mappings; a key may itself hold dots (``by_retard.8.0.x``):
+    at each level the longest matching key is taken."""
+    parts = path.split(".")
+    i = 0
+    while i < len(parts):
+        for j in range(len(parts), i, -1):
+            key = ".".join(parts[i:j])
+            if isinstance(obj, dict) and key in obj:
+                obj, i = obj[key], j
+                break
+        else:
+            raise KeyError(f"{'.'.join(parts[i:])} (in {path})")
     return obj
+
+
+# ----------------------------------------------------------------------------- README rows
+def fig7() -> dict:
+    """Largest |h_DHP - h_LQR| (ft) per Fig. 7 angle, as ``autoland figure fig7`` prints."""
+    from harness.figures import fig7 as run_fig7
+
+    payload = run_fig7(_TMP / "fig7")
+    return {str(float(a["gamma_deg"])): a["max_abs_dh_ft"] for a in payload["angles"]}
+
+
+def retard_heldout() -> dict:
+    import sys
+
+    sys.path.insert(0, str(REPO / "scripts"))
+    import sweep_retard_time as s
+
+    return s.sweep(s.heldout_seeds())
+
+
+def eigen_table() -> dict:
+    """Trim alpha/theta and the short-period/phugoid eigenvalues of the aircraft files."""
+    from aircraft import AIRCRAFT_DIR, load_aircraft
+    from linear_model.dynamics import model_for_aircraft
+
+    out = {}
+    for name in ("b737_approach", "b737_glideslope_2p75"):
+        ac = load_aircraft(AIRCRAFT_DIR / f"{name}.yaml")
+        ev = model_for_aircraft(ac, keep_speed=True).short_period_and_phugoid()
+        sp = max(ev, key=lambda e: abs(e.imag))
+        ph = min((e for e in ev if e.imag > 0), key=lambda e: abs(e.imag))
+        out[name] = {"alpha_deg": ac.trim.alpha_deg, "theta_deg": ac.trim.theta_deg,
+                     "sp_re": sp.real, "sp_im": abs(sp.imag), "ph_re": ph.real,
+                     "ph_im": abs(ph.imag)}
+    return out
+
+
+def checkpoint_errors() -> dict:
+    """Costate/gain errors recomputed from the committed checkpoints' weights."""
+    from test_checkpoint_metadata import CKPTS, recomputed_errors
+
+    return {("single" if "single" in c else "multi"): recomputed_errors(c, cfg)
+            for c, cfg in CKPTS.items()}

@@ -1,0 +1,277 @@
+# README numbers and the commands that produce them (tests/test_readme_numbers.py).
+#
+# One entry per README line (or table row): `text` is a substring of that line in README.md,
+# `command` the command that produces the numbers, and `numbers` what the suite re-measures:
+#   run: SCENARIO (+ plant, metric)   a scenario flown on a plant; metric from the scenario-check
+#                                     vocabulary (harness/checks.py) or `outcome`
+#   compare: SCENARIO (+ metric)      linear vs JSBSim, a tolerance name of harness/compare.py
+#   campaign: FILE (+ group, stat)    a committed campaign's statistics.json group, dotted stat
+#   call: module:function (+ key)     a function of scripts/ or tests/_measure.py, dotted key
+# Each number gives `printed` (the README's text, which must occur in `text`); it passes when
+# |measured * scale - printed| <= tol, tol defaulting to half a unit of the last printed digit.
+# `slow: true` entries take minutes: the suite checks only that README names their command.
+# Other tables register rows the same way: append entries (keep one README line per entry).
+entries:
+  - text: "| `paper_fig4_pid_gust` (Fig. 4) |"
+    command: autoland run scenarios/paper_fig4_pid_gust.yaml --plant both
+    run: scenarios/paper_fig4_pid_gust.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "579"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.30"}
+      - {plant: linear, metric: theta_td_deg, printed: "0.02"}
+      - {plant: linear, metric: t_flare_s, printed: "22.25"}
+      - {plant: jsbsim, metric: outcome, printed: "landed"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "551"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-2.37"}
+      - {plant: jsbsim, metric: theta_td_deg, printed: "-0.52"}
+      - {plant: jsbsim, metric: t_flare_s, printed: "22.05"}
+  - text: "| `pid_calm` |"
+    command: autoland run scenarios/pid_calm.yaml --plant both
+    run: scenarios/pid_calm.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "701"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.03"}
+      - {plant: jsbsim, metric: outcome, printed: "landed"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "676"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-2.92"}
+  - text: "| `lqr_2p75_gust` (gust seed 6) |"
+    command: autoland run scenarios/lqr_2p75_gust.yaml --plant both
+    run: scenarios/lqr_2p75_gust.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "760"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.56"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "840"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.37"}
+  - text: "| `paper_fig5_dhp_single_gust` (Fig. 5) |"
+    command: autoland run scenarios/paper_fig5_dhp_single_gust.yaml --plant both
+    run: scenarios/paper_fig5_dhp_single_gust.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "766"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.59"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "842"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.40"}
+  - text: "| `paper_fig6_dhp_elevator` (Fig. 6) |"
+    command: autoland run scenarios/paper_fig6_dhp_elevator.yaml --plant both
+    run: scenarios/paper_fig6_dhp_elevator.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "801"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.68"}
+      - {plant: linear, metric: max_de_deg, printed: "+21.6"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.64"}
+  - text: "| `paper_fig7_dhp_multi_2p75` (Fig. 7) |"
+    command: autoland run scenarios/paper_fig7_dhp_multi_2p75.yaml --plant both
+    run: scenarios/paper_fig7_dhp_multi_2p75.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "510"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.21"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.40"}
+  - text: "| `paper_fig7_dhp_multi_5` (Fig. 7) |"
+    command: autoland run scenarios/paper_fig7_dhp_multi_5.yaml --plant both
+    run: scenarios/paper_fig7_dhp_multi_5.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "418"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.49"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-4.39"}
+  - text: "| `paper_fig7_dhp_multi_7` (Fig. 7) |"
+    command: autoland run scenarios/paper_fig7_dhp_multi_7.yaml --plant both
+    run: scenarios/paper_fig7_dhp_multi_7.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "221"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.88"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-4.49"}
+  - text: "| `paper_fig8_dhp_gs_change` (Fig. 8) |"
+    command: autoland run scenarios/paper_fig8_dhp_gs_change.yaml --plant both
+    run: scenarios/paper_fig8_dhp_gs_change.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "599"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.69"}
+      - {plant: linear, metric: t_glideslope_change_s, printed: "13.65"}
+      - {plant: linear, metric: t_flare_s, printed: "15.05"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "-380"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-5.52"}
+  - text: "| `calm_small_perturbation` |"
+    command: autoland run scenarios/calm_small_perturbation.yaml --plant both
+    run: scenarios/calm_small_perturbation.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "681"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.06"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.03"}
+  - text: "| `steep_7deg` (flare 100 ft) |"
+    command: autoland run scenarios/steep_7deg.yaml --plant both
+    run: scenarios/steep_7deg.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "395"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.89"}
+      - {plant: jsbsim, metric: outcome, printed: "out of window"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-13.0"}
+  - text: "The multi-trajectory DHP flies the LQR optimum's path to within 0.07, 0.22 and"
+    command: autoland figure fig7
+    call: _measure:fig7
+    numbers:
+      - {key: "2.75", printed: "0.07"}
+      - {key: "5.0", printed: "0.22"}
+  - text: "0.36 ft at 2.75, 5 and 7 deg (largest |h_DHP - h_LQR| along x"
+    command: autoland figure fig7
+    call: _measure:fig7
+    numbers:
+      - {key: "7.0", printed: "0.36"}
+  - text: "RMS 0.48 ft in h (max 1.18 ft) and RMS 0.089 deg in theta (max 0.24 deg)"
+    command: autoland run scenarios/calm_small_perturbation.yaml --plant both
+    compare: scenarios/calm_small_perturbation.yaml
+    numbers:
+      - {metric: rms_h_ft_glideslope, printed: "0.48"}
+      - {metric: max_h_ft_glideslope, printed: "1.18"}
+      - {metric: rms_dtheta_deg_glideslope, printed: "0.089"}
+      - {metric: max_dtheta_deg_glideslope, printed: "0.24"}
+  - text: "-0.46 ft/s over gust seeds 1..10; 3 s gives -1.40 ft/s"
+    command: python scripts/sweep_retard_time.py
+    call: sweep_retard_time:sweep
+    numbers:
+      - {key: by_retard.8.0.paired_hdot_fps, printed: "-0.46"}
+      - {key: by_retard.3.0.paired_hdot_fps, printed: "-1.40"}
+  - text: "8 s). On the 20 held-out seeds (`--heldout`) the same sweep gives 8 s: -0.87 ft/s, 3 of 20"
+    command: python scripts/sweep_retard_time.py --heldout
+    call: _measure:retard_heldout
+    numbers:
+      - {key: by_retard.8.0.paired_hdot_fps, printed: "-0.87"}
+      - {key: by_retard.8.0.x_beyond_1000, printed: "3"}
+  - text: "beyond 1000 ft; 3 s: -0.99 ft/s; 10 s: -0.66 ft/s; no retard time meets the rule there."
+    command: python scripts/sweep_retard_time.py --heldout
+    call: _measure:retard_heldout
+    numbers:
+      - {key: by_retard.3.0.paired_hdot_fps, printed: "-0.99"}
+      - {key: by_retard.10.0.paired_hdot_fps, printed: "-0.66"}
+  - text: "top: on seeds 1..10 the default lands 7 of 10 and ranks 5th of 81"
+    command: python scripts/sweep_pid_gains.py
+    slow: true
+  # Held-out gust seeds table
+  - text: "| Fig. 4/5 (2.75 deg, 50 ft flare) | PID |"
+    command: autoland campaign campaigns/heldout_gust_seeds.yaml
+    campaign: campaigns/heldout_gust_seeds.yaml
+    numbers:
+      - {group: pid/linear, stat: outcomes.landed, printed: "10"}
+      - {group: pid/jsbsim, stat: outcomes.landed, printed: "3"}
+      - {group: pid/linear, stat: metrics.hdot_td_fps.mean, printed: "-3.11"}
+      - {group: pid/jsbsim, stat: metrics.hdot_td_fps.mean, printed: "-3.98"}
+  - text: "| Fig. 4/5 | LQR (1 s) |"
+    command: autoland campaign campaigns/heldout_gust_seeds.yaml
+    campaign: campaigns/heldout_gust_seeds.yaml
+    numbers:
+      - {group: lqr/linear, stat: outcomes.landed, printed: "2"}
+      - {group: lqr/jsbsim, stat: outcomes.landed, printed: "1"}
+      - {group: lqr/linear, stat: metrics.hdot_td_fps.mean, printed: "-3.34"}
+      - {group: lqr/jsbsim, stat: metrics.hdot_td_fps.mean, printed: "-4.37"}
+  - text: "| Fig. 4/5 | DHP single (1 s) |"
+    command: autoland campaign campaigns/heldout_gust_seeds.yaml
+    campaign: campaigns/heldout_gust_seeds.yaml
+    numbers:
+      - {group: dhp/linear, stat: outcomes.landed, printed: "2"}
+      - {group: dhp/jsbsim, stat: outcomes.landed, printed: "4"}
+      - {group: dhp/linear, stat: metrics.hdot_td_fps.mean, printed: "-3.33"}
+      - {group: dhp/jsbsim, stat: metrics.hdot_td_fps.mean, printed: "-4.29"}
+  - text: "| Fig. 8 (2.75 -> 7 deg at 150 ft) | DHP multi (1 s) |"
+    command: autoland campaign campaigns/heldout_gust_seeds_fig8.yaml
+    campaign: campaigns/heldout_gust_seeds_fig8.yaml
+    numbers:
+      - {group: dhp_multi/linear, stat: outcomes.landed, printed: "7"}
+      - {group: dhp_multi/jsbsim, stat: outcomes.landed, printed: "6"}
+      - {group: dhp_multi/linear, stat: metrics.hdot_td_fps.mean, printed: "-3.65"}
+      - {group: dhp_multi/jsbsim, stat: metrics.hdot_td_fps.mean, printed: "-6.66"}
+  # Campaign statistics table
+  - text: "| `pid_jsbsim_small` (PID, JSBSim, weight and CG dispersed) |"
+    command: autoland campaign campaigns/pid_jsbsim_small.yaml
+    campaign: campaigns/pid_jsbsim_small.yaml
+    numbers:
+      - {group: pid/jsbsim, stat: n, printed: "50"}
+      - {group: pid/jsbsim, stat: outcomes.landed, printed: "19"}
+      - {group: pid/jsbsim, stat: metrics.x_td_ft.mean, printed: "718"}
+      - {group: pid/jsbsim, stat: metrics.x_td_ft.std, printed: "139"}
+      - {group: pid/jsbsim, stat: metrics.hdot_td_fps.mean, printed: "-3.20"}
+      - {group: pid/jsbsim, stat: metrics.hdot_td_fps.std, printed: "0.80"}
+      - {group: pid/jsbsim, stat: criteria.any.fraction, scale: 100, printed: "62"}
+      - {group: pid/jsbsim, stat: criteria.any.cp95_upper, scale: 100, printed: "75"}
+      - {group: pid/jsbsim, stat: criteria.hdot_td_fps.fraction, scale: 100, printed: "60"}
+  - text: "| `pid_linear_1000` (PID, linear) |"
+    command: autoland campaign campaigns/pid_linear_1000.yaml
+    slow: true
+  - text: "| `compare_controllers_linear`, PID |"
+    command: autoland campaign campaigns/compare_controllers_linear.yaml
+    slow: true
+  - text: "| `compare_controllers_linear`, LQR (1 s) |"
+    command: autoland campaign campaigns/compare_controllers_linear.yaml
+    slow: true
+  - text: "| `compare_controllers_linear`, DHP single (1 s) |"
+    command: autoland campaign campaigns/compare_controllers_linear.yaml
+    slow: true
+  # Eigenvalue table (the aircraft files, which `autoland linearize FILE --check` ties to JSBSim)
+  - text: "| level (`b737_approach`) |"
+    command: autoland linearize aircraft/b737_approach.yaml --check
+    call: _measure:eigen_table
+    numbers:
+      - {key: b737_approach.alpha_deg, printed: "4.009"}
+      - {key: b737_approach.sp_re, printed: "-0.5731"}
+      - {key: b737_approach.sp_im, printed: "0.8777"}
+      - {key: b737_approach.ph_re, printed: "-0.01195"}
+      - {key: b737_approach.ph_im, printed: "0.1705"}
+  - text: "| -2.75 deg (`b737_glideslope_2p75`) |"
+    command: autoland linearize aircraft/b737_glideslope_2p75.yaml --check
+    call: _measure:eigen_table
+    numbers:
+      - {key: b737_glideslope_2p75.alpha_deg, printed: "4.055"}
+      - {key: b737_glideslope_2p75.theta_deg, printed: "1.305"}
+      - {key: b737_glideslope_2p75.sp_re, printed: "-0.5704"}
+      - {key: b737_glideslope_2p75.sp_im, printed: "0.8775"}
+      - {key: b737_glideslope_2p75.ph_re, printed: "-0.01479"}
+      - {key: b737_glideslope_2p75.ph_im, printed: "0.1718"}
+  # Benchmarks table: the errors of the committed checkpoints are re-measured from their
+  # weights; the times are measured by `make bench` only
+  - text: "| DHP single trajectory, glideslope + flare, default architecture |"
+    command: autoland train configs/dhp_single_2p75.yaml
+    call: _measure:checkpoint_errors
+    numbers:
+      - {key: single.glideslope.costate_error, scale: 100, printed: "0.52"}
+      - {key: single.glideslope.gain_error, scale: 100, printed: "0.33"}
+      - {key: single.flare.costate_error, scale: 100, printed: "0.06"}
+      - {key: single.flare.gain_error, scale: 100, printed: "0.05"}
+  - text: "| DHP multi trajectory at the paper's size, 10^6 points x 17 cycles (the committed config) |"
+    command: autoland train configs/dhp_multi_2to7.yaml
+    call: _measure:checkpoint_errors
+    numbers:
+      - {key: multi.glideslope.costate_error, scale: 100, printed: "0.57"}
+      - {key: multi.glideslope.gain_error, scale: 100, printed: "0.38"}
+      - {key: multi.flare.costate_error, scale: 100, printed: "0.78"}
+      - {key: multi.flare.gain_error, scale: 100, printed: "0.84"}
+  - text: "| the same with eq. 3.9 alone and one critic sweep per cycle |"
+    command: python benchmarks/bench_dhp.py
+    slow: true
+  - text: "| JSBSim harness closed loop against a bare `fdm.run()` loop, 30 s |"
+    command: python benchmarks/bench_jsbsim.py
+    slow: true
+  - text: "| one JSBSim landing incl. load and trim |"
+    command: python benchmarks/bench_jsbsim.py
+    slow: true
+  - text: "| 1000 JSBSim landings, 2 workers |"
+    command: python benchmarks/bench_campaign.py
+    slow: true
+  - text: "| 10,000 gusty linear landings, vectorised batch |"
+    command: python benchmarks/bench_campaign.py
+    slow: true

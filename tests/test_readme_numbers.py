@@ -1,0 +1,106 @@
+"""Every registered README number is reproduced by the command named beside it (issue 12).
+
+The registry is ``tests/readme_numbers.yaml`` (its header says how to add an entry). For each
+entry: its ``text`` locates exactly one README line; each number's ``printed`` text occurs in
+that line; and, unless the entry is ``slow``, the number is re-measured (a scenario run, a
+linear-vs-JSBSim comparison, a committed campaign, or a script function) and must be within
+``tol`` of what the README prints (default: half a unit of the last printed digit). Slow
+entries (minutes: the 1000-run campaigns, the benchmarks) are checked for naming their
+command in the README.
+"""
+
+from __future__ import annotations
+
+import math
+import re
+from pathlib import Path
+
+import pytest
+import yaml
+
+import _measure
+
+REPO = Path(__file__).resolve().parent.parent
+README = (REPO / "README.md").read_text()
+LINES = README.splitlines()
+ENTRIES = yaml.safe_load((Path(__file__).parent / "readme_numbers.yaml").read_text())["entries"]
+SOURCES = ("run", "compare", "campaign", "call")
+
+
+def _line(text: str) -> str:
+    hits = [ln for ln in LINES if text in ln]
+    assert len(hits) == 1, f"README lines containing {text!r}: {len(hits)} (want exactly 1)"
+    return hits[0]
+
+
+def default_tol(printed: str) -> float:
+    """Half a unit of the last printed digit (a number printed as -2.30 allows +-0.005)."""
+    m = re.fullmatch(r"[+-]?\d+(?:\.(\d+))?", printed)
+    if m is None:
+        raise ValueError(f"not a number: {printed!r}")
+    return 0.5 * 10.0 ** -len(m.group(1) or "") + 1e-9
+
+
+def measure(entry: dict, num: dict):
+    """The measured value of one registered number (a float, or an outcome string)."""
+    if "run" in entry:
+        log = _measure.log(entry["run"], num["plant"])
+        if num["metric"] == "outcome":
+            return log.meta["summary"]["outcome"].replace("_", " ")
+        from harness.checks import log_metric
+
+        return log_metric(log, num["metric"])
+    if "compare" in entry:
+        from harness.compare import judge_tolerance
+
+        return judge_tolerance(_measure.comparison(entry["compare"]), num["metric"], 1e9).value
+    if "campaign" in entry:
+        return _measure.dig(_measure.campaign(entry["campaign"])[num["group"]], num["stat"])
+    return _measure.dig(_measure.call(entry["call"]), num["key"])
+
+
+def _id(e):
+    return e["text"].strip("| ")[:48]
+
+
+@pytest.mark.parametrize("entry", ENTRIES, ids=[_id(e) for e in ENTRIES])
+def test_entry_is_well_formed_and_in_the_readme(entry):
+    assert set(entry) <= {"text", "command", "numbers", "slow"} | set(SOURCES), sorted(entry)
+    assert entry.get("command"), "every entry names its command"
+    line = _line(entry["text"])
+    if entry.get("slow"):
+        assert entry["command"] in README or entry["command"].split()[-1] in README, \
+            f"slow entry: README names no command {entry['command']!r}"
+        return
+    assert sum(s in entry for s in SOURCES) == 1, f"one source of {SOURCES}"
+    for num in entry["numbers"]:
+        assert num["printed"] in line, f"{num['printed']!r} not in README line {line!r}"
+
+
+MEASURED = [(e, n) for e in ENTRIES if not e.get("slow") for n in e["numbers"]]
+
+
+@pytest.mark.parametrize("entry,num", MEASURED,
+                         ids=[f"{_id(e)}::{n.get('plant', n.get('group', ''))}"
+                              f"::{n.get('metric', n.get('stat', n.get('key')))}"
+                              for e, n in MEASURED])
+def test_number_is_reproduced(entry, num):
+    if "run" in entry and num.get("plant") == "jsbsim" or "compare" in entry \
+            or "campaign" in entry:
+        pytest.importorskip("jsbsim")
+    got = measure(entry, num)
+    where = f"README {entry['text']!r}: {num['printed']} (from `{entry['command']}`)"
+    if isinstance(got, str):
+        assert got == num["printed"], f"{where}: measured {got!r}"
+        return
+    assert got is not None and math.isfinite(got), f"{where}: measured nothing ({got})"
+    value = got * num.get("scale", 1.0)
+    tol = num.get("tol", default_tol(num["printed"]))
+    assert abs(value - float(num["printed"])) <= tol, \
+        f"{where}: measured {value:.6g} (tolerance {tol:g})"
+
+
+def test_default_tolerance():
+    assert default_tol("-2.30") == pytest.approx(0.005)
+    assert default_tol("579") == pytest.approx(0.5)
+    assert default_tol("+21.6") == pytest.approx(0.05)
