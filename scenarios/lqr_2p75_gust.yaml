@@ -1,6 +1,8 @@
 # The LQR optimum of paper section 3.3 (the DHP's fixed point) on the Fig. 4 conditions:
 # 2.75 deg glideslope from the paper's initial conditions, Dryden gusts, 50 ft flare; flown
 # on both plants. The LQR is designed at the paper's 1 s sample time and its output held.
+# Gust seed 6 was picked because the DHP lands on it (Fig. 5); over 20 held-out seeds the
+# LQR lands 2 (linear) and 1 (JSBSim): campaigns/heldout_gust_seeds.yaml.
 name: lqr_2p75_gust
 description: LQR (1 s design), 2.75 deg glideslope, light Dryden turbulence, flare; linear and JSBSim.
 aircraft: b737_approach

@@ -5,7 +5,8 @@
 # (x_TD 358..1603 ft, hdot_TD -4.9..-1.1 ft/s): with the paper's weights and 1 s sampling the
 # exponential flare's touchdown point moves ~100 ft per ft of height error, and the 1 s
 # design (the LQR optimum alike) does not hold h as tightly as the 20 Hz PID. See
-# campaigns/compare_controllers_linear.yaml for the statistics.
+# campaigns/compare_controllers_linear.yaml for the statistics. Over 20 held-out gust seeds
+# (campaigns/heldout_gust_seeds.yaml) it lands 2 (linear) and 4 (JSBSim).
 name: paper_fig5_dhp_single_gust
 description: DHP single-trajectory controller, 2.75 deg glideslope, light Dryden turbulence, flare.
 aircraft: b737_approach
