@@ -263,10 +263,10 @@ entries:
   - text: "| the same with eq. 3.9 alone and one critic sweep per cycle |"
     command: python benchmarks/bench_dhp.py
     slow: true
-  - text: "| JSBSim harness closed loop against a bare `fdm.run()` loop, 30 s |"
+  - text: "| JSBSim: `harness.runner.run` (`autoland run`'s loop) against a bare `fdm.run()` loop, 30 s |"
     command: python benchmarks/bench_jsbsim.py
     slow: true
-  - text: "| one JSBSim landing incl. load and trim |"
+  - text: "| one JSBSim landing through `harness.runner.run` (`pid_calm`), incl. load and trim |"
     command: python benchmarks/bench_jsbsim.py
     slow: true
   - text: "| 1000 JSBSim landings, 2 workers |"
