@@ -16,10 +16,11 @@ gusts: {model: dryden2, seed: 6, w20_fps: 25.0}
 compare:
   tolerances: {rms_h_ft: 4.05, rms_dtheta_deg: 1.17, x_td_ft: 101.93, t_flare_s: 0.26}
 # Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
-# by `autoland run scenarios/lqr_2p75_gust.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
-# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
-# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
-# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+# by `autoland run scenarios/lqr_2p75_gust.yaml --plant both`
+# +- a margin: x_TD 25 ft, hdot_TD 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim;
+# constant on the linear plant), event times 0.3 s, max |h - h_cmd| on the glideslope
+# + 1.5 ft. Whether a landing is in the window over gust seeds is claimed on held-out
+# seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
   plants: [linear, jsbsim]
   compare: true
@@ -45,7 +46,9 @@ checks:
 golden:
   linear:
     file: golden/lqr_2p75_gust_linear.csv
-    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02,
+                 x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
   jsbsim:
     file: golden/lqr_2p75_gust_jsbsim.csv
-    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02,
+                 x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}

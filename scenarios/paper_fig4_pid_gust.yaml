@@ -12,10 +12,11 @@ gusts: {model: dryden2, seed: 1, w20_fps: 25.0}
 compare:
   tolerances: {rms_h_ft: 2.09, rms_dtheta_deg: 0.56, x_td_ft: 38.39, t_flare_s: 0.3}
 # Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
-# by `autoland run scenarios/paper_fig4_pid_gust.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
-# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
-# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
-# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+# by `autoland run scenarios/paper_fig4_pid_gust.yaml --plant both`
+# +- a margin: x_TD 25 ft, hdot_TD 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim;
+# constant on the linear plant), event times 0.3 s, max |h - h_cmd| on the glideslope
+# + 1.5 ft. Whether a landing is in the window over gust seeds is claimed on held-out
+# seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
   plants: [linear, jsbsim]
   compare: true

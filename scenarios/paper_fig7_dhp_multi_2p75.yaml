@@ -31,10 +31,11 @@ gusts: {model: none}
 compare:
   tolerances: {rms_h_ft: 3.86, rms_dtheta_deg: 0.96, x_td_ft: 54.58, t_flare_s: 0.31}
 # Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
-# by `autoland run scenarios/paper_fig7_dhp_multi_2p75.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
-# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
-# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
-# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+# by `autoland run scenarios/paper_fig7_dhp_multi_2p75.yaml --plant both`
+# +- a margin: x_TD 25 ft, hdot_TD 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim;
+# constant on the linear plant), event times 0.3 s, max |h - h_cmd| on the glideslope
+# + 1.5 ft. Whether a landing is in the window over gust seeds is claimed on held-out
+# seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
   plants: [linear, jsbsim]
   compare: true
@@ -60,7 +61,9 @@ checks:
 golden:
   linear:
     file: golden/paper_fig7_dhp_multi_2p75_linear.csv
-    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02,
+                 x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
   jsbsim:
     file: golden/paper_fig7_dhp_multi_2p75_jsbsim.csv
-    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02, x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}
+    tolerances: {h_ft: 0.05, de_deg: 0.05, dtheta_deg: 0.02,
+                 x_td_ft: 1.0, hdot_td_fps: 0.01, theta_td_deg: 0.01}

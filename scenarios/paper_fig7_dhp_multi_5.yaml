@@ -31,10 +31,11 @@ gusts: {model: none}
 compare:
   tolerances: {rms_h_ft: 5.89, rms_dtheta_deg: 2.17, x_td_ft: 146.22, t_flare_s: 0.26}
 # Checks (pytest scenarios/; autoland run's exit status). Limits are the values measured
-# by `autoland run scenarios/paper_fig7_dhp_multi_5.yaml --plant both` +- a margin: x_TD 25 ft, hdot_TD
-# 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim; constant on the linear plant),
-# event times 0.3 s, max |h - h_cmd| on the glideslope + 1.5 ft. Whether a landing is in the
-# window over gust seeds is claimed on held-out seeds: campaigns/heldout_gust_seeds.yaml.
+# by `autoland run scenarios/paper_fig7_dhp_multi_5.yaml --plant both`
+# +- a margin: x_TD 25 ft, hdot_TD 0.15 ft/s, theta_TD 0.25 deg, xdot_TD 1.5 ft/s (JSBSim;
+# constant on the linear plant), event times 0.3 s, max |h - h_cmd| on the glideslope
+# + 1.5 ft. Whether a landing is in the window over gust seeds is claimed on held-out
+# seeds: campaigns/heldout_gust_seeds.yaml.
 checks:
   plants: [linear, jsbsim]
   compare: true
