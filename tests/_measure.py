@@ -116,3 +116,35 @@ def checkpoint_errors() -> dict:
 
     return {("single" if "single" in c else "multi"): recomputed_errors(c, cfg)
             for c, cfg in CKPTS.items()}
+
+
+def _seed_set(scenario: str, seeds) -> dict:
+    """Landings of ``scenario`` on the linear plant over explicit gust seeds, and its misses."""
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    base = load_scenario(REPO / scenario)
+    out = {"landed": 0, "misses": []}
+    for s in seeds:
+        summ = run(base.with_overrides(gusts=dict(base.resolved["gusts"], seed=s)),
+                   "linear").summary
+        if summ["outcome"] == "landed":
+            out["landed"] += 1
+        else:
+            out["misses"].append(summ["touchdown"] or {})
+    hd = [m["hdot_td_fps"] for m in out["misses"] if m and m["hdot_td_fps"] < -3.0]
+    xs = [m["x_td_ft"] for m in out["misses"] if m and m["x_td_ft"] > 1000.0]
+    out.update(miss_hdot_lo=min(hd, default=None), n_miss_hdot=len(hd),
+               miss_x_min=min(xs, default=None), miss_x_max=max(xs, default=None),
+               n_miss_x=len(xs))
+    return out
+
+
+def pid_tuning_seeds() -> dict:
+    """The PID over gust seeds 1..10 (the seeds its gains were tuned on)."""
+    return _seed_set("scenarios/paper_fig4_pid_gust.yaml", range(1, 11))
+
+
+def dhp_seeds_1_20() -> dict:
+    """The single-trajectory DHP over gust seeds 1..20 (Fig. 5's seed 6 was picked from them)."""
+    return _seed_set("scenarios/paper_fig5_dhp_single_gust.yaml", range(1, 21))

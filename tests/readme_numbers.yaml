@@ -9,6 +9,8 @@
 #   call: module:function (+ key)     a function of scripts/ or tests/_measure.py, dotted key
 # Each number gives `printed` (the README's text, which must occur in `text`); it passes when
 # |measured * scale - printed| <= tol, tol defaulting to half a unit of the last printed digit.
+# In a `run` entry a number may name `finding: KEY` (the summary's nonlinear_findings) instead
+# of a metric.
 # `slow: true` entries take minutes: the suite checks only that README names their command.
 # Other tables register rows the same way: append entries (keep one README line per entry).
 entries:
@@ -123,6 +125,69 @@ entries:
       - {plant: linear, metric: hdot_td_fps, printed: "-2.89"}
       - {plant: jsbsim, metric: outcome, printed: "out of window"}
       - {plant: jsbsim, metric: hdot_td_fps, printed: "-13.0"}
+  # Linear model, gusts, PID: the Fig. 4 paragraph
+  - text: "dryden2, W20 25 ft/s, seed 1): flare engages at t = 22.25 s (paper: about 22 s), x = -1003"
+    command: autoland run scenarios/paper_fig4_pid_gust.yaml
+    run: scenarios/paper_fig4_pid_gust.yaml
+    numbers:
+      - {plant: linear, metric: t_flare_s, printed: "22.25"}
+      - {plant: linear, metric: x_flare_ft, printed: "-1003"}
+  - text: "ft; touchdown at t = 28.96 s, x_TD = 579 ft, hdot_TD = -2.30 ft/s, theta_TD = +0.02 deg,"
+    command: autoland run scenarios/paper_fig4_pid_gust.yaml
+    run: scenarios/paper_fig4_pid_gust.yaml
+    numbers:
+      - {plant: linear, metric: t_td_s, printed: "28.96"}
+      - {plant: linear, metric: x_td_ft, printed: "579"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.30"}
+      - {plant: linear, metric: theta_td_deg, printed: "+0.02"}
+  - text: "xdot_TD = 235.6 ft/s: inside the window. The elevator reaches +18.2 deg (nose down) from trim"
+    command: autoland run scenarios/paper_fig4_pid_gust.yaml
+    run: scenarios/paper_fig4_pid_gust.yaml
+    numbers:
+      - {plant: linear, metric: xdot_td_fps, printed: "235.6"}
+      - {plant: linear, metric: max_de_deg, printed: "+18.2"}
+  - text: "Fig. 6. Calm air (`scenarios/pid_calm.yaml`): flare at 22.10 s, x_TD = 701 ft, hdot_TD"
+    command: autoland run scenarios/pid_calm.yaml
+    run: scenarios/pid_calm.yaml
+    numbers:
+      - {plant: linear, metric: t_flare_s, printed: "22.10"}
+      - {plant: linear, metric: x_td_ft, printed: "701"}
+  - text: "= -2.03 ft/s. Over gust seeds 1-10 (the seeds the gains were tuned on) the PID lands 7 of"
+    command: python scripts/sweep_pid_gains.py
+    call: _measure:pid_tuning_seeds
+    numbers:
+      - {key: landed, printed: "7"}
+  - text: "10 in the window (misses: 1 at hdot_TD -3.30 ft/s, 2 long at x_TD 1084 and 1127 ft)"
+    command: python scripts/sweep_pid_gains.py
+    call: _measure:pid_tuning_seeds
+    numbers:
+      - {key: n_miss_hdot, printed: "1"}
+      - {key: miss_hdot_lo, printed: "-3.30"}
+      - {key: n_miss_x, printed: "2"}
+      - {key: miss_x_min, printed: "1084"}
+      - {key: miss_x_max, printed: "1127"}
+  - text: "seeds 1..20 the single-trajectory DHP lands in the window on 5 (Fig. 5 uses seed 6, one of"
+    command: autoland run scenarios/paper_fig5_dhp_single_gust.yaml (gust seeds 1..20)
+    call: _measure:dhp_seeds_1_20
+    numbers:
+      - {key: landed, printed: "5"}
+  - text: "nonlinear airframe: airspeed +13 ft/s, throttle at idle for 8.85 s of the glideslope, the"
+    command: autoland run scenarios/steep_7deg.yaml --plant jsbsim
+    run: scenarios/steep_7deg.yaml
+    numbers:
+      - {plant: jsbsim, finding: airspeed_max_excess_fps, printed: "+13"}
+      - {plant: jsbsim, finding: throttle_idle_time_glideslope_s, printed: "8.85"}
+  - text: "speedbrake deploys at 318 ft (and costs 15 % of the lift), the elevator sits on its 17.2 deg"
+    command: autoland run scenarios/steep_7deg.yaml --plant jsbsim
+    run: scenarios/steep_7deg.yaml
+    numbers:
+      - {plant: jsbsim, finding: h_speedbrake_first_deployed_ft, printed: "318"}
+      - {plant: jsbsim, finding: elevator_pos_max_abs_deg, printed: "17.2"}
+  - text: "limit 7.6 % of the time. The run's summary lists these in `nonlinear_findings` with readable"
+    command: autoland run scenarios/steep_7deg.yaml --plant jsbsim
+    run: scenarios/steep_7deg.yaml
+    numbers:
+      - {plant: jsbsim, finding: elevator_sat_fraction, scale: 100, printed: "7.6"}
   - text: "The multi-trajectory DHP flies the LQR optimum's path to within 0.07, 0.22 and"
     command: autoland figure fig7
     call: _measure:fig7

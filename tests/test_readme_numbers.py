@@ -45,6 +45,8 @@ def measure(entry: dict, num: dict):
     """The measured value of one registered number (a float, or an outcome string)."""
     if "run" in entry:
         log = _measure.log(entry["run"], num["plant"])
+        if "finding" in num:
+            return log.meta["summary"]["nonlinear_findings"][num["finding"]]
         if num["metric"] == "outcome":
             return log.meta["summary"]["outcome"].replace("_", " ")
         from harness.checks import log_metric
@@ -82,7 +84,7 @@ MEASURED = [(e, n) for e in ENTRIES if not e.get("slow") for n in e["numbers"]]
 
 @pytest.mark.parametrize("entry,num", MEASURED,
                          ids=[f"{_id(e)}::{n.get('plant', n.get('group', ''))}"
-                              f"::{n.get('metric', n.get('stat', n.get('key')))}"
+                              f"::{n.get('metric', n.get('stat', n.get('key', n.get('finding'))))}"
                               for e, n in MEASURED])
 def test_number_is_reproduced(entry, num):
     if "run" in entry and num.get("plant") == "jsbsim" or "compare" in entry \
