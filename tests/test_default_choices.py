@@ -17,13 +17,13 @@ from harness.scenario import load_scenario
 REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO / "scripts"))
 
+import _measure  # noqa: E402
 import flare_aims  # noqa: E402
-import sweep_retard_time  # noqa: E402
 
 
 @pytest.mark.jsbsim
 def test_retard_time_default_is_the_sweeps_choice():
-    res = sweep_retard_time.sweep()
+    res = _measure.call("sweep_retard_time:sweep")  # shared with tests/test_readme_numbers.py
     assert res["chosen_retard_time_s"] == JSBSIM_OPTION_DEFAULTS["retard_time_s"] == 8.0
 
 
