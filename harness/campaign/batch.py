@@ -30,7 +30,8 @@ from linear_model.pid import PID_DEFAULTS
 
 from ..criteria import judge, resolve_criteria
 from ..runner import _diverged
-from ..scenario import parse_scenario, scenario_hash
+from ..scenario import parse_scenario
+from .execute import record_head
 
 CHUNK = 2500  # runs per batch (gust arrays: n_steps x CHUNK x 2 floats)
 _GROUP_KEYS = ("aircraft", "controller", "sim", "stop", "flare", "criteria")
@@ -244,14 +245,13 @@ def simulate(jobs: list[dict]) -> list[dict]:
         verdicts = judge(m, criteria)
         outcome = ("failed" if m is None else
                    "landed" if all(x["pass"] for x in verdicts.values()) else "out_of_window")
-        rec = {k: j[k] for k in ("run_id", "index", "controller", "plant", "gust_seed",
-                                 "dispersions")}
-        rec.update(scenario_hash=scenario_hash(j["scenario"]), scenario=j["scenario"],
-                   outcome=outcome, reason=reason[i] if m is None else "", touchdown=m,
+        rec = record_head(j)
+        rec.update(outcome=outcome, reason=reason[i] if m is None else "", touchdown=m,
                    criteria=verdicts,
                    events=[{"t_s": t, "event": n, "x_ft": x, "h_ft": h}
                            for (t, n, x, h) in cmd.events[i]],
-                   max_abs_de_deg=float(max_de[i]), touchdown_details={}, error=None)
+                   max_abs_de_deg=float(max_de[i]), touchdown_details={},
+                   nonlinear_findings={}, error=None)
         recs.append(json.loads(json.dumps(rec, default=float)))
     return recs
 

@@ -40,13 +40,22 @@ def _jsonable(obj: Any) -> Any:
     return json.loads(json.dumps(obj, default=float))
 
 
+def record_head(job: dict) -> dict[str, Any]:
+    """The fields every run record starts with (an envelope's job adds its cell)."""
+    rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
+                                                "gust_seed", "dispersions")}
+    for k in ("cell", "axes"):
+        if k in job:
+            rec[k] = job[k]
+    rec["scenario_hash"] = scenario_hash(job["scenario"])
+    rec["scenario"] = job["scenario"]
+    return rec
+
+
 def execute_job(job: dict) -> dict:
     """Fly one job (a :meth:`Job.to_dict`); never raises: a crash is a record."""
     os.environ.setdefault("JSBSIM_DEBUG", "0")
-    rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
-                                                "gust_seed", "dispersions")}
-    rec["scenario_hash"] = scenario_hash(job["scenario"])
-    rec["scenario"] = job["scenario"]
+    rec = record_head(job)
     try:
         if job["run_id"] in os.environ.get(CRASH_ENV, "").split(","):
             raise RuntimeError(f"injected crash ({CRASH_ENV})")
@@ -58,11 +67,12 @@ def execute_job(job: dict) -> dict:
         rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
                    criteria=s["criteria"], events=s["events"],
                    max_abs_de_deg=s["max_abs_de_deg"],
-                   touchdown_details=s.get("touchdown_details") or {}, error=None)
+                   touchdown_details=s.get("touchdown_details") or {},
+                   nonlinear_findings=s.get("nonlinear_findings") or {}, error=None)
     except Exception as exc:  # noqa: BLE001 - a crash is a result, never the campaign's end
         rec.update(outcome="crashed", reason=f"{type(exc).__name__}: {exc}", touchdown=None,
                    criteria=_no_touchdown_verdicts(job), events=[], max_abs_de_deg=None,
-                   touchdown_details={}, error=traceback.format_exc())
+                   touchdown_details={}, nonlinear_findings={}, error=traceback.format_exc())
     return _jsonable(rec)
 
 
@@ -76,12 +86,10 @@ def _no_touchdown_verdicts(job: dict) -> dict:
 
 
 def crash_record(job: dict, reason: str) -> dict:
-    rec = {k: job[k] for k in ("run_id", "index", "controller", "plant", "gust_seed",
-                               "dispersions")}
-    rec.update(scenario_hash=scenario_hash(job["scenario"]), scenario=job["scenario"],
-               outcome="crashed", reason=reason, touchdown=None,
+    rec = record_head(job)
+    rec.update(outcome="crashed", reason=reason, touchdown=None,
                criteria=_no_touchdown_verdicts(job), events=[], max_abs_de_deg=None,
-               touchdown_details={}, error=reason)
+               touchdown_details={}, nonlinear_findings={}, error=reason)
     return _jsonable(rec)
 
 
@@ -217,12 +225,15 @@ def run_dask(jobs: list[dict], on_record: OnRecord, address: str) -> None:
 # ---------------------------------------------------------------- the campaign
 def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                  scheduler: str | None = None, batch: bool = False, quiet: bool = False,
-                 progress: bool | None = None) -> dict:
+                 progress: bool | None = None,
+                 finish: Callable[[Campaign, Path, list[dict]], dict] | None = None) -> dict:
     """Fly every missing run of ``camp`` into ``out_dir``; return the statistics.
 
     ``workers``: process-pool size (default ``os.cpu_count()``; 0 = in this process).
     ``scheduler``: a Dask scheduler address instead of the pool. ``batch``: linear-plant PID
-    jobs as one vectorised numpy batch (others go to the pool/Dask).
+    jobs as one vectorised numpy batch (others go to the pool/Dask). ``finish``: what to make
+    of the complete records (default :func:`finish_campaign`: summary, statistics, report; an envelope
+    passes its own).
     """
     from tqdm import tqdm
 
@@ -261,15 +272,15 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                 run_process_pool(todo, on_record, workers or os.cpu_count() or 1)
     except KeyboardInterrupt:
         bar.close()
-        print(f"autoland campaign: interrupted; {len(done)} of {len(jobs)} runs finished and "
+        print(f"autoland: interrupted; {len(done)} of {len(jobs)} runs finished and "
               f"kept in {out_dir}/runs; run the same command again to resume",
               file=sys.stderr)
         raise
     bar.close()
-    return finish(camp, out_dir, [done[j.run_id] for j in jobs])
+    return (finish or finish_campaign)(camp, out_dir, [done[j.run_id] for j in jobs])
 
 
-def finish(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
+def finish_campaign(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
     """Summary CSV, statistics JSON and the report from the complete set of records."""
     from .stats import statistics, write_summary
 

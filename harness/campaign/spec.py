@@ -22,7 +22,21 @@ A campaign YAML::
       dw0_fps:      {dist: normal, mean: 0, std: 2}      # offset added to initial.w_fps (alpha)
       weight_delta_lbs: {dist: uniform, lo: -8000, hi: 8000}   # JSBSim only: ballast at the CG
       cg_delta_in:      {dist: normal, mean: 0, std: 5}        # JSBSim only: CG shift aft (in)
+    on_path: {x_td_cmd_ft: 700}                # optional: place each run on its own glideslope
     outputs: {plots: true, report: true}
+
+``on_path``: each run starts on its own glideslope at the base's ``initial.h_ft`` (before the
+``dh0_ft``/``dx0_ft`` offsets) and its aim point ``glideslope.aim_x_ft`` is placed so that the
+commanded touchdown (where the flare law in force reaches h = 0) is at ``x_td_cmd_ft``, for
+whatever glideslope angle and flare law the run has (see :func:`place_on_path`). Without it a
+dispersed ``gamma_deg`` keeps the base's initial point and aim point.
+
+An envelope (:mod:`.envelope`) is a campaign with *axes*: a grid of cells, each a mapping
+``{axis key: value}`` applied on top of the run's draw. An axis key is a dispersion key (the
+value replaces the draw) or a dotted scenario key (``flare.tau_x_ft``, ``jsbsim.autothrottle``).
+Controllers may be restricted to some axis values (``only: {gamma_deg: [2.75]}``). Run ids are
+``c<cell>-<index>-<controller>-<plant>``; the seeds depend on the index only, so every cell
+flies the same gust seeds and in-cell draws (common random numbers across cells too).
 
 Distributions: ``{dist: constant, value}``, ``{dist: uniform, lo, hi}``,
 ``{dist: normal, mean, std[, lo, hi]}`` (``lo``/``hi`` truncate by resampling-free clipping),
@@ -51,12 +65,13 @@ from typing import Any
 
 import numpy as np
 
-from linear_model.validation import InputError, read_yaml, require_int, require_mapping
+from linear_model.validation import (InputError, read_yaml, require_int, require_mapping,
+                                     require_number)
 
 from ..scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
 
 TOP_KEYS = {"name", "description", "base_scenario", "runs", "seed", "plants", "controllers",
-            "gust_model", "dispersions", "outputs"}
+            "gust_model", "dispersions", "on_path", "outputs"}
 #: Dispersion keys in draw order (do not reorder: it changes every campaign's draws).
 DISPERSION_KEYS = ("w20_fps", "tailwind_fps", "gamma_deg", "dh0_ft", "dx0_ft", "dw0_fps",
                    "weight_delta_lbs", "cg_delta_in")
@@ -149,12 +164,17 @@ class Job:
     scenario: dict  # resolved scenario (what `autoland run` of its YAML flies)
     scenario_file: str
     base_dir: str
+    cell: int | None = None  # envelope cell number (None: a plain campaign)
+    axes: dict = field(default_factory=dict)  # the cell's {axis key: value}
 
     def to_dict(self) -> dict:
-        return {"run_id": self.run_id, "index": self.index, "controller": self.controller,
-                "plant": self.plant, "gust_seed": self.gust_seed,
-                "dispersions": self.dispersions, "scenario": self.scenario,
-                "scenario_file": self.scenario_file, "base_dir": self.base_dir}
+        d = {"run_id": self.run_id, "index": self.index, "controller": self.controller,
+             "plant": self.plant, "gust_seed": self.gust_seed,
+             "dispersions": self.dispersions, "scenario": self.scenario,
+             "scenario_file": self.scenario_file, "base_dir": self.base_dir}
+        if self.cell is not None:
+            d["cell"], d["axes"] = self.cell, self.axes
+        return d
 
 
 @dataclass
@@ -164,7 +184,20 @@ class Campaign:
     base: Scenario
     controllers: list[dict]
     dispersions: dict[str, dict]
+    axes: list[tuple[str, list]] = field(default_factory=list)
     _jobs: list[Job] | None = field(default=None, repr=False)
+
+    @property
+    def cells(self) -> list[dict]:
+        """The grid: every combination of axis values, the first axis varying slowest."""
+        cells: list[dict] = [{}]
+        for key, values in self.axes:
+            cells = [{**c, key: v} for c in cells for v in values]
+        return cells
+
+    def flies(self, controller: dict, cell: dict) -> bool:
+        """Whether ``controller`` flies ``cell`` (its ``only`` restriction)."""
+        return all(cell.get(k) in vs for k, vs in (controller.get("only") or {}).items())
 
     @property
     def name(self) -> str:
@@ -172,7 +205,8 @@ class Campaign:
 
     @property
     def hash(self) -> str:
-        blob = json.dumps({"campaign": self.resolved, "base": self.base.resolved},
+        blob = json.dumps({"campaign": self.resolved, "base": self.base.resolved,
+                           **({"axes": self.axes} if self.axes else {})},
                           sort_keys=True, separators=(",", ":")).encode()
         return hashlib.sha256(blob).hexdigest()
 
@@ -182,11 +216,19 @@ class Campaign:
                 for key in DISPERSION_KEYS if key in self.dispersions}
         return gust_seed_for(seed, index), vals
 
-    def scenario_for(self, index: int, controller: dict, plant: str) -> tuple[dict, int, dict]:
-        """The resolved-scenario mapping of one run (not yet re-validated)."""
+    def scenario_for(self, index: int, controller: dict, plant: str,
+                     cell: dict | None = None) -> tuple[dict, int, dict]:
+        """The resolved-scenario mapping of one run (not yet re-validated).
+
+        Order: the base, the controller and its ``sim`` overrides, the cell's dotted scenario
+        keys, the draws (a cell's dispersion-key values replace them), ``on_path`` placement
+        (it needs the final angle and flare law), then the initial-state offsets.
+        """
         gust_seed, vals = self.draws(index)
+        cell = cell or {}
         raw = copy.deepcopy(self.base.resolved)
-        raw["name"] = run_id(index, controller["name"], plant)
+        raw["name"] = (run_id(index, controller["name"], plant) if not self.axes else
+                       envelope_run_id(self.cells.index(cell), index, controller["name"], plant))
         raw["plant"] = plant
         raw["controller"] = {"type": controller["type"], "params": copy.deepcopy(
             controller["params"])}
@@ -198,6 +240,12 @@ class Campaign:
             p = Path(raw["aircraft"])
             raw["aircraft"] = str(p if p.is_absolute() else
                                   (Path(self.base.file).parent / p).resolve())
+        for key, v in cell.items():
+            if "." in key:
+                section, sub = key.split(".", 1)
+                raw[section][sub] = v
+            else:
+                vals[key] = v
         raw["gusts"]["seed"] = gust_seed
         if self.resolved["gust_model"] is not None:
             raw["gusts"]["model"] = self.resolved["gust_model"]
@@ -207,6 +255,9 @@ class Campaign:
             raw["wind"]["tailwind_fps"] = vals["tailwind_fps"]
         if "gamma_deg" in vals:
             raw["glideslope"]["gamma_deg"] = vals["gamma_deg"]
+        if self.resolved.get("on_path") is not None:
+            place_on_path(raw, self.base.aircraft.condition.vt_fps,
+                          self.resolved["on_path"]["x_td_cmd_ft"])
         for key, ic in (("dh0_ft", "h_ft"), ("dx0_ft", "x_ft"), ("dw0_fps", "w_fps")):
             if key in vals:
                 raw["initial"][ic] = raw["initial"][ic] + vals[key]
@@ -216,22 +267,59 @@ class Campaign:
         return raw, gust_seed, vals
 
     def jobs(self) -> list[Job]:
-        """Every (index, controller, plant) of the campaign, in run_id order."""
+        """Every (cell, index, controller, plant) of the campaign, in run_id order."""
         if self._jobs is None:
             out = []
             base_dir = str(Path(self.base.file).parent)
-            for i in range(self.resolved["runs"]):
-                for c in self.controllers:
-                    for p in self.resolved["plants"]:
-                        raw, gs, vals = self.scenario_for(i, c, p)
-                        out.append(Job(run_id(i, c["name"], p), i, c["name"], p, gs, vals, raw,
-                                       self.base.file, base_dir))
+            cells = self.cells
+            for n, cell in enumerate(cells):
+                for i in range(self.resolved["runs"]):
+                    for c in self.controllers:
+                        if not self.flies(c, cell):
+                            continue
+                        for p in self.resolved["plants"]:
+                            raw, gs, vals = self.scenario_for(i, c, p, cell)
+                            out.append(Job(raw["name"], i, c["name"], p, gs, vals, raw,
+                                           self.base.file, base_dir,
+                                           n if self.axes else None, dict(cell)))
             self._jobs = out
         return self._jobs
 
 
+def place_on_path(raw: dict, v_fps: float, x_td_cmd_ft: float) -> None:
+    """Put a run's initial point on its glideslope and its commanded touchdown at
+    ``x_td_cmd_ft`` (in place, on a raw scenario mapping).
+
+    With ``gamma`` the angle, ``h_f`` the flare engagement height (``flare.h_f_ft``, or the
+    tangent height ``tau_x (V tan gamma + hdot_TD) / V`` of a fixed ``tau_x``), the flare starts
+    at ``x_f = x_aim - h_f / tan gamma`` and the law reaches h = 0 at
+    ``x_TD = x_f + tau_x ln(V tan gamma / -hdot_TD)`` (FACTS section 2), so
+    ``x_aim = x_TD,cmd - (x_TD - x_aim)``; the initial ``x = x_aim - h_0 / tan gamma``.
+    The arithmetic is :class:`linear_model.commands.FlareLaw`'s (one place for the flare law).
+    """
+    from linear_model.commands import CommandGenerator, FlareLaw
+
+    g, f = raw["glideslope"], raw["flare"]
+    gamma = float(g["gamma_deg"])
+    tan_g = math.tan(math.radians(gamma))
+    if v_fps * tan_g <= -f["hdot_td_fps"]:
+        return  # parse_scenario names the key (a glideslope too shallow for the flare)
+    gen = CommandGenerator(gamma_deg=gamma, v_fps=v_fps, h_f_ft=f["h_f_ft"],
+                           hdot_td_fps=f["hdot_td_fps"], tau_x_ft=f["tau_x_ft"])
+    h_f = gen.flare_height_ft(gamma)
+    law = FlareLaw(gamma_deg=gamma, v_fps=v_fps, h_f_ft=h_f, hdot_td_fps=f["hdot_td_fps"],
+                   x_f_ft=-h_f / tan_g, tau_x_ft=f["tau_x_ft"])
+    aim = float(x_td_cmd_ft) - law.x_td_ft  # law.x_td_ft is x_TD - x_aim (aim at 0)
+    g["aim_x_ft"] = aim
+    raw["initial"]["x_ft"] = aim - float(raw["initial"]["h_ft"]) / tan_g
+
+
 def run_id(index: int, controller: str, plant: str) -> str:
     return f"{index:06d}-{controller}-{plant}"
+
+
+def envelope_run_id(cell: int, index: int, controller: str, plant: str) -> str:
+    return f"c{cell:03d}-{index:06d}-{controller}-{plant}"
 
 
 def load_campaign(path: str | Path) -> Campaign:
@@ -242,8 +330,12 @@ def load_campaign(path: str | Path) -> Campaign:
     return parse_campaign(raw, file=file, base_dir=p.parent, stem=p.stem)
 
 
-def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign") -> Campaign:
-    raw = require_mapping(raw if raw is not None else {}, file=file, key="", allowed=TOP_KEYS,
+def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign",
+                   axes: Any = None, extra_keys: frozenset = frozenset()) -> Campaign:
+    """Validate a campaign mapping (an envelope passes its raw ``axes`` and the top-level keys
+    it handles itself as ``extra_keys``; those are not looked at here)."""
+    raw = require_mapping(raw if raw is not None else {}, file=file, key="",
+                          allowed=TOP_KEYS | set(extra_keys),
                           required={"base_scenario", "runs", "seed", "controllers"})
     r: dict[str, Any] = {}
     r["name"] = raw.get("name", stem)
@@ -270,14 +362,18 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         raise InputError(file, "plants", f"a non-empty list of distinct plants from {PLANTS}",
                          plants)
     r["plants"] = list(plants)
+    disp_raw = raw.get("dispersions", {}) or {}
+    require_mapping(disp_raw, file=file, key="dispersions", allowed=set(DISPERSION_KEYS))
+    axis_list = parse_axes(axes, base, file=file, dispersed=set(disp_raw)) if axes is not None \
+        else []
     ctrls = raw["controllers"]
     if not isinstance(ctrls, list) or not ctrls:
         raise InputError(file, "controllers", "a non-empty list of {name, type, params}", ctrls)
     controllers, names = [], set()
     for n, c in enumerate(ctrls):
         k = f"controllers[{n}]"
-        require_mapping(c, file=file, key=k, allowed={"name", "type", "params", "sim"},
-                        required={"type"})
+        require_mapping(c, file=file, key=k, allowed={"name", "type", "params", "sim"}
+                        | ({"only"} if axes is not None else set()), required={"type"})
         if c["type"] not in CONTROLLERS:
             raise InputError(file, f"{k}.type", f"one of {list(CONTROLLERS)}", c["type"])
         name = c.get("name", c["type"])
@@ -291,14 +387,15 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
             raise InputError(file, f"{k}.params", "a mapping", params)
         sim = c.get("sim", {}) or {}
         require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
-        controllers.append({"name": name, "type": c["type"], "params": params, "sim": sim})
+        entry = {"name": name, "type": c["type"], "params": params, "sim": sim}
+        if "only" in c:
+            entry["only"] = parse_only(c["only"], axis_list, file=file, key=f"{k}.only")
+        controllers.append(entry)
     r["controllers"] = controllers
     gm = raw.get("gust_model")
     if gm is not None and gm not in ("none", "dryden1", "dryden2"):
         raise InputError(file, "gust_model", "one of none, dryden1, dryden2", gm)
     r["gust_model"] = gm
-    disp_raw = raw.get("dispersions", {}) or {}
-    require_mapping(disp_raw, file=file, key="dispersions", allowed=set(DISPERSION_KEYS))
     disp = {k: parse_dist(disp_raw[k], file=file, key=f"dispersions.{k}")
             for k in DISPERSION_KEYS if k in disp_raw}
     for k in JSBSIM_ONLY:
@@ -307,32 +404,107 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
                 raise InputError(file, f"dispersions.{k}", "plants to include jsbsim",
                                  r["plants"])
     r["dispersions"] = disp
+    op = raw.get("on_path")
+    if op is not None:
+        require_mapping(op, file=file, key="on_path", allowed={"x_td_cmd_ft"},
+                        required={"x_td_cmd_ft"})
+        op = {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
+                                            key="on_path.x_td_cmd_ft", lo=-5000, hi=5000)}
+    r["on_path"] = op
     o = raw.get("outputs", {}) or {}
     require_mapping(o, file=file, key="outputs", allowed={"plots", "report"})
     for k in ("plots", "report"):
         if not isinstance(o.get(k, True), bool):
             raise InputError(file, f"outputs.{k}", "true or false", o[k])
     r["outputs"] = {"plots": o.get("plots", True), "report": o.get("report", True)}
-    camp = Campaign(file=file, resolved=r, base=base, controllers=controllers, dispersions=disp)
+    camp = Campaign(file=file, resolved=r, base=base, controllers=controllers, dispersions=disp,
+                    axes=axis_list)
     validate_up_front(camp)
     return camp
+
+
+def axis_key_exists(key: str, base: Scenario) -> bool:
+    """A dispersion key, or ``section.key`` of the base scenario's resolved mapping (any
+    JSBSim option for ``jsbsim.<option>``)."""
+    if key in DISPERSION_KEYS:
+        return True
+    if key.count(".") != 1:
+        return False
+    section, sub = key.split(".")
+    if section == "jsbsim":
+        from ..jsbsim_plant import JSBSIM_OPTION_DEFAULTS
+
+        return sub in JSBSIM_OPTION_DEFAULTS
+    if section in ("controller", "sim", "outputs", "checks", "compare", "golden"):
+        return False  # per-controller (controllers[n].sim) or not part of the flight
+    sec = base.resolved.get(section)
+    return isinstance(sec, dict) and sub in sec
+
+
+def parse_axes(raw: Any, base: Scenario, *, file: str, dispersed: set) -> list[tuple[str, list]]:
+    """Validate an envelope's ``axes`` mapping: ``{key: [value, ...]}`` in file order."""
+    if not isinstance(raw, dict) or not raw:
+        raise InputError(file, "axes", "a non-empty mapping {key: [values]}", raw)
+    out = []
+    for key, values in raw.items():
+        k = f"axes.{key}"
+        if not isinstance(key, str) or not axis_key_exists(key, base):
+            raise InputError(file, k, f"a dispersion key ({', '.join(DISPERSION_KEYS)}) or "
+                             "section.key of the scenario (e.g. flare.tau_x_ft, "
+                             "jsbsim.autothrottle)", "no such key")
+        if key in dispersed:
+            raise InputError(file, k, "a key that is not also under dispersions", key)
+        if not isinstance(values, list) or not values:
+            raise InputError(file, k, "a non-empty list of values", values)
+        for n, v in enumerate(values):
+            if key in DISPERSION_KEYS:
+                _num(v, file, f"{k}[{n}]")
+            elif not (v is None or isinstance(v, (bool, int, float, str))):
+                raise InputError(file, f"{k}[{n}]", "a number, true/false, a string or null", v)
+        if len({json.dumps(v) for v in values}) != len(values):
+            raise InputError(file, k, "distinct values", values)
+        out.append((key, [float(v) if key in DISPERSION_KEYS else v for v in values]))
+    return out
+
+
+def parse_only(raw: Any, axes: list[tuple[str, list]], *, file: str, key: str) -> dict:
+    """A controller's ``only: {axis key: [values]}``: the cells it flies."""
+    names = dict(axes)
+    require_mapping(raw, file=file, key=key, allowed=set(names))
+    out = {}
+    for a, vs in raw.items():
+        if not isinstance(vs, list) or not vs:
+            raise InputError(file, f"{key}.{a}", f"a non-empty list of values of axes.{a}", vs)
+        for v in vs:
+            if v not in names[a]:
+                raise InputError(file, f"{key}.{a}", f"values of axes.{a} {names[a]}", v)
+        out[a] = list(vs)
+    return out
 
 
 def validate_up_front(camp: Campaign) -> None:
     """Refuse invalid input before anything flies.
 
     Parsing every run's scenario costs ~7 ms each, so instead: every controller and plant are
-    checked on index 0, and each dispersed key at the smallest and the largest value the
+    checked on index 0 of the first cell it flies, every axis value with the other axes at
+    their first value, and each dispersed key at the smallest and the largest value the
     campaign actually draws (the scenario's checks on these keys are bounds, monotone in the
-    value), with an error naming the campaign file and ``dispersions.<key>``.
+    value), with an error naming the campaign file and ``controllers[n]``, ``axes.<key>`` or
+    ``dispersions.<key>``.
     """
     from ..controllers import build_controller
     from ..runner import hold_steps
 
     file = camp.file
     base_dir = Path(camp.base.file).parent
+    cells = camp.cells
+    plant0 = camp.resolved["plants"][0]
     for n, c in enumerate(camp.controllers):
-        raw, _, _ = camp.scenario_for(0, c, camp.resolved["plants"][0])
+        mine = [cell for cell in cells if camp.flies(c, cell)]
+        if not mine:
+            raise InputError(file, f"controllers[{n}].only", "values that leave at least one "
+                             "cell to fly", c.get("only"))
+        raw, _, _ = camp.scenario_for(0, c, plant0, mine[0])
         try:
             sc = parse_scenario(raw, file=file, base_dir=base_dir)
             ctrl = build_controller(sc.resolved["controller"], aircraft=sc.aircraft,
@@ -341,7 +513,26 @@ def validate_up_front(camp: Campaign) -> None:
         except InputError as exc:
             raise InputError(file, f"controllers[{n}]: {exc.key}", exc.expected,
                              exc.found) from None
-    if "jsbsim" in camp.resolved["plants"]:
+    c0 = camp.controllers[0]
+
+    def check(raw: dict, plant: str, key: str, value: Any) -> None:
+        try:
+            parse_scenario(raw, file=file, base_dir=base_dir)
+            if plant == "jsbsim":
+                from ..jsbsim_plant import resolve_jsbsim_options
+
+                resolve_jsbsim_options(raw["jsbsim"], scenario_file=file)
+        except InputError as exc:
+            raise InputError(file, key, f"values giving a valid scenario ({exc.key}: "
+                             f"{exc.expected})", value) from None
+
+    first = {k: vs[0] for k, vs in camp.axes}
+    for k, vs in camp.axes:
+        for v in vs:
+            for plant in camp.resolved["plants"]:
+                raw, _, _ = camp.scenario_for(0, c0, plant, {**first, k: v})
+                check(raw, plant, f"axes.{k}", v)
+    if "jsbsim" in camp.resolved["plants"] and not camp.axes:
         from ..jsbsim_plant import resolve_jsbsim_options
 
         resolve_jsbsim_options(camp.base.resolved["jsbsim"], scenario_file=camp.base.file)
@@ -351,23 +542,13 @@ def validate_up_front(camp: Campaign) -> None:
     for i in range(camp.resolved["runs"]):
         for k, v in camp.draws(i)[1].items():
             values[k].append(v)
-    c0 = camp.controllers[0]
     for k, vs in values.items():
-        plant = "jsbsim" if k in JSBSIM_ONLY else camp.resolved["plants"][0]
+        plant = "jsbsim" if k in JSBSIM_ONLY else plant0
         for v in (min(vs), max(vs)):
             saved = camp.dispersions
             camp.dispersions = {k: {"dist": "constant", "value": v}}
             try:
-                raw, _, _ = camp.scenario_for(0, c0, plant)
+                raw, _, _ = camp.scenario_for(0, c0, plant, cells[0])
             finally:
                 camp.dispersions = saved
-            try:
-                parse_scenario(raw, file=file, base_dir=base_dir)
-                if plant == "jsbsim":
-                    from ..jsbsim_plant import resolve_jsbsim_options
-
-                    resolve_jsbsim_options(raw["jsbsim"], scenario_file=file)
-            except InputError as exc:
-                raise InputError(file, f"dispersions.{k}",
-                                 f"values giving a valid scenario ({exc.key}: {exc.expected})",
-                                 v) from None
+            check(raw, plant, f"dispersions.{k}", v)
