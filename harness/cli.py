@@ -102,6 +102,12 @@ def cmd_rerun(args) -> int:
     return run_it(args)
 
 
+def cmd_envelope(args) -> int:
+    from .campaign.cli import cmd_envelope as run_it
+
+    return run_it(args)
+
+
 #: The main job: the Fig. 8 scenario (online glideslope change, DHP) on both plants, with
 #: the DHP checkpoint it flies trained first when it is missing.
 DEMO_SCENARIO = REPO / "scenarios" / "paper_fig8_dhp_gs_change.yaml"
@@ -176,6 +182,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .campaign.cli import add_campaign_parsers
 
     add_campaign_parsers(sub, cmd_campaign, cmd_rerun)
+    from .campaign.cli import add_envelope_parser
+
+    add_envelope_parser(sub, cmd_envelope)
 
     fg = sub.add_parser("figure", help="paper figures made of several runs (fig7)")
     fg.add_argument("name", choices=["fig7"])

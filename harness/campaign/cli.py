@@ -1,5 +1,5 @@
-"""The ``campaign`` and ``rerun`` subcommands (argument parsing lives here; harness/cli.py
-only registers them)."""
+"""The ``campaign``, ``rerun`` and ``envelope`` subcommands (argument parsing lives here;
+harness/cli.py only registers them)."""
 
 from __future__ import annotations
 
@@ -66,3 +66,39 @@ def cmd_rerun(args) -> int:
         print(f"scenario: {res['scenario']}")
         print(f"log: {res['files']['csv']}")
     return 0 if res["matches_record"] else 1
+
+
+def add_envelope_parser(sub, cmd_envelope) -> None:
+    e = sub.add_parser("envelope", help="validity envelope: where the linear prediction holds "
+                       "on JSBSim (grid of cells, resumable)")
+    e.add_argument("envelope", help="envelope YAML file")
+    e.add_argument("--out", help="output folder (default envelopes_out/<name>[_seeds<N>])")
+    e.add_argument("--workers", type=int,
+                   help="local processes (default: os.cpu_count(); 0 = in this process)")
+    e.add_argument("--scheduler", metavar="ADDRESS",
+                   help="Dask scheduler, e.g. tcp://host:8786, instead of the local pool")
+    e.add_argument("--seeds", type=int, metavar="N", help="seeds per cell (overrides the file)")
+    e.add_argument("--json", action="store_true", help="print envelope.json")
+    e.add_argument("--quiet", action="store_true", help="no progress bar")
+    e.set_defaults(func=cmd_envelope)
+
+
+def cmd_envelope(args) -> int:
+    from .envelope import finish_envelope, load_envelope, verdict_text
+    from .execute import run_campaign
+
+    if args.workers is not None and args.workers < 0:
+        raise InputError("<command line>", "--workers", "an integer >= 0", args.workers)
+    camp = load_envelope(args.envelope, seeds=args.seeds)
+    default = camp.name + ("" if args.seeds is None else f"_seeds{args.seeds}")
+    out = Path(args.out) if args.out else Path("envelopes_out") / default
+    res = run_campaign(camp, out, workers=args.workers, scheduler=args.scheduler,
+                       quiet=args.quiet, finish=finish_envelope)
+    if args.json:
+        print(json.dumps(res, indent=2, default=float))
+    else:
+        print(verdict_text(res))
+        print(f"envelope: {res['files']['envelope_json']}")
+        if "report_html" in res["files"]:
+            print(f"report: {res['files']['report_html']}")
+    return 0
