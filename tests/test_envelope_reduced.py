@@ -50,7 +50,9 @@ def test_common_random_numbers_across_plants_and_cells(tmp_path):
     recs = [json.loads(p.read_text()) for p in sorted((out / "runs").glob("*.json"))]
     by_index = {}
     for r in recs:
-        by_index.setdefault(r["index"], set()).add((r["gust_seed"], r["dispersions"]["dh0_ft"]))
+        by_index.setdefault(r["index"], set()).add((r["gust_seed"], r["scenario"]["gusts"]["seed"],
+                                                    r["dispersions"]["dh0_ft"],
+                                                    r["scenario"]["initial"]["h_ft"]))
         assert r["run_id"].startswith(f"c{r['cell']:03d}-{r['index']:06d}-pid-")
         assert r["scenario"]["glideslope"]["gamma_deg"] == r["axes"]["gamma_deg"]
         assert r["scenario"]["gusts"]["w20_fps"] == r["axes"]["w20_fps"]

@@ -99,3 +99,19 @@ def test_causes_in_priority_order():
         == "stall_pitch_limit"
     assert run_cause(_rec("failed", "nose gear first ground strike at t = 9 s")) \
         == "stall_pitch_limit"
+
+
+def test_wind_tolerance_is_the_largest_w20_below_which_every_run_lands():
+    from types import SimpleNamespace
+
+    from harness.campaign.envelope import wind_tolerance
+
+    w20s = [0.0, 10.0, 25.0, 50.0]
+    landed = {2.75: [5, 5, 4, 5],   # 25 loses one: tolerance 10, although 50 lands all
+              7.0: [4, 5, 5, 5]}    # not even calm: None
+    camp = SimpleNamespace(axes=[("gamma_deg", [2.75, 7.0]), ("w20_fps", w20s)])
+    cells = [{"axes": {"gamma_deg": g, "w20_fps": w},
+              "controllers": {"pid": {"plants": {"jsbsim": {"landed": k, "n": 5}}}}}
+             for g, ks in landed.items() for w, k in zip(w20s, ks)]
+    got = {w["axes"]["gamma_deg"]: w["w20_tolerance_fps"] for w in wind_tolerance(camp, cells)}
+    assert got == {2.75: 10.0, 7.0: None}

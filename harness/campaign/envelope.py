@@ -67,7 +67,8 @@ MAX_SEEDS = 100_000
 CAUSES = {
     "stall_pitch_limit": "failed on stall, the pitch limits or a nose-gear-first contact",
     "idle_thrust_speedbrake": "speedbrake deployed, or throttle at idle > 1 s on the glideslope",
-    "airspeed_excess": "airspeed >= 10 ft/s above the reference (thrust not cancelling u)",
+    "airspeed_excess": "airspeed >= 10 ft/s above the reference (a gust or thrust not "
+                       "cancelling u: the linear model holds V)",
     "elevator_limit": "elevator at its position limit >= 5 % or rate limit >= 10 % of the "
                       "airborne time",
     "airspeed_bleed_flare": "touchdown airspeed >= 5 ft/s below the reference (flare retard)",

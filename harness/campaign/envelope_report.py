@@ -106,10 +106,45 @@ def plot_verdict(payload: dict, fixed: dict, path: Path, suffix: str) -> None:
     plt.close(fig)
 
 
+def verdict_markdown(payload: dict) -> str:
+    """Per controller (and value of any further axis), a rows x columns Markdown table: in
+    each cell the landings on the linear model and on JSBSim and the verdict, or the dominant
+    cause with its count where it breaks."""
+    maps = payload["maps"]
+    out = []
+    for fixed in _slices(payload):
+        rows, cols, g = _grid(payload, fixed, lambda cs: cs)
+        for name, grid in g.items():
+            extra = "".join(f", {k} = {v}" for k, v in fixed.items())
+            out.append(f"**{name}**{extra} (linear landed / JSBSim landed: verdict; rows "
+                       f"{maps['rows']}, columns {maps['columns']})\n")
+            out.append("| " + " | ".join([maps["rows"]] + [f"{c:g}" if isinstance(c, float)
+                                                            else str(c) for c in cols]) + " |")
+            out.append("|" + "---|" * (len(cols) + 1))
+            for r, line in zip(rows, grid):
+                if all(cs is None for cs in line):
+                    continue
+                cells = []
+                for cs in line:
+                    if cs is None:
+                        cells.append("")
+                        continue
+                    lin, jsb = cs["plants"]["linear"], cs["plants"]["jsbsim"]
+                    v = "holds" if cs["verdict"] == "holds" else \
+                        f"{CAUSE_LABELS[cs['cause']]} {cs['cause_count']}"
+                    cells.append(f"{lin['landed']} / {jsb['landed']}: {v}")
+                out.append("| " + " | ".join([f"{r:g}" if isinstance(r, float) else str(r)]
+                                             + cells) + " |")
+            out.append("")
+    return "\n".join(out)
+
+
 def write_envelope_report(camp, out_dir: Path, payload: dict, *, html: bool = True) -> dict:
     from ..report import _CSS, _e, _n, _table
 
     files: dict[str, Path] = {}
+    files["verdicts_md"] = out_dir / "verdicts.md"
+    write_atomic(files["verdicts_md"], verdict_markdown(payload))
     for n, fixed in enumerate(_slices(payload)):
         tag = "" if not fixed else f"_s{n}"
         suffix = "" if not fixed else " [" + ", ".join(f"{k} = {v}" for k, v in
@@ -131,6 +166,8 @@ def write_envelope_report(camp, out_dir: Path, payload: dict, *, html: bool = Tr
                  f"tolerances {_e(tol)}. {_e(payload['verdict_rule'])}.</p>",
                  "<h2>Maps</h2>"]
         for k, f in files.items():
+            if not k.endswith("_png"):
+                continue
             parts.append(f"<figure><img alt='{_e(k)}' src='{_e(Path(f).name)}'>"
                          f"<figcaption>{_e(Path(f).name)}</figcaption></figure>")
         parts.append("<h2>Verdicts</h2>")
