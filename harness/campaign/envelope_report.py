@@ -6,6 +6,7 @@ holds/breaks with the cause written in breaking cells, over the envelope's two m
 from __future__ import annotations
 
 import itertools
+import json
 from pathlib import Path
 
 import numpy as np
@@ -47,7 +48,8 @@ def _label(k: str) -> str:
 def _axes_grid(plt, n: int):
     ncol = min(n, 2)
     nrow = (n + ncol - 1) // ncol
-    fig, axs = plt.subplots(nrow, ncol, figsize=(5.2 * ncol, 3.6 * nrow), squeeze=False)
+    fig, axs = plt.subplots(nrow, ncol, figsize=(5.2 * ncol, 3.6 * nrow), squeeze=False,
+                            layout="constrained")
     for ax in axs.flat[n:]:
         ax.set_visible(False)
     return fig, list(axs.flat[:n])
@@ -101,7 +103,6 @@ def plot_verdict(payload: dict, fixed: dict, path: Path, suffix: str) -> None:
         ax.set_title(f"{name}: holds (green) / breaks (red, dominant cause)", fontsize=9)
     fig.suptitle(f"{payload['envelope']}: does the linear prediction hold on JSBSim?{suffix}",
                  fontsize=10)
-    fig.tight_layout()
     fig.savefig(path, dpi=72)
     plt.close(fig)
 
@@ -136,6 +137,25 @@ def verdict_markdown(payload: dict) -> str:
                 out.append("| " + " | ".join([f"{r:g}" if isinstance(r, float) else str(r)]
                                              + cells) + " |")
             out.append("")
+    wt = payload["wind_tolerance"]
+    if wt:
+        groups = list(dict.fromkeys((w["controller"], w["plant"]) for w in wt))
+        rests = list(dict.fromkeys(json.dumps(w["axes"]) for w in wt))
+        val = {(w["controller"], w["plant"], json.dumps(w["axes"])): w["w20_tolerance_fps"]
+               for w in wt}
+        out.append("**Wind tolerance**: largest W20 (ft/s) with every run of the cell and of "
+                   "the calmer cells landed (-: not even the calmest)\n")
+        out.append("| " + " | ".join(["cell"] + [f"{c} {p}" for c, p in groups]) + " |")
+        out.append("|" + "---|" * (len(groups) + 1))
+        for r in rests:
+            label = ", ".join(f"{v:g}" if isinstance(v, float) else str(v)
+                              for v in json.loads(r).values())
+            cells = []
+            for c, p in groups:
+                v = val.get((c, p, r), "")
+                cells.append("" if v == "" else "-" if v is None else f"{v:g}")
+            out.append("| " + " | ".join([label] + cells) + " |")
+        out.append("")
     return "\n".join(out)
 
 
