@@ -292,7 +292,7 @@ def finish_envelope(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
                "seeds_per_cell": env["seeds"], "axes": env["axes"], "maps": env["maps"],
                "tolerances": env["tolerances"],
                "base_scenario": camp.resolved["base_scenario"],
-               "on_path": camp.resolved["on_path"],
+               "on_path": camp.resolved.get("on_path"),
                "controllers": camp.controllers, "n_runs": len(records),
                "intervals": {"landing_fraction": "two-sided 95 % Clopper-Pearson",
                              "paired_difference": "95 % Student-t interval of the mean"},

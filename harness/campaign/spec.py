@@ -408,9 +408,10 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     if op is not None:
         require_mapping(op, file=file, key="on_path", allowed={"x_td_cmd_ft"},
                         required={"x_td_cmd_ft"})
-        op = {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
-                                            key="on_path.x_td_cmd_ft", lo=-5000, hi=5000)}
-    r["on_path"] = op
+        # only when given, so the hash of a campaign without it is what it was before
+        r["on_path"] = {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
+                                                      key="on_path.x_td_cmd_ft", lo=-5000,
+                                                      hi=5000)}
     o = raw.get("outputs", {}) or {}
     require_mapping(o, file=file, key="outputs", allowed={"plots", "report"})
     for k in ("plots", "report"):
