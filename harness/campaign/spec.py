@@ -331,11 +331,10 @@ def load_campaign(path: str | Path) -> Campaign:
 
 
 def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign",
-                   axes: Any = None, extra_keys: frozenset = frozenset()) -> Campaign:
-    """Validate a campaign mapping (an envelope passes its raw ``axes`` and the top-level keys
-    it handles itself as ``extra_keys``; those are not looked at here)."""
-    raw = require_mapping(raw if raw is not None else {}, file=file, key="",
-                          allowed=TOP_KEYS | set(extra_keys),
+                   axes: Any = None) -> Campaign:
+    """Validate a campaign mapping; an envelope (:mod:`.envelope`) passes its raw ``axes``,
+    which also allows ``controllers[n].only``."""
+    raw = require_mapping(raw if raw is not None else {}, file=file, key="", allowed=TOP_KEYS,
                           required={"base_scenario", "runs", "seed", "controllers"})
     r: dict[str, Any] = {}
     r["name"] = raw.get("name", stem)
