@@ -25,7 +25,8 @@ def build_controller(spec: dict, *, aircraft: Aircraft, scenario_file: str) -> C
         return build_pid(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
     from . import controllers_optimal  # torch is only imported when a learnt controller is asked
 
-    builder = {"lqr": controllers_optimal.build_lqr, "dhp": controllers_optimal.build_dhp}[kind]
+    builder = {"lqr": controllers_optimal.build_lqr, "dhp": controllers_optimal.build_dhp,
+               "dhp_adaptive": controllers_optimal.build_dhp_adaptive}[kind]
     return builder(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
 
 

@@ -14,6 +14,9 @@
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
 different sha256, or different derivatives or airspeed, from the one it was trained on,
 unless ``allow_model_mismatch: true``.
+
+``dhp_adaptive`` params: those of ``dhp`` plus the online-adaptation options of
+:func:`build_dhp_adaptive` (README "Online adaptation").
 """
 
 from __future__ import annotations
@@ -97,3 +100,42 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
     return DHPController(model_for_aircraft(aircraft),
                          {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
                          with_gamma=(meta["kind"] == "multi"))
+
+
+def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
+    """Online (incremental-model) DHP from a checkpoint, see :mod:`linear_model.dhp.adaptive`.
+
+    ``params``: ``checkpoint`` and ``allow_model_mismatch`` as for ``dhp``, plus every key of
+    :data:`linear_model.dhp.adaptive.ADAPTIVE_DEFAULTS` (optional, validated here).
+    """
+    from linear_model.dhp.adaptive import ADAPTIVE_DEFAULTS, LAYERS, AdaptiveDHPController
+
+    params = params or {}
+    require_mapping(params, file=scenario_file, key="controller.params",
+                    allowed={"checkpoint", "allow_model_mismatch"} | set(ADAPTIVE_DEFAULTS),
+                    required={"checkpoint"})
+    base = build_dhp({k: params[k] for k in ("checkpoint", "allow_model_mismatch")
+                      if k in params}, aircraft=aircraft, scenario_file=scenario_file)
+    key = lambda k: f"controller.params.{k}"  # noqa: E731
+    num = lambda k, **b: require_number(params.get(k, ADAPTIVE_DEFAULTS[k]),  # noqa: E731
+                                        file=scenario_file, key=key(k), **b)
+    opts = {"forgetting": num("forgetting", lo=0.5, hi=1.0),
+            "rls_p0": num("rls_p0", lo=0.0, lo_open=True, hi=1e6),
+            "lr_critic": num("lr_critic", lo=0.0, hi=10.0),
+            "lr_action": num("lr_action", lo=0.0, hi=10.0)}
+    for k in ("max_step", "max_model_step", "model_bound", "critic_bound", "gain_bound"):
+        opts[k] = num(k, lo=0.0, lo_open=True, hi=100.0)
+    for k in ("adapt_action", "adapt_critic"):
+        v = params.get(k, ADAPTIVE_DEFAULTS[k])
+        if not isinstance(v, list) or any(not isinstance(x, str) or x not in LAYERS for x in v) \
+                or len(set(v)) != len(v):
+            raise InputError(scenario_file, key(k), f"a list of distinct names from {list(LAYERS)}",
+                             v)
+        opts[k] = list(v)
+    meta, nets = load(resolve(params["checkpoint"]))
+    w, e = meta["weights"], aircraft.elevator
+    return AdaptiveDHPController(base.model, nets, period_s=base.period_s,
+                                 weights=(w["a1"], w["a2"], w["a3"]),
+                                 with_gamma=base.with_gamma, options=opts,
+                                 de_limits_deg=(e.min_deg - aircraft.trim.elevator_deg,
+                                                e.max_deg - aircraft.trim.elevator_deg))

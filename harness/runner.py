@@ -4,7 +4,9 @@ The loop runs at ``sim.controller_period_s`` (commands, log, plant advance); a c
 its own design sample time (``period_s``: LQR and DHP at 1 s) is called every k-th period and
 its output held. Each row of the log is the state at ``t_k`` together with the command, the
 elevator and the gust applied over ``[t_k, t_k + period)``; the last row is the state at the
-end (touchdown, failure or time limit). The plant sub-steps internally.
+end (touchdown, failure or time limit). The plant sub-steps internally. A plant and a
+controller may each add log columns (``extra_columns`` with ``extras()``, plant's first) and a
+controller its own summary entries (``info()``).
 """
 
 from __future__ import annotations
@@ -113,7 +115,8 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     ug, wg = gusts.ug_fps, gusts.wg_fps
 
     plant = make_plant(plant_name, scenario)
-    columns = CORE_COLUMNS + tuple(plant.extra_columns)
+    columns = CORE_COLUMNS + tuple(plant.extra_columns) + tuple(
+        getattr(controller, "extra_columns", ()))
     rows: list[tuple] = []
     reason = ""
     set_mode = getattr(plant, "set_mode", None)
@@ -147,7 +150,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
                     break
             # After touchdown (rollout) the elevator is held and the air is calm.
             ug_k, wg_k = (float(ug[k]), float(wg[k])) if contact is None else (0.0, 0.0)
-            rows.append(_row(s, de_cmd, cmd, ug_k, wg_k, plant))
+            rows.append(_row(s, de_cmd, cmd, ug_k, wg_k, plant, controller))
             event = plant.advance(de_cmd, ug_k, wg_k, period)
             s = plant.state
             k += 1
@@ -163,7 +166,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
             reason = _diverged(s, stop)
             if reason:
                 break
-        rows.append(_row(s, de_cmd, cmd, 0.0, 0.0, plant))
+        rows.append(_row(s, de_cmd, cmd, 0.0, 0.0, plant, controller))
         info = plant.info()
         details = getattr(plant, "touchdown_details", dict)()
     finally:
@@ -181,6 +184,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
         "events": [{"t_s": t, "event": name, "x_ft": x, "h_ft": h}
                    for (t, name, x, h) in commands.events],
         "controller": controller.name,
+        **(controller.info() if hasattr(controller, "info") else {}),
         "max_abs_de_deg": max((abs(row[9]) for row in rows), default=0.0),
     }
     result = RunResult(scenario, plant_name, columns, rows, summary, info)
@@ -188,7 +192,9 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     return result
 
 
-def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant) -> tuple:
+def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant, controller) -> tuple:
+    # A controller may log its own columns (``extra_columns`` / ``extras()``), after the plant's.
+    extras = controller.extras() if hasattr(controller, "extra_columns") else ()
     return (s.t_s, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps, s.dtheta_deg,
             de_cmd, s.de_deg, cmd.h_cmd_ft, cmd.hdot_cmd_fps, cmd.mode, cmd.gamma_gs_deg, ug, wg
-            ) + tuple(plant.extras())
+            ) + tuple(plant.extras()) + tuple(extras)

@@ -32,7 +32,7 @@ from .criteria import resolve_criteria
 from .plants import InitialState
 
 PLANTS = ("linear", "jsbsim")
-CONTROLLERS = ("pid", "lqr", "dhp")
+CONTROLLERS = ("pid", "lqr", "dhp", "dhp_adaptive")
 GUST_MODELS = ("none", "dryden1", "dryden2")
 
 #: Every key a scenario may have, with its default. ``None`` means "no default / optional".

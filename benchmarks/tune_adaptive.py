@@ -1,0 +1,84 @@
+"""The sweep that chose the ``dhp_adaptive`` defaults (issue 11), on tuning draws only.
+
+    python benchmarks/tune_adaptive.py [--runs 40] [--workers 2] [--out runs/tune_adaptive]
+
+Flies ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` with its campaign seed replaced by
+``TUNE_SEED`` (2026; the committed campaign uses 1997, so no campaign draw is seen here) and
+``--runs`` draws, once per candidate option set (frozen flown once, shared), and prints the
+issue's target figures per candidate (:mod:`adaptive_targets`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT / "benchmarks"))
+
+from adaptive_targets import load_records, targets  # noqa: E402
+
+from harness.campaign.execute import run_campaign  # noqa: E402
+from harness.campaign.spec import parse_campaign  # noqa: E402
+from linear_model.validation import read_yaml  # noqa: E402
+
+TUNE_SEED = 2026
+CAMPAIGN = ROOT / "campaigns" / "adaptive_vs_frozen_jsbsim.yaml"
+#: Candidate option sets (added to the campaign's dhp_adaptive params).
+CANDIDATES = {
+    "default": {},
+    "lr_0p001": {"lr_critic": 0.001, "lr_action": 0.001},
+    "lr_0p05": {"lr_critic": 0.05, "lr_action": 0.05},
+    "action_only": {"lr_critic": 0.0},
+    "all_layers": {"adapt_action": ["hidden", "output", "skip"],
+                   "adapt_critic": ["hidden", "output", "skip"]},
+    "forget_0p9": {"forgetting": 0.9},
+}
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=40)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out", default="runs/tune_adaptive")
+    ap.add_argument("--only", nargs="*", help="candidate names to fly (default all)")
+    a = ap.parse_args(argv)
+    raw = read_yaml(CAMPAIGN, what="campaign")
+    raw.update(seed=TUNE_SEED, runs=a.runs)
+    base_ad = next(c for c in raw["controllers"] if c["name"] == "dhp_adaptive")
+    frozen = next(c for c in raw["controllers"] if c["name"] == "dhp_frozen")
+    ctrls = [frozen]
+    names = a.only or list(CANDIDATES)
+    for name in names:
+        c = copy.deepcopy(base_ad)
+        c["name"] = f"ad_{name}"
+        c["params"] = dict(c["params"], **CANDIDATES[name])
+        ctrls.append(c)
+    raw["controllers"] = ctrls
+    raw["name"] = "tune_adaptive"
+    raw["outputs"] = {"plots": False, "report": False}
+    camp = parse_campaign(raw, file=str(CAMPAIGN), base_dir=CAMPAIGN.parent)
+    out = Path(a.out) / f"seed{TUNE_SEED}_runs{a.runs}"
+    run_campaign(camp, out, workers=a.workers, quiet=True)
+    recs = load_records(out)
+    print(f"tuning draws: campaign seed {TUNE_SEED}, {a.runs} runs, both plants")
+    print(f"{'candidate':16s} {'miss fr':>8s} {'miss ad':>8s} {'ratio':>6s} {'dh fr':>7s} "
+          f"{'dh ad':>7s} {'ratio':>6s} {'lin hdot %':>10s} {'lin x %':>8s}")
+    for name in names:
+        r = targets(recs, adaptive=f"ad_{name}")
+        f, d = r["dhp_frozen"], r[f"ad_{name}"]
+        lc = r["linear_rel_change"]
+        print(f"{name:16s} {f['jsbsim_misses']:>8d} {d['jsbsim_misses']:>8d} "
+              f"{r['ratios']['misses_adaptive_over_frozen']:>6.2f} "
+              f"{f['mean_dhdot_jsbsim_minus_linear_fps']:>7.3f} "
+              f"{d['mean_dhdot_jsbsim_minus_linear_fps']:>7.3f} "
+              f"{r['ratios']['dhdot_adaptive_over_frozen']:>6.2f} "
+              f"{100 * lc['hdot_td_fps']['max']:>10.2f} {100 * lc['x_td_ft']['max']:>8.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

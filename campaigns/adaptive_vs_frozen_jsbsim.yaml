@@ -1,0 +1,26 @@
+# The 1 s single-trajectory DHP checkpoint flown frozen (type dhp) and with online adaptation
+# (type dhp_adaptive, README "Online adaptation") on the same 500 dispersed draws, both plants.
+# The dispersion of pid_jsbsim_small with Dryden gusts. Tuning used campaign seed 2026
+# (benchmarks/tune_adaptive.py), never this file's seed.
+# autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml --workers 2
+# python benchmarks/adaptive_targets.py campaigns_out/adaptive_vs_frozen_jsbsim
+name: adaptive_vs_frozen_jsbsim
+description: DHP frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
+base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+runs: 500
+seed: 1997
+plants: [linear, jsbsim]
+controllers:
+  - {name: dhp_frozen, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: checkpoints/dhp_single_2p75}}
+gust_model: dryden2
+dispersions:
+  w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}
+  tailwind_fps: {dist: normal, mean: 0.0, std: 4.0, lo: -10.0, hi: 10.0}
+  gamma_deg: {dist: choice, values: [2.5, 2.75, 3.0]}
+  dh0_ft: {dist: normal, mean: 0.0, std: 10.0, lo: -30.0, hi: 30.0}
+  dx0_ft: {dist: uniform, lo: -200.0, hi: 200.0}
+  dw0_fps: {dist: normal, mean: 0.0, std: 2.0, lo: -6.0, hi: 6.0}
+  # JSBSim only: ballast at the CG and a CG shift, applied before the trim.
+  weight_delta_lbs: {dist: uniform, lo: -8000.0, hi: 8000.0}
+  cg_delta_in: {dist: normal, mean: 0.0, std: 5.0, lo: -12.0, hi: 12.0}

@@ -1,0 +1,439 @@
+r"""Online DHP ("IDHP"): the trained action and critic keep learning in flight.
+
+Starting from a DHP checkpoint, every design sample ``k`` (scaled error coordinates of
+:mod:`.problems`, ``zs = z/s``, ``us = dE/U_SCALE``):
+
+1. **Incremental model.** Recursive least squares with forgetting ``f`` on
+
+   .. math:: \Delta z_k = F\,\Delta z_{k-1} + G\,\Delta u_{k-1},\qquad
+             \Delta z_k = z_k - z_{k-1},
+
+   initialised at ``F = A``, ``G = B`` of the linear design (for a linear plant
+   ``z+ = A z + B u`` the increments obey exactly this, so on the linear plant the first update
+   uses the linear design and the identified model stays at it). With
+   ``phi = [dz_{k-1}; du_{k-1}]`` and ``Theta = [F G]^T``::
+
+       g = P phi / (f + phi^T P phi),  Theta += g (dz_k - Theta^T phi)^T,  P = (P - g phi^T P)/f
+
+2. **Critic step** at the previous sample with the model's Jacobians (the full DHP target,
+   the total derivative for the current action ``a``):
+
+   .. math:: \lambda^*(z_{k-1}) = 2 Q z_{k-1} + a_z^T\,2 R\,a(z_{k-1})
+             + (F + G a_z)^T \lambda(z_k),
+
+   one gradient step of ``0.5 ||(lambda - lambda*)/c||^2`` (``c`` the checkpoint's critic
+   output scale) with rate ``lr_critic``.
+3. **Action step** at the previous sample: ``dJ/du = 2 R a(z_{k-1}) + G^T lambda(z'_k)``,
+   ``z'_k = z_k + G (a(z_{k-1}) - u_{k-1})`` (the model's next state for the current action),
+   one gradient step ``w -= lr_action (dJ/du) da/dw``.
+
+A sample whose command the elevator limits clipped updates the model (with the clipped
+increment) but not the networks: the action that flew was not the network's.
+
+At the LQ fixed point (``lambda = 2 P z``, ``a = -K z``, ``F, G = A, B``) both steps are zero
+(Riccati: ``B^T P A = (R + B^T P B) K`` and ``P = Q + K^T R K + (A - BK)^T P (A - BK)``), so
+the adaptation leaves the optimum where it is.
+
+Safety
+------
+* Every parameter step is clipped to ``max_step`` times the norm of the checkpoint's
+  parameters of that network (``max_model_step`` times ``||Theta_0||`` for the model).
+* A supervisor latches ``frozen`` (no more parameter steps; the networks keep their current
+  weights) when the identified ``G`` leaves ``||G - B|| <= model_bound ||B||`` or flips the
+  sign of the pitch-rate response, or when the critic's weights leave
+  ``||w_c - w_c0|| <= critic_bound ||w_c0||``; it switches to ``fallback`` (the checkpoint's
+  action, unadapted) when the action's gain at the current state leaves
+  ``||k - k_0|| <= gain_bound ||k_0||`` or anything becomes non-finite. Each transition is
+  recorded with its time and reason (:meth:`AdaptiveDHPController.info`).
+
+No randomness: the same observations give bit-identical outputs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ..dynamics import LongitudinalModel
+from ..lqr import error_state, flare_problem, glideslope_problem
+from ..signals import FLARE, Observation
+from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
+
+ON, FROZEN, FALLBACK = 0, 1, 2
+STATE_NAMES = {ON: "on", FROZEN: "frozen", FALLBACK: "fallback"}
+LAYERS = ("hidden", "output", "skip")
+
+#: Defaults of the ``dhp_adaptive`` options (README "Online adaptation").
+ADAPTIVE_DEFAULTS = {
+    "forgetting": 0.98,        # RLS forgetting factor f (0 < f <= 1)
+    "rls_p0": 1.0,             # initial RLS covariance (scaled units), P0 = p0 I
+    "lr_critic": 0.01,         # critic gradient step
+    "lr_action": 0.01,         # action gradient step
+    "max_step": 0.02,          # per-step parameter change / ||w0|| (each network)
+    "max_model_step": 0.05,    # per-step model change / ||Theta_0||
+    "model_bound": 0.5,        # supervisor: ||G - B|| / ||B||
+    "critic_bound": 0.5,       # supervisor: ||w_c - w_c0|| / ||w_c0||
+    "gain_bound": 0.5,         # fallback: ||k - k0|| / ||k0|| at the current state
+    "adapt_action": ["output", "skip"],   # layers of the action that adapt
+    "adapt_critic": ["output", "skip"],   # layers of the critic that adapt
+}
+
+
+class NumpyMLP:
+    """A float64 copy of :class:`.networks.MLP` with hand-written Jacobians and gradients.
+
+    ``y = W_o h_L + b_o + W_s x``, ``h_i = tanh(W_i h_{i-1} + b_i)``, ``h_0 = x``. Parameters are
+    one flat vector (``self.w``) viewed as the layer matrices, so a step is one vector add.
+    """
+
+    def __init__(self, mats: list[tuple[np.ndarray, np.ndarray]], out: tuple, skip):
+        shapes = [m.shape for wb in mats for m in wb] + [m.shape for m in out]
+        if skip is not None:
+            shapes.append(skip.shape)
+        self.shapes = shapes
+        flat = [m.ravel() for wb in mats for m in wb] + [m.ravel() for m in out]
+        if skip is not None:
+            flat.append(skip.ravel())
+        self.w = np.concatenate(flat).astype(np.float64)
+        self.n_hidden, self.has_skip = len(mats), skip is not None
+        self._views()
+
+    @classmethod
+    def from_torch(cls, net) -> "NumpyMLP":
+        """Copy a trained :class:`.networks.MLP` (float32 tensors) into float64 arrays."""
+        a = lambda t: t.detach().double().numpy().copy()  # noqa: E731
+        mats = [(a(l.weight), a(l.bias)) for l in net.layers]
+        skip = a(net.skip.weight) if net.skip is not None else None
+        return cls(mats, (a(net.out.weight), a(net.out.bias)), skip)
+
+    def _views(self) -> None:
+        views, i = [], 0
+        for s in self.shapes:
+            n = int(np.prod(s))
+            views.append(self.w[i:i + n].reshape(s))
+            i += n
+        self.v = views
+
+    def copy(self) -> "NumpyMLP":
+        new = object.__new__(NumpyMLP)
+        new.__dict__.update(self.__dict__)
+        new.w = self.w.copy()
+        new._views()
+        return new
+
+    def layer_mask(self, layers) -> np.ndarray:
+        """1 on the parameters of ``layers`` (names in :data:`LAYERS`), 0 elsewhere."""
+        mask, i = np.zeros_like(self.w), 0
+        for j, s in enumerate(self.shapes):
+            n = int(np.prod(s))
+            kind = "hidden" if j < 2 * self.n_hidden else ("output" if j < 2 * self.n_hidden + 2
+                                                           else "skip")
+            if kind in layers:
+                mask[i:i + n] = 1.0
+            i += n
+        return mask
+
+    def forward(self, x: np.ndarray):
+        """Output and the hidden activations (for :meth:`jacobian` and :meth:`grad`)."""
+        hs = [x]
+        for j in range(self.n_hidden):
+            hs.append(np.tanh(self.v[2 * j] @ hs[-1] + self.v[2 * j + 1]))
+        o = 2 * self.n_hidden
+        y = self.v[o] @ hs[-1] + self.v[o + 1]
+        if self.has_skip:
+            y = y + self.v[o + 2] @ x
+        return y, hs
+
+    def jacobian(self, hs) -> np.ndarray:
+        """``dy/dx`` (n_out x n_in) at the activations ``hs`` of :meth:`forward`."""
+        o = 2 * self.n_hidden
+        J = self.v[o]
+        for j in range(self.n_hidden, 0, -1):
+            J = (J * (1.0 - hs[j] ** 2)) @ self.v[2 * (j - 1)]
+        if self.has_skip:
+            J = J + self.v[o + 2]
+        return J
+
+    def grad(self, hs, g_y: np.ndarray) -> np.ndarray:
+        """``d(g_y . y)/dw`` as a flat vector (backpropagation through :meth:`forward`)."""
+        o = 2 * self.n_hidden
+        parts = [None] * len(self.shapes)
+        parts[o] = np.outer(g_y, hs[-1])
+        parts[o + 1] = g_y
+        if self.has_skip:
+            parts[o + 2] = np.outer(g_y, hs[0])
+        g = self.v[o].T @ g_y
+        for j in range(self.n_hidden, 0, -1):
+            ga = g * (1.0 - hs[j] ** 2)
+            parts[2 * (j - 1)] = np.outer(ga, hs[j - 1])
+            parts[2 * (j - 1) + 1] = ga
+            g = self.v[2 * (j - 1)].T @ ga
+        return np.concatenate([p.ravel() for p in parts])
+
+
+class RLSModel:
+    r"""Recursive least squares for ``dz_k = F dz_{k-1} + G du_{k-1}`` (module docstring).
+
+    Parameters
+    ----------
+    F0, G0 : ndarray
+        Initial model (n x n, n x m): the linear design's discrete ``A``, ``B``.
+    forgetting : float
+        ``0 < f <= 1``; the data weight halves every ``ln 2 / -ln f`` samples.
+    p0 : float
+        Initial covariance ``P0 = p0 I`` (how far from the design the first data may pull).
+    max_step : float
+        Largest ``||Delta Theta||`` per update, as a fraction of ``||Theta_0||``.
+    """
+
+    def __init__(self, F0: np.ndarray, G0: np.ndarray, *, forgetting: float, p0: float,
+                 max_step: float = math.inf):
+        self.n, self.m = F0.shape[0], G0.shape[1]
+        self.theta0 = np.vstack([F0.T, G0.T]).astype(np.float64)
+        self.forgetting, self.p0, self.max_step = float(forgetting), float(p0), float(max_step)
+        self.reset()
+
+    def reset(self) -> None:
+        self.theta = self.theta0.copy()
+        self.P = self.p0 * np.eye(self.n + self.m)
+        self.updates = 0
+
+    @property
+    def F(self) -> np.ndarray:
+        return self.theta[:self.n].T
+
+    @property
+    def G(self) -> np.ndarray:
+        return self.theta[self.n:].T
+
+    def update(self, dz_prev: np.ndarray, du_prev: np.ndarray, dz: np.ndarray) -> None:
+        """One RLS step with regressor ``[dz_prev, du_prev]`` and target ``dz``."""
+        phi = np.concatenate([dz_prev, du_prev])
+        Pphi = self.P @ phi
+        gain = Pphi / (self.forgetting + phi @ Pphi)
+        step = np.outer(gain, dz - phi @ self.theta)
+        norm, cap = np.linalg.norm(step), self.max_step * np.linalg.norm(self.theta0)
+        if norm > cap:
+            step *= cap / norm
+        self.theta += step
+        self.P = (self.P - np.outer(gain, Pphi)) / self.forgetting
+        self.P = 0.5 * (self.P + self.P.T)
+        self.updates += 1
+
+
+@dataclass
+class _Mode:
+    """One mode's (glideslope or flare) networks, model and design matrices (scaled)."""
+
+    action: NumpyMLP
+    critic: NumpyMLP
+    out_scale: np.ndarray
+    scale: np.ndarray
+    A: np.ndarray
+    B: np.ndarray
+    Q: np.ndarray
+    R: float
+    rls: RLSModel
+    action0: NumpyMLP = None
+    critic0: NumpyMLP = None
+    mask_a: np.ndarray = None
+    mask_c: np.ndarray = None
+    prev: dict = field(default_factory=dict)
+
+
+class AdaptiveDHPController:
+    """The ``dhp_adaptive`` controller (see module docstring).
+
+    Parameters
+    ----------
+    model : LongitudinalModel
+        The linear design model (for the error coordinates and the initial RLS model).
+    nets : dict
+        ``{mode: {"action": MLP, "critic": MLP, "out_scale": Tensor}}`` from
+        :func:`.checkpoint.load`.
+    period_s : float
+        The design sample time of the checkpoint (s).
+    weights : tuple
+        eq. 3.7 ``(a1, a2, a3)`` of the checkpoint.
+    with_gamma : bool
+        The networks take the glideslope feature as an extra input (multi-trajectory).
+    options : dict
+        :data:`ADAPTIVE_DEFAULTS` keys (already validated).
+    de_limits_deg : tuple
+        The elevator's perturbation range on the aircraft (deg): the increments the model is
+        identified from use the command as the surface limits pass it, so a saturated push-over
+        is not mistaken for a weaker elevator.
+    """
+
+    name = "dhp_adaptive"
+    extra_columns = ("adapt_state", "adapt_g_dalpha_deg_per_deg", "adapt_g_q_dps_per_deg",
+                     "adapt_f_e_theta_ft_per_deg", "adapt_k_dalpha_deg_per_deg",
+                     "adapt_k_q_deg_per_dps", "adapt_k_theta_deg_per_deg",
+                     "adapt_k_e_deg_per_ft")
+
+    def __init__(self, model: LongitudinalModel, nets: dict, *, period_s: float,
+                 weights: tuple[float, float, float], with_gamma: bool, options: dict,
+                 de_limits_deg: tuple[float, float] = (-math.inf, math.inf)):
+        self.model, self.period_s = model, float(period_s)
+        self.us_lo, self.us_hi = (float(v) / U_SCALE for v in de_limits_deg)
+        self.weights, self.with_gamma = tuple(weights), with_gamma
+        self.opt = dict(ADAPTIVE_DEFAULTS, **options)
+        self._nets = {m: (NumpyMLP.from_torch(e["action"]), NumpyMLP.from_torch(e["critic"]),
+                          e["out_scale"].double().numpy().copy()) for m, e in nets.items()}
+        self._flare_lq: dict[float, tuple] = {}
+        gs = glideslope_problem(model, self.period_s, self.weights)
+        self._gs_lq = self._scaled(gs, GS_SCALE)
+        self.reset()
+
+    # -- set-up ----------------------------------------------------------------------
+    @staticmethod
+    def _scaled(p, s):
+        S = np.diag(s)
+        return (np.linalg.solve(S, p.A @ S), np.linalg.solve(S, p.B) * U_SCALE, S @ p.Q @ S,
+                float(p.R[0, 0]) * U_SCALE ** 2)
+
+    def _new_mode(self, mode: str, lq) -> _Mode:
+        action, critic, out_scale = self._nets[mode]
+        A, B, Q, R = lq
+        o = self.opt
+        m = _Mode(action.copy(), critic.copy(), out_scale, GS_SCALE if mode != FLARE
+                  else FLARE_SCALE, A, B, Q, R,
+                  RLSModel(A, B, forgetting=o["forgetting"], p0=o["rls_p0"],
+                           max_step=o["max_model_step"]))
+        m.action0, m.critic0 = action, critic
+        m.mask_a = action.layer_mask(o["adapt_action"])
+        m.mask_c = critic.layer_mask(o["adapt_critic"])
+        return m
+
+    def reset(self) -> None:
+        self.state = ON
+        self.events: list[dict] = []
+        self.modes: dict[str, _Mode] = {}
+        self.updates = 0
+        self._extras = (float(ON),) + (0.0,) * (len(self.extra_columns) - 1)
+        self._segment = None
+
+    def _mode(self, obs: Observation) -> tuple[str, _Mode]:
+        if obs.cmd.mode != FLARE:
+            if "glideslope" not in self.modes:
+                self.modes["glideslope"] = self._new_mode("glideslope", self._gs_lq)
+            return "glideslope", self.modes["glideslope"]
+        if "flare" not in self.modes:  # the flare law in force fixes the r dynamics
+            p = flare_problem(self.model, self.period_s, obs.cmd.tau_x_ft, self.weights)
+            self.modes["flare"] = self._new_mode("flare", self._scaled(p, FLARE_SCALE))
+        return "flare", self.modes["flare"]
+
+    # -- supervisor ------------------------------------------------------------------
+    def _set_state(self, state: int, t_s: float, reason: str) -> None:
+        if state > self.state:
+            self.state = state
+            self.events.append({"t_s": t_s, "state": STATE_NAMES[state], "reason": reason})
+
+    def _supervise(self, m: _Mode, t_s: float, x: np.ndarray) -> None:
+        o = self.opt
+        G, B = m.rls.G, m.B
+        if not (np.all(np.isfinite(m.rls.theta)) and np.all(np.isfinite(m.critic.w))
+                and np.all(np.isfinite(m.action.w))):
+            self._set_state(FALLBACK, t_s, "non-finite model or network weights")
+            return
+        dev = np.linalg.norm(G - B) / np.linalg.norm(B)
+        if dev > o["model_bound"]:
+            self._set_state(FROZEN, t_s, f"identified G off the design by {dev:.2f} "
+                            f"(> model_bound {o['model_bound']})")
+        elif np.sign(G[1, 0]) != np.sign(B[1, 0]):
+            self._set_state(FROZEN, t_s, "identified pitch-rate response to the elevator "
+                            "has the wrong sign")
+        cdev = np.linalg.norm(m.critic.w - m.critic0.w) / np.linalg.norm(m.critic0.w)
+        if cdev > o["critic_bound"]:
+            self._set_state(FROZEN, t_s, f"critic weights moved {cdev:.2f} "
+                            f"(> critic_bound {o['critic_bound']})")
+        k = m.action.jacobian(m.action.forward(x)[1])
+        k0 = m.action0.jacobian(m.action0.forward(x)[1])
+        gdev = np.linalg.norm(k - k0) / max(np.linalg.norm(k0), 1e-12)
+        if gdev > o["gain_bound"]:
+            self._set_state(FALLBACK, t_s, f"action gain moved {gdev:.2f} "
+                            f"(> gain_bound {o['gain_bound']})")
+
+    # -- one DHP step ----------------------------------------------------------------
+    def _inp(self, zs: np.ndarray, gamma_deg: float) -> np.ndarray:
+        return np.append(zs, gamma_feature(gamma_deg)) if self.with_gamma else zs
+
+    @staticmethod
+    def _clip(step: np.ndarray, cap: float) -> np.ndarray:
+        norm = np.linalg.norm(step)
+        return step * (cap / norm) if norm > cap else step
+
+    def _adapt(self, m: _Mode, zs: np.ndarray, x: np.ndarray) -> None:
+        p = m.prev
+        n, o = len(zs), self.opt
+        if "dz" in p:
+            m.rls.update(p["dz"], p["du"], zs - p["zs"])
+        if p["saturated"]:  # the action was not what flew: its DHP targets do not apply
+            return
+        F, G = m.rls.F, m.rls.G
+        # critic step at z_{k-1}: full DHP target with the identified Jacobians
+        xa, xp = p["x"], x
+        ua, hsa = m.action.forward(xa)
+        a_z = m.action.jacobian(hsa)[:, :n]
+        lam1 = m.critic.forward(xp)[0] * m.out_scale
+        target = (2.0 * m.Q @ p["zs"] + a_z[0] * (2.0 * m.R * ua[0])
+                  + (F + G @ a_z).T @ lam1)
+        lam0, hsc = m.critic.forward(xa)
+        err = (lam0 * m.out_scale - target) / m.out_scale
+        step_c = -o["lr_critic"] * m.mask_c * m.critic.grad(hsc, err)
+        # action step at z_{k-1}: dJ/du with the model's next state for the current action
+        z1 = zs + G[:, 0] * (min(max(ua[0], self.us_lo), self.us_hi) - p["us"])
+        lam1p = m.critic.forward(self._inp(z1, p["gamma"]))[0] * m.out_scale
+        dJdu = 2.0 * m.R * ua[0] + G[:, 0] @ lam1p
+        step_a = -o["lr_action"] * m.mask_a * m.action.grad(hsa, np.array([dJdu]))
+        m.critic.w += self._clip(step_c, o["max_step"] * np.linalg.norm(m.critic0.w))
+        m.action.w += self._clip(step_a, o["max_step"] * np.linalg.norm(m.action0.w))
+        self.updates += 1
+
+    def __call__(self, obs: Observation, dt_s: float) -> float:
+        name, m = self._mode(obs)
+        s = m.scale
+        zs = error_state(obs, self.model) / s
+        gamma = obs.cmd.gamma_gs_deg
+        x = self._inp(zs, gamma)
+        segment = (name, gamma)
+        if segment != self._segment:  # increments across a mode or glideslope switch are void
+            m.prev = {}
+            self._segment = segment
+        if self.state == ON and "zs" in m.prev:
+            self._adapt(m, zs, x)
+            self._supervise(m, obs.t_s, x)
+        net = m.action0 if self.state == FALLBACK else m.action
+        us, hs = net.forward(x)
+        us = float(us[0])
+        if not math.isfinite(us):
+            self._set_state(FALLBACK, obs.t_s, "non-finite action output")
+            net = m.action0
+            us, hs = net.forward(x)
+            us = float(us[0])
+        p = m.prev
+        applied = min(max(us, self.us_lo), self.us_hi)
+        if "zs" in p:
+            m.prev = {"dz": zs - p["zs"], "du": np.array([applied - p["us"]])}
+        m.prev.update(zs=zs, us=applied, x=x, gamma=gamma, saturated=applied != us)
+        self._log(m, net, hs, s)
+        return us * U_SCALE
+
+    def _log(self, m: _Mode, net: NumpyMLP, hs, s: np.ndarray) -> None:
+        """Identified model entries and the action gain in physical units (design sample)."""
+        G, F = m.rls.G, m.rls.F
+        k = -net.jacobian(hs)[0, :len(s)] * U_SCALE / s  # dE = -k z (deg per state unit)
+        self._extras = (float(self.state), G[0, 0] * s[0] / U_SCALE, G[1, 0] * s[1] / U_SCALE,
+                        F[3, 2] * s[3] / s[2], k[0], k[1], k[2], k[3])
+
+    def extras(self) -> tuple:
+        """Values of :attr:`extra_columns` after the latest call (``adapt_state``: 0 on,
+        1 frozen, 2 fallback)."""
+        return self._extras
+
+    def info(self) -> dict:
+        """Adaptation summary for the run's sidecar: final state, transitions, update count."""
+        return {"adapt_state": STATE_NAMES[self.state], "adapt_events": list(self.events),
+                "adapt_updates": self.updates}
