@@ -1,0 +1,18 @@
+"""Issue 11: the same scenario and seed give a bit-identical dhp_adaptive log, on both plants."""
+
+import pytest
+
+from harness.log import csv_text
+from harness.runner import run
+from harness.scenario import load_scenario
+
+
+@pytest.mark.parametrize("plant", ["linear", "jsbsim"])
+def test_adaptive_rerun_bit_identical(repo_root, plant):
+    sc = load_scenario(repo_root / "scenarios/adaptive_fig5_gust.yaml")
+    a, b = run(sc, plant), run(sc, plant)
+    assert a.summary["adapt_updates"] > 10
+    assert "adapt_k_e_deg_per_ft" in a.columns
+    assert csv_text(a.columns, a.rows) == csv_text(b.columns, b.rows)
+    other = run(sc.with_overrides(gusts={**sc.resolved["gusts"], "seed": 7}), plant)
+    assert csv_text(a.columns, a.rows) != csv_text(other.columns, other.rows)

@@ -1,0 +1,55 @@
+"""Issue 11: dhp_adaptive params are validated strictly (one-line InputError, exit code 2)."""
+
+import subprocess
+import sys
+
+import pytest
+
+from harness.runner import run
+from harness.scenario import parse_scenario
+from linear_model.validation import InputError
+
+CK = "checkpoints/dhp_single_2p75"
+
+
+def _fly(repo_root, **params):
+    raw = {"name": "p", "controller": {"type": "dhp_adaptive", "params": params},
+           "outputs": {"plots": False}, "sim": {"t_max_s": 1.0}}
+    return run(parse_scenario(raw, file="s.yaml", base_dir=repo_root / "scenarios"), "linear")
+
+
+@pytest.mark.parametrize("params, key, found", [
+    ({"checkpoint": CK, "forgeting": 0.9}, "controller.params.forgeting", "unknown key"),
+    ({}, "controller.params.checkpoint", "missing key"),
+    ({"checkpoint": CK, "forgetting": 1.5}, "controller.params.forgetting", 1.5),
+    ({"checkpoint": CK, "forgetting": True}, "controller.params.forgetting", True),
+    ({"checkpoint": CK, "lr_action": -0.1}, "controller.params.lr_action", -0.1),
+    ({"checkpoint": CK, "model_bound": 0.0}, "controller.params.model_bound", 0.0),
+    ({"checkpoint": CK, "rls_p0": float("nan")}, "controller.params.rls_p0", None),
+    ({"checkpoint": CK, "adapt_action": ["skip", "outptu"]}, "controller.params.adapt_action",
+     ["skip", "outptu"]),
+    ({"checkpoint": CK, "adapt_critic": "skip"}, "controller.params.adapt_critic", "skip"),
+    ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
+])
+def test_bad_params_refused(repo_root, params, key, found):
+    with pytest.raises(InputError) as exc:
+        _fly(repo_root, **params)
+    assert exc.value.key == key
+    if found is not None:
+        assert exc.value.found == found
+
+
+def test_defaults_fly(repo_root):
+    r = _fly(repo_root, checkpoint=CK, adapt_action=[], adapt_critic=["hidden"])
+    assert r.summary["adapt_state"] == "on"
+
+
+def test_cli_one_line_exit_2(repo_root, tmp_path):
+    f = tmp_path / "bad.yaml"
+    f.write_text(f"controller:\n  type: dhp_adaptive\n  params:\n    checkpoint: {repo_root / CK}\n"
+                 "    max_step: -1\n")
+    p = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(f), "--out",
+                        str(tmp_path / "out")], capture_output=True, text=True, cwd=repo_root)
+    assert p.returncode == 2
+    assert p.stderr.strip().count("\n") == 0 and "controller.params.max_step" in p.stderr
+    assert "Traceback" not in p.stderr and not (tmp_path / "out").exists()
