@@ -11,3 +11,12 @@ controller:
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: dryden2, seed: 6, w20_fps: 25.0}
+# The README figure's numbers (benchmarks/figure_adaptive.py): the frozen twin lands this seed
+# out of the window on JSBSim (hdot_TD -3.40 ft/s); adapting, it lands inside on both plants.
+checks:
+  plants: [linear, jsbsim]
+  criteria: true
+  jsbsim:
+    limits: {hdot_td_fps: [-3.0, -2.5], x_td_ft: [600, 750]}
+  linear:
+    limits: {hdot_td_fps: [-1.7, -1.3], x_td_ft: [650, 750]}

@@ -1,0 +1,86 @@
+"""README figure: Fig. 5 flown frozen (``dhp``) and adaptive (``dhp_adaptive``) on JSBSim.
+
+    python benchmarks/figure_adaptive.py [--out docs/adaptive_fig5_jsbsim.png]
+
+Flies ``scenarios/adaptive_fig5_gust.yaml`` and its frozen twin (same checkpoint, gusts and
+initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of the
+JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
+adaptive action's height-error gain with its adaptation state.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from harness.runner import run  # noqa: E402
+from harness.scenario import load_scenario  # noqa: E402
+
+SCENARIO = ROOT / "scenarios" / "adaptive_fig5_gust.yaml"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default=str(ROOT / "docs" / "adaptive_fig5_jsbsim.png"))
+    a = ap.parse_args(argv)
+    ad = load_scenario(SCENARIO)
+    fr = ad.with_overrides(controller={"type": "dhp", "params": {
+        "checkpoint": ad.resolved["controller"]["params"]["checkpoint"]}})
+    res = {(n, p): run(sc, p) for n, sc in (("frozen", fr), ("adaptive", ad))
+           for p in ("linear", "jsbsim")}
+    print(f"{'controller':10s} {'plant':7s} {'outcome':14s} {'x_TD ft':>8s} {'hdot_TD ft/s':>13s}"
+          f" {'theta_TD deg':>13s}")
+    for (n, p), r in res.items():
+        td = r.summary["touchdown"] or {}
+        print(f"{n:10s} {p:7s} {r.summary['outcome']:14s} {td.get('x_td_ft', float('nan')):>8.0f}"
+              f" {td.get('hdot_td_fps', float('nan')):>13.2f}"
+              f" {td.get('theta_td_deg', float('nan')):>13.2f}")
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(4, 1, figsize=(7, 8.5))
+    for n, style in (("frozen", "-"), ("adaptive", "-")):
+        r = res[(n, "jsbsim")]
+        td = r.summary["touchdown"] or {}
+        lab = f"{n} (hdot_TD {td.get('hdot_td_fps', float('nan')):.2f} ft/s)"
+        x, t = r.column("x_ft"), r.column("t_s")
+        near = x > -3000
+        axes[0].plot(x[near], r.column("h_ft")[near], style, lw=1.3, label=lab)
+        axes[1].plot(t, r.column("hdot_fps"), lw=1.1, label=n)
+        axes[2].plot(t, r.column("de_deg"), lw=1.1, label=n)
+        if n == "adaptive":
+            axes[3].plot(t, r.column("adapt_k_e_deg_per_ft"), lw=1.2, label="k_e (deg/ft)")
+            ax2 = axes[3].twinx()
+            ax2.plot(t, r.column("adapt_state"), "k:", lw=1, label="state")
+            ax2.set_ylim(-0.2, 2.2)
+            ax2.set_yticks([0, 1, 2], ["on", "frozen", "fallback"])
+    r0 = res[("frozen", "jsbsim")]
+    x0 = r0.column("x_ft")
+    axes[0].plot(x0[x0 > -3000], r0.column("h_cmd_ft")[x0 > -3000], "k--", lw=0.8,
+                 label="commanded")
+    axes[0].axvspan(-300, 1000, ymax=0.05, color="tab:green", alpha=0.3, label="x_TD window")
+    axes[0].set(xlabel="x (ft)", ylabel="h (ft)",
+                title="Fig. 5 scenario on JSBSim: frozen vs adaptive DHP")
+    axes[1].axhline(-3.0, color="tab:red", lw=0.8, ls="--")
+    axes[1].set(ylabel="hdot (ft/s)", ylim=(-16, 4))
+    axes[2].set(ylabel="de (deg)")
+    axes[3].set(xlabel="t (s)", ylabel="adaptive k_e")
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    out = Path(a.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=70)
+    print(f"wrote {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
