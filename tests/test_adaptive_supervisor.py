@@ -63,3 +63,16 @@ def test_unfaulted_run_stays_on(scenario):
     r = run(scenario, "linear")
     assert r.summary["adapt_state"] == "on", r.summary["adapt_events"]
     assert np.all(r.column("adapt_state") == 0.0)
+
+
+def test_fallback_flies_the_frozen_design(scenario):
+    """A gain bound the first step exceeds: fallback at once, then the checkpoint's action."""
+    c = scenario.resolved["controller"]
+    tight = scenario.with_overrides(controller={"type": "dhp_adaptive", "params": {
+        **c["params"], "gain_bound": 1e-9}})
+    frozen = scenario.with_overrides(controller={"type": "dhp", "params": {
+        "checkpoint": c["params"]["checkpoint"]}})
+    a, f = run(tight, "linear"), run(frozen, "linear")
+    ev = a.summary["adapt_events"]
+    assert ev and ev[0]["state"] == "fallback" and "gain_bound" in ev[0]["reason"]
+    assert np.allclose(a.column("de_cmd_deg"), f.column("de_cmd_deg"), atol=1e-4)
