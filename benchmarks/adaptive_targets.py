@@ -6,7 +6,8 @@ Per controller (``dhp_frozen``, ``dhp_adaptive``): window misses on JSBSim (a ru
 ``landed``), the paired JSBSim-minus-linear touchdown sink rate ``hdot_TD`` (mean over the
 draws where both plants touched down), and on the linear plant the relative change of the
 adaptive controller's touchdown metrics against the frozen one's (mean over draws of
-``|m_ad - m_fr| / |m_fr|`` and the largest). Then the three ratios of the targets.
+``|m_ad - m_fr| / |m_fr|`` and the largest) and of their means over the draws. Then the
+ratios of the targets.
 """
 
 from __future__ import annotations
@@ -49,6 +50,13 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
                 rel[m].append(abs(a - b) / max(abs(b), 1e-9))
     res["linear_rel_change"] = {m: {"mean": float(np.mean(v)), "max": float(np.max(v))}
                                 for m, v in rel.items() if v}
+    both = [i for i in sorted(fr) if i in ad and fr[i]["touchdown"] and ad[i]["touchdown"]]
+    res["linear_mean_rel_change"] = {}
+    for m in METRICS:
+        mf = np.mean([fr[i]["touchdown"][m] for i in both]) if both else float("nan")
+        ma = np.mean([ad[i]["touchdown"][m] for i in both]) if both else float("nan")
+        res["linear_mean_rel_change"][m] = {"frozen_mean": float(mf), "adaptive_mean": float(ma),
+                                            "rel": float(abs(ma - mf) / abs(mf))}
     f, a = res[frozen], res[adaptive]
     res["ratios"] = {
         "misses_adaptive_over_frozen": a["jsbsim_misses"] / max(f["jsbsim_misses"], 1),
@@ -63,7 +71,7 @@ def print_targets(res: dict, file=sys.stdout) -> None:
     print(f"{'controller':14s} {'JSBSim misses':>14s} {'linear misses':>14s} "
           f"{'mean dhdot_TD (JSBSim-linear) ft/s':>36s}", file=file)
     for c, v in res.items():
-        if c in ("linear_rel_change", "ratios"):
+        if c in ("linear_rel_change", "linear_mean_rel_change", "ratios"):
             continue
         dh = v["mean_dhdot_jsbsim_minus_linear_fps"]
         print(f"{c:14s} {v['jsbsim_misses']:>6d} / {v['jsbsim_runs']:<5d} "
@@ -73,6 +81,10 @@ def print_targets(res: dict, file=sys.stdout) -> None:
     print("linear plant, adaptive vs frozen |relative change| of touchdown metrics:", file=file)
     for m, v in res["linear_rel_change"].items():
         print(f"  {m:14s} mean {100 * v['mean']:.3f} %  max {100 * v['max']:.3f} %", file=file)
+    print("linear plant, mean over the draws, adaptive vs frozen:", file=file)
+    for m, v in res["linear_mean_rel_change"].items():
+        print(f"  {m:14s} frozen {v['frozen_mean']:9.3f}  adaptive {v['adaptive_mean']:9.3f}  "
+              f"|change| {100 * v['rel']:.2f} % (target <= 1 %)", file=file)
     r = res["ratios"]
     print(f"misses adaptive/frozen {r['misses_adaptive_over_frozen']:.3f} (target <= 0.5); "
           f"dhdot adaptive/frozen {r['dhdot_adaptive_over_frozen']:.3f} (target <= 0.5)",

@@ -5,7 +5,9 @@
 Flies ``scenarios/adaptive_fig5_gust.yaml`` and its frozen twin (same checkpoint, gusts and
 initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of the
 JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
-adaptive action's height-error gain with its adaptation state.
+adaptive action's height-error gain with its adaptation state. Then the linear-plant
+touchdown for learning rates 0, 1e-4, 1e-3 and 1e-2 (lr 0 is the frozen design), and how
+far the identified elevator column of G has moved by the end of the glideslope.
 """
 
 from __future__ import annotations
@@ -16,6 +18,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+
+import numpy as np  # noqa: E402
 
 from harness.runner import run  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402
@@ -39,6 +43,27 @@ def main(argv=None) -> int:
         print(f"{n:10s} {p:7s} {r.summary['outcome']:14s} {td.get('x_td_ft', float('nan')):>8.0f}"
               f" {td.get('hdot_td_fps', float('nan')):>13.2f}"
               f" {td.get('theta_td_deg', float('nan')):>13.2f}")
+    # How sensitive the 1 s design's linear-plant touchdown is to any adaptation at all.
+    print("linear plant, both learning rates set to lr:")
+    c = ad.resolved["controller"]
+    for lr in (0.0, 1e-4, 1e-3, 1e-2):
+        r = run(ad.with_overrides(controller={"type": "dhp_adaptive", "params": {
+            **c["params"], "lr_critic": lr, "lr_action": lr}}), "linear")
+        td = r.summary["touchdown"]
+        print(f"  lr {lr:<7g} x_TD {td['x_td_ft']:7.1f} ft  hdot_TD {td['hdot_td_fps']:6.3f} ft/s")
+    # Does the identified model differ on JSBSim? G's elevator column at the end of the
+    # glideslope against the design's (the first logged value), gust seeds 6, 11, 12.
+    print("identified G (elevator column) at the end of the glideslope, relative to the design:")
+    for seed in (6, 11, 12):
+        sc = ad.with_overrides(gusts={**ad.resolved["gusts"], "seed": seed})
+        row = []
+        for p in ("linear", "jsbsim"):
+            r = run(sc, p)
+            i = int(np.argmax(r.column("mode") == "flare")) - 1
+            dev = [abs(r.column(c)[i] / r.column(c)[0] - 1.0) for c in
+                   ("adapt_g_dalpha_deg_per_deg", "adapt_g_q_dps_per_deg")]
+            row.append(f"{p} dalpha {100 * dev[0]:4.1f} %, q {100 * dev[1]:4.1f} %")
+        print(f"  seed {seed:2d}: " + "; ".join(row))
     import matplotlib
 
     matplotlib.use("Agg")

@@ -5,7 +5,9 @@
 Flies ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` with its campaign seed replaced by
 ``TUNE_SEED`` (2026; the committed campaign uses 1997, so no campaign draw is seen here) and
 ``--runs`` draws, once per candidate option set (frozen flown once, shared), and prints the
-issue's target figures per candidate (:mod:`adaptive_targets`).
+issue's target figures per candidate (:mod:`adaptive_targets`): JSBSim misses, the mean
+JSBSim-minus-linear hdot_TD, and on the linear plant the largest per-draw and the mean-level
+relative change of hdot_TD and x_TD against the frozen controller.
 """
 
 from __future__ import annotations
@@ -36,6 +38,9 @@ CANDIDATES = {
     "all_layers": {"adapt_action": ["hidden", "output", "skip"],
                    "adapt_critic": ["hidden", "output", "skip"]},
     "forget_0p9": {"forgetting": 0.9},
+    "flare_only": {"adapt_modes": ["flare"]},
+    "glideslope_only": {"adapt_modes": ["glideslope"]},
+    "flare_only_lr_0p05": {"adapt_modes": ["flare"], "lr_critic": 0.05, "lr_action": 0.05},
 }
 
 
@@ -47,7 +52,7 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="*", help="candidate names to fly (default all)")
     a = ap.parse_args(argv)
     raw = read_yaml(CAMPAIGN, what="campaign")
-    raw.update(seed=TUNE_SEED, runs=a.runs)
+    raw.update(seed=TUNE_SEED, runs=a.runs, outputs={"plots": False, "report": False})
     base_ad = next(c for c in raw["controllers"] if c["name"] == "dhp_adaptive")
     frozen = next(c for c in raw["controllers"] if c["name"] == "dhp_frozen")
     ctrls = [frozen]
@@ -57,26 +62,28 @@ def main(argv=None) -> int:
         c["name"] = f"ad_{name}"
         c["params"] = dict(c["params"], **CANDIDATES[name])
         ctrls.append(c)
-    raw["controllers"] = ctrls
-    raw["name"] = "tune_adaptive"
-    raw["outputs"] = {"plots": False, "report": False}
-    camp = parse_campaign(raw, file=str(CAMPAIGN), base_dir=CAMPAIGN.parent)
-    out = Path(a.out) / f"seed{TUNE_SEED}_runs{a.runs}"
-    run_campaign(camp, out, workers=a.workers, quiet=True)
-    recs = load_records(out)
+    recs: dict = {}
+    for c in ctrls:  # one campaign folder per controller: a candidate can be added later
+        raw_c = dict(raw, controllers=[c], name=f"tune_{c['name']}")
+        camp = parse_campaign(raw_c, file=str(CAMPAIGN), base_dir=CAMPAIGN.parent)
+        out = Path(a.out) / f"seed{TUNE_SEED}_runs{a.runs}" / c["name"]
+        run_campaign(camp, out, workers=a.workers, quiet=True)
+        recs.update(load_records(out))
     print(f"tuning draws: campaign seed {TUNE_SEED}, {a.runs} runs, both plants")
     print(f"{'candidate':16s} {'miss fr':>8s} {'miss ad':>8s} {'ratio':>6s} {'dh fr':>7s} "
-          f"{'dh ad':>7s} {'ratio':>6s} {'lin hdot %':>10s} {'lin x %':>8s}")
+          f"{'dh ad':>7s} {'ratio':>6s} {'lin hdot %':>10s} {'lin x %':>8s} {'mean hdot %':>11s} "
+          f"{'mean x %':>8s}")
     for name in names:
         r = targets(recs, adaptive=f"ad_{name}")
         f, d = r["dhp_frozen"], r[f"ad_{name}"]
-        lc = r["linear_rel_change"]
+        lc, mc = r["linear_rel_change"], r["linear_mean_rel_change"]
         print(f"{name:16s} {f['jsbsim_misses']:>8d} {d['jsbsim_misses']:>8d} "
               f"{r['ratios']['misses_adaptive_over_frozen']:>6.2f} "
               f"{f['mean_dhdot_jsbsim_minus_linear_fps']:>7.3f} "
               f"{d['mean_dhdot_jsbsim_minus_linear_fps']:>7.3f} "
               f"{r['ratios']['dhdot_adaptive_over_frozen']:>6.2f} "
-              f"{100 * lc['hdot_td_fps']['max']:>10.2f} {100 * lc['x_td_ft']['max']:>8.2f}")
+              f"{100 * lc['hdot_td_fps']['max']:>10.2f} {100 * lc['x_td_ft']['max']:>8.2f} "
+              f"{100 * mc['hdot_td_fps']['rel']:>11.2f} {100 * mc['x_td_ft']['rel']:>8.2f}")
     return 0
 
 

@@ -108,7 +108,7 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
     ``params``: ``checkpoint`` and ``allow_model_mismatch`` as for ``dhp``, plus every key of
     :data:`linear_model.dhp.adaptive.ADAPTIVE_DEFAULTS` (optional, validated here).
     """
-    from linear_model.dhp.adaptive import ADAPTIVE_DEFAULTS, LAYERS, AdaptiveDHPController
+    from linear_model.dhp.adaptive import ADAPTIVE_DEFAULTS, LAYERS, MODES, AdaptiveDHPController
 
     params = params or {}
     require_mapping(params, file=scenario_file, key="controller.params",
@@ -125,11 +125,11 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
             "lr_action": num("lr_action", lo=0.0, hi=10.0)}
     for k in ("max_step", "max_model_step", "model_bound", "critic_bound", "gain_bound"):
         opts[k] = num(k, lo=0.0, lo_open=True, hi=100.0)
-    for k in ("adapt_action", "adapt_critic"):
+    for k, names in (("adapt_action", LAYERS), ("adapt_critic", LAYERS), ("adapt_modes", MODES)):
         v = params.get(k, ADAPTIVE_DEFAULTS[k])
-        if not isinstance(v, list) or any(not isinstance(x, str) or x not in LAYERS for x in v) \
+        if not isinstance(v, list) or any(not isinstance(x, str) or x not in names for x in v) \
                 or len(set(v)) != len(v):
-            raise InputError(scenario_file, key(k), f"a list of distinct names from {list(LAYERS)}",
+            raise InputError(scenario_file, key(k), f"a list of distinct names from {list(names)}",
                              v)
         opts[k] = list(v)
     meta, nets = load(resolve(params["checkpoint"]))

@@ -78,7 +78,9 @@ ADAPTIVE_DEFAULTS = {
     "gain_bound": 0.5,         # fallback: ||k - k0|| / ||k0|| at the current state
     "adapt_action": ["output", "skip"],   # layers of the action that adapt
     "adapt_critic": ["output", "skip"],   # layers of the critic that adapt
+    "adapt_modes": ["glideslope", "flare"],  # modes whose networks adapt
 }
+MODES = ("glideslope", "flare")
 
 
 class NumpyMLP:
@@ -402,7 +404,7 @@ class AdaptiveDHPController:
         if segment != self._segment:  # increments across a mode or glideslope switch are void
             m.prev = {}
             self._segment = segment
-        if self.state == ON and "zs" in m.prev:
+        if self.state == ON and "zs" in m.prev and name in self.opt["adapt_modes"]:
             self._adapt(m, zs, x)
             self._supervise(m, obs.t_s, x)
         net = m.action0 if self.state == FALLBACK else m.action
