@@ -7,7 +7,8 @@ initial state) on both plants, prints the touchdown metrics and writes one overl
 JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
 adaptive action's height-error gain with its adaptation state. Then the linear-plant
 touchdown for learning rates 0, 1e-4, 1e-3 and 1e-2 (lr 0 is the frozen design), and how
-far the identified elevator column of G has moved by the end of the glideslope.
+far the identified elevator column of G has moved by the end of the glideslope, and the
+supervisor's events on gust seeds 1..12.
 """
 
 from __future__ import annotations
@@ -64,6 +65,15 @@ def main(argv=None) -> int:
                    ("adapt_g_dalpha_deg_per_deg", "adapt_g_q_dps_per_deg")]
             row.append(f"{p} dalpha {100 * dev[0]:4.1f} %, q {100 * dev[1]:4.1f} %")
         print(f"  seed {seed:2d}: " + "; ".join(row))
+    # The supervisor on normal flights: any event over gust seeds 1..12, both plants?
+    events = []
+    for seed in range(1, 13):
+        sc = ad.with_overrides(gusts={**ad.resolved["gusts"], "seed": seed})
+        for p in ("linear", "jsbsim"):
+            events += [(seed, p, e) for e in run(sc, p).summary["adapt_events"]]
+    print(f"supervisor events on gust seeds 1..12, both plants: {len(events)}")
+    for ev in events:
+        print("  ", ev)
     import matplotlib
 
     matplotlib.use("Agg")

@@ -123,7 +123,8 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
             "rls_p0": num("rls_p0", lo=0.0, lo_open=True, hi=1e6),
             "lr_critic": num("lr_critic", lo=0.0, hi=10.0),
             "lr_action": num("lr_action", lo=0.0, hi=10.0)}
-    for k in ("max_step", "max_model_step", "model_bound", "critic_bound", "gain_bound"):
+    for k in ("max_step", "max_model_step", "model_bound", "critic_bound", "gain_bound",
+              "innovation_bound"):
         opts[k] = num(k, lo=0.0, lo_open=True, hi=100.0)
     for k, names in (("adapt_action", LAYERS), ("adapt_critic", LAYERS), ("adapt_modes", MODES)):
         v = params.get(k, ADAPTIVE_DEFAULTS[k])

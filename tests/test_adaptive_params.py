@@ -29,6 +29,8 @@ def _fly(repo_root, **params):
     ({"checkpoint": CK, "adapt_action": ["skip", "outptu"]}, "controller.params.adapt_action",
      ["skip", "outptu"]),
     ({"checkpoint": CK, "adapt_critic": "skip"}, "controller.params.adapt_critic", "skip"),
+    ({"checkpoint": CK, "adapt_modes": ["approach"]}, "controller.params.adapt_modes",
+     ["approach"]),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):

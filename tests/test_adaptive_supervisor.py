@@ -1,8 +1,8 @@
 """Issue 11: the supervisor freezes adaptation on an injected fault and says so in the log.
 
 The fault is a sign-flipped elevator: a test-only wrapper around the linear plant negates
-the command before the plant sees it. The identified pitch-rate response then changes sign
-(or leaves its bound) and the supervisor latches ``frozen`` (or ``fallback``) with a reason;
+the command before the plant sees it. The identified model then mispredicts the increments
+(and, given time, its G leaves its bound) and the supervisor latches ``frozen`` with a reason;
 the ``adapt_state`` column shows it from that sample on. Unfaulted, the same run stays ``on``.
 """
 
@@ -32,27 +32,28 @@ class SignFlippedElevator:
 @pytest.fixture
 def scenario():
     """Fig. 5's gusts, started on the glideslope (theta = theta* = -2.75 deg) so that the
-    elevator is not on its limits: a saturated elevator shows the model nothing. The model
-    may move fast (``max_model_step: 1``, ``rls_p0: 100``): at the 1 s sample the flipped
-    elevator diverges within four samples, and the default per-step bound (0.05) keeps the
-    identified G from crossing its bound that soon (measured: no event before the stop)."""
+    elevator is not on its limits: a saturated elevator shows the model nothing."""
     sc = load_scenario(REPO / "scenarios/adaptive_fig5_gust.yaml")
-    c = sc.resolved["controller"]
-    return sc.with_overrides(
-        initial={**sc.resolved["initial"], "dtheta_deg": -2.75},
-        controller={"type": "dhp_adaptive",
-                    "params": {**c["params"], "max_model_step": 1.0, "rls_p0": 100.0}})
+    return sc.with_overrides(initial={**sc.resolved["initial"], "dtheta_deg": -2.75})
 
 
-def test_supervisor_freezes_on_sign_flipped_elevator(scenario, monkeypatch):
+@pytest.mark.parametrize("check, params", [
+    ("prediction error", {}),  # the defaults: the innovation monitor trips first
+    # without it, a fast model (the default per-step bound keeps G from crossing its bound in
+    # the four 1 s samples the flipped aircraft takes to diverge) trips the G bound
+    ("identified G", {"innovation_bound": 100.0, "max_model_step": 1.0, "rls_p0": 100.0}),
+])
+def test_supervisor_freezes_on_sign_flipped_elevator(scenario, monkeypatch, check, params):
     make = runner.make_plant
     monkeypatch.setattr(runner, "make_plant", lambda n, sc: SignFlippedElevator(make(n, sc)))
-    r = run(scenario, "linear")
+    c = scenario.resolved["controller"]
+    r = run(scenario.with_overrides(controller={"type": "dhp_adaptive", "params": {
+        **c["params"], **params}}), "linear")
     events = r.summary["adapt_events"]
     assert events, "no supervisor event on a sign-flipped elevator"
     first = events[0]
     assert first["state"] in ("frozen", "fallback")
-    assert "pitch-rate response" in first["reason"] or "identified G" in first["reason"]
+    assert check in first["reason"], first
     t, state = r.column("t_s"), r.column("adapt_state")
     assert np.all(state[t >= first["t_s"] + 1e-9][:-1] >= 1.0)
     assert np.all(state[t < first["t_s"] - 1e-9] == 0.0)

@@ -39,8 +39,10 @@ Safety
 * Every parameter step is clipped to ``max_step`` times the norm of the checkpoint's
   parameters of that network (``max_model_step`` times ``||Theta_0||`` for the model).
 * A supervisor latches ``frozen`` (no more parameter steps; the networks keep their current
-  weights) when the identified ``G`` leaves ``||G - B|| <= model_bound ||B||`` or flips the
-  sign of the pitch-rate response, or when the critic's weights leave
+  weights) when the identified model predicts two increments in a row with an error above
+  ``innovation_bound`` times the prediction (what a sign-flipped elevator does at once), when
+  the identified ``G`` leaves ``||G - B|| <= model_bound ||B||`` or flips the sign of the
+  pitch-rate response, or when the critic's weights leave
   ``||w_c - w_c0|| <= critic_bound ||w_c0||``; it switches to ``fallback`` (the checkpoint's
   action, unadapted) when the action's gain at the current state leaves
   ``||k - k_0|| <= gain_bound ||k_0||`` or anything becomes non-finite. Each transition is
@@ -76,6 +78,7 @@ ADAPTIVE_DEFAULTS = {
     "model_bound": 0.5,        # supervisor: ||G - B|| / ||B||
     "critic_bound": 0.5,       # supervisor: ||w_c - w_c0|| / ||w_c0||
     "gain_bound": 0.5,         # fallback: ||k - k0|| / ||k0|| at the current state
+    "innovation_bound": 2.0,   # supervisor: ||dz - dz_pred|| / ||dz_pred||, twice in a row
     "adapt_action": ["output", "skip"],   # layers of the action that adapt
     "adapt_critic": ["output", "skip"],   # layers of the critic that adapt
     "adapt_modes": ["glideslope", "flare"],  # modes whose networks adapt
@@ -210,12 +213,18 @@ class RLSModel:
     def G(self) -> np.ndarray:
         return self.theta[self.n:].T
 
-    def update(self, dz_prev: np.ndarray, du_prev: np.ndarray, dz: np.ndarray) -> None:
-        """One RLS step with regressor ``[dz_prev, du_prev]`` and target ``dz``."""
+    def update(self, dz_prev: np.ndarray, du_prev: np.ndarray, dz: np.ndarray) -> float:
+        """One RLS step with regressor ``[dz_prev, du_prev]`` and target ``dz``.
+
+        Returns the innovation ratio ``||dz - dz_pred|| / (||dz_pred|| + 1e-3)`` of the model
+        before the step (how badly it predicted this increment).
+        """
         phi = np.concatenate([dz_prev, du_prev])
+        pred = phi @ self.theta
+        ratio = float(np.linalg.norm(dz - pred) / (np.linalg.norm(pred) + 1e-3))
         Pphi = self.P @ phi
         gain = Pphi / (self.forgetting + phi @ Pphi)
-        step = np.outer(gain, dz - phi @ self.theta)
+        step = np.outer(gain, dz - pred)
         norm, cap = np.linalg.norm(step), self.max_step * np.linalg.norm(self.theta0)
         if norm > cap:
             step *= cap / norm
@@ -223,6 +232,7 @@ class RLSModel:
         self.P = (self.P - np.outer(gain, Pphi)) / self.forgetting
         self.P = 0.5 * (self.P + self.P.T)
         self.updates += 1
+        return ratio
 
 
 @dataclass
@@ -243,6 +253,7 @@ class _Mode:
     mask_a: np.ndarray = None
     mask_c: np.ndarray = None
     prev: dict = field(default_factory=dict)
+    surprises: int = 0  # consecutive samples the model predicted beyond innovation_bound
 
 
 class AdaptiveDHPController:
@@ -341,7 +352,10 @@ class AdaptiveDHPController:
             self._set_state(FALLBACK, t_s, "non-finite model or network weights")
             return
         dev = np.linalg.norm(G - B) / np.linalg.norm(B)
-        if dev > o["model_bound"]:
+        if m.surprises >= 2:
+            self._set_state(FROZEN, t_s, "the identified model's prediction error exceeded "
+                            f"{o['innovation_bound']} x its prediction on 2 samples in a row")
+        elif dev > o["model_bound"]:
             self._set_state(FROZEN, t_s, f"identified G off the design by {dev:.2f} "
                             f"(> model_bound {o['model_bound']})")
         elif np.sign(G[1, 0]) != np.sign(B[1, 0]):
@@ -371,7 +385,8 @@ class AdaptiveDHPController:
         p = m.prev
         n, o = len(zs), self.opt
         if "dz" in p:
-            m.rls.update(p["dz"], p["du"], zs - p["zs"])
+            ratio = m.rls.update(p["dz"], p["du"], zs - p["zs"])
+            m.surprises = m.surprises + 1 if ratio > self.opt["innovation_bound"] else 0
         if p["saturated"]:  # the action was not what flew: its DHP targets do not apply
             return
         F, G = m.rls.F, m.rls.G
