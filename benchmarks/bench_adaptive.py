@@ -20,7 +20,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-import harness.runner as runner  # noqa: E402
+from harness import runner  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402
 
 REPEATS = 7

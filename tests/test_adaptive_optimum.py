@@ -9,11 +9,10 @@ touchdown metrics; a wrong critic or action target moves them by several per cen
 """
 
 import numpy as np
+from _adaptive_util import REPO, optimal_checkpoint
 
 from harness.runner import run
 from harness.scenario import parse_scenario
-
-from _adaptive_util import REPO, optimal_checkpoint
 
 
 def _scenario(kind, ckpt, **params):

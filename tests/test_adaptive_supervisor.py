@@ -8,12 +8,11 @@ the ``adapt_state`` column shows it from that sample on. Unfaulted, the same run
 
 import numpy as np
 import pytest
+from _adaptive_util import REPO
 
-import harness.runner as runner
+from harness import runner
 from harness.runner import run
 from harness.scenario import load_scenario
-
-from _adaptive_util import REPO
 
 
 class SignFlippedElevator:

@@ -106,7 +106,7 @@ class NumpyMLP:
         self._views()
 
     @classmethod
-    def from_torch(cls, net) -> "NumpyMLP":
+    def from_torch(cls, net) -> NumpyMLP:
         """Copy a trained :class:`.networks.MLP` (float32 tensors) into float64 arrays."""
         a = lambda t: t.detach().double().numpy().copy()  # noqa: E731
         mats = [(a(l.weight), a(l.bias)) for l in net.layers]
@@ -121,7 +121,7 @@ class NumpyMLP:
             i += n
         self.v = views
 
-    def copy(self) -> "NumpyMLP":
+    def copy(self) -> NumpyMLP:
         new = object.__new__(NumpyMLP)
         new.__dict__.update(self.__dict__)
         new.w = self.w.copy()
@@ -295,7 +295,6 @@ class AdaptiveDHPController:
         self.opt = dict(ADAPTIVE_DEFAULTS, **options)
         self._nets = {m: (NumpyMLP.from_torch(e["action"]), NumpyMLP.from_torch(e["critic"]),
                           e["out_scale"].double().numpy().copy()) for m, e in nets.items()}
-        self._flare_lq: dict[float, tuple] = {}
         gs = glideslope_problem(model, self.period_s, self.weights)
         self._gs_lq = self._scaled(gs, GS_SCALE)
         self.reset()
