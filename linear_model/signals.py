@@ -58,7 +58,10 @@ class Observation:
 class Controller(Protocol):
     """A longitudinal controller: elevator perturbation from an observation.
 
-    The same object flies the linear plant and JSBSim unchanged.
+    The same object flies the linear plant and JSBSim unchanged. Optional: ``period_s`` (a
+    design sample time, the runner holds the output between calls), ``extra_columns`` with
+    ``extras()`` (floats the runner logs after the plant's columns, each period) and ``info()``
+    (a dict merged into the run's summary).
     """
 
     name: str
