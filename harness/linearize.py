@@ -50,7 +50,7 @@ from typing import Any
 import numpy as np
 import yaml
 
-from aircraft.model import load_aircraft
+from aircraft.model import Condition, load_aircraft
 from harness import fdm as fdmlib
 from linear_model.validation import InputError
 
@@ -169,13 +169,20 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
     if ac.jsbsim is None:
         raise InputError(path, "jsbsim", "a jsbsim: {model: NAME} section to linearize against",
                          "no jsbsim section")
-    model = ac.jsbsim["model"]
+    return linearize_condition(path, raw, ac.condition)
+
+
+def linearize_condition(path: str, raw: dict[str, Any], c: Condition) -> dict[str, Any]:
+    """:func:`linearize` for a file whose user part ``raw`` (``name``, ``description``,
+    ``jsbsim``, ``condition``) is given and whose condition ``c`` is already validated; the
+    file at ``path`` need not exist (:mod:`harness.linearize_family` creates members)."""
+    jsb = raw["jsbsim"]
+    model = jsb["model"]
     try:
-        f = fdmlib.make_fdm(model, dt_s=ac.jsbsim.get("dt_s"))
+        f = fdmlib.make_fdm(model, dt_s=jsb.get("dt_s"))
     except FileNotFoundError as exc:
         raise InputError(path, "jsbsim.model", "a JSBSim aircraft shipped with the wheel",
                          model) from exc
-    c = ac.condition
     tr = fdmlib.trim(f, c)
     lin = fdmlib.jsbsim.FGLinearization(f)
     xn, un = list(lin.x_names), list(lin.u_names)

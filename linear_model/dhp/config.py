@@ -6,6 +6,8 @@ Keys (paths relative to the repository root unless absolute)::
     output: checkpoints/dhp_single_2p75     # default checkpoint directory
     seed: 0
     kind: single | multi                    # paper 3.1 (one trajectory) or 3.2 (random states)
+          | family                          # 3.2 across a model family: aircraft names the
+                                            # family index (linear_model.dhp.family)
     dt_s: 1.0                               # DHP sample time (paper: 1 s)
     weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7
     gamma_deg: 2.75                         # single: the glideslope trained on
@@ -96,7 +98,8 @@ def load_config(path: str) -> TrainConfig:
         if not isinstance(raw[k], str) or not raw[k]:
             raise InputError(file, k, "a path string", raw[k])
     cfg = TrainConfig(file=file, aircraft=raw["aircraft"], output=raw["output"])
-    cfg.kind = require_choice(raw["kind"], file=file, key="kind", choices=("single", "multi"))
+    cfg.kind = require_choice(raw["kind"], file=file, key="kind",
+                              choices=("single", "multi", "family"))
     cfg.seed = require_int(raw.get("seed", 0), file=file, key="seed", lo=0)
     cfg.dt_s = require_number(raw.get("dt_s", 1.0), file=file, key="dt_s", lo=0.01, hi=5.0)
     w = require_mapping(raw.get("weights", {}), file=file, key="weights",
@@ -112,8 +115,8 @@ def load_config(path: str) -> TrainConfig:
                                        lo=0.5, hi=10.0)
     if "gamma_range_deg" in raw:
         g = raw["gamma_range_deg"]
-        if cfg.kind != "multi" or not isinstance(g, list) or len(g) != 2:
-            raise InputError(file, "gamma_range_deg", "[lo, hi] with kind: multi", g)
+        if cfg.kind == "single" or not isinstance(g, list) or len(g) != 2:
+            raise InputError(file, "gamma_range_deg", "[lo, hi] with kind: multi or family", g)
         lo = require_number(g[0], file=file, key="gamma_range_deg[0]", lo=0.5, hi=10.0)
         hi = require_number(g[1], file=file, key="gamma_range_deg[1]", lo=lo, hi=10.0)
         cfg.gamma_range_deg = (lo, hi)

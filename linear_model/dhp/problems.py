@@ -105,8 +105,12 @@ class ScaledProblem:
             out[:, 4] = out[:, 4] + a34 * lam1[:, 3] + a44 * lam1[:, 4]
         return out
 
-    def dU_dz(self, zs: torch.Tensor) -> torch.Tensor:
+    def dU_dz(self, zs: torch.Tensor, gamma_deg: torch.Tensor | None = None) -> torch.Tensor:
         return 2.0 * zs @ self.Qs
+
+    def b_col(self, gamma_deg: torch.Tensor) -> torch.Tensor:
+        """``Bs[:, 0]`` per sample, shape (N, n)."""
+        return self.Bs[:, 0].expand(len(gamma_deg), self.n)
 
     def utility(self, zs: torch.Tensor, us: torch.Tensor) -> torch.Tensor:
         return ((zs @ self.Qs) * zs).sum(1) + self.Rs * us[:, 0] ** 2
@@ -152,10 +156,11 @@ def fixed_point(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray
     lam = np.zeros_like(zs)
     us = np.zeros((len(zs), 1))
     S = np.diag(prob.scale)
-    keys = np.round(gamma_deg, 6) if prob.mode == "flare" else np.zeros(len(zs))
+    by_gamma = prob.mode == "flare" or getattr(prob, "gamma_dependent", False)
+    keys = np.round(gamma_deg, 6) if by_gamma else np.zeros(len(zs))
     for g in np.unique(keys):
         idx = keys == g
-        lq = prob.lq(float(g) if prob.mode == "flare" else 3.0)
+        lq = prob.lq(float(g) if by_gamma else 3.0)
         Ps = S @ lq.P @ S
         Ks = lq.K @ S / U_SCALE
         lam[idx] = 2.0 * zs[idx] @ Ps

@@ -52,7 +52,7 @@ def distribution(cfg: TrainConfig, mode: str, model: LongitudinalModel) -> Distr
 def networks(cfg: TrainConfig, n: int, seed: int) -> tuple[MLP, MLP]:
     """Action ``N(n_in, hidden, 1)`` and critic ``N(n_in, hidden, n)`` (``n_in = n + 1`` multi)."""
     g = torch.Generator().manual_seed(seed)
-    n_in = n + (1 if cfg.kind == "multi" else 0)
+    n_in = n + (0 if cfg.kind == "single" else 1)  # multi, family: + the angle
     action = MLP(n_in, cfg.action_hidden, 1, linear_skip=cfg.linear_skip, zero_output=False,
                  generator=g)
     critic = MLP(n_in, cfg.critic_hidden, n, linear_skip=cfg.linear_skip, zero_output=True,

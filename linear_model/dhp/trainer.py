@@ -194,28 +194,28 @@ class DHPTrainer:
             with torch.no_grad():
                 z1 = self.p.step(zs, self.act(zs, g), g)
                 return (self.p.transpose_step(self.lam(critic_frozen, z1, g), g)
-                        + self.p.dU_dz(zs))
+                        + self.p.dU_dz(zs, g))
         with torch.enable_grad():
             zg = zs.detach().clone().requires_grad_(True)
             us = self.act(zg, g)
         with torch.no_grad():
             z1 = self.p.step(zs, us.detach(), g)
             lam1 = self.lam(critic_frozen, z1, g)
-            resid = 2.0 * self.p.Rs * us[:, 0].detach() + lam1 @ self.p.Bs[:, 0]
+            resid = 2.0 * self.p.Rs * us[:, 0].detach() + (lam1 * self.p.b_col(g)).sum(1)
         with torch.enable_grad():
             (du_term,) = torch.autograd.grad((us[:, 0] * resid).sum(), zg)
         with torch.no_grad():
-            return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs) + du_term
+            return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs, g) + du_term
 
     def action_targets(self, zs, g):
         """Solve ``2 Rs u + Bs^T lambda(As zs + Bs u) = 0`` by Newton (scaled units)."""
-        B = self.p.Bs[:, 0]
+        B = self.p.b_col(g)  # (N, n): per sample, the family's B depends on gamma
         with torch.no_grad():
             u = self.act(zs, g)[:, 0]
         for _ in range(self.s.newton_steps):
             z1 = self.p.step(zs, u[:, None], g)
-            f = lambda z: self.lam(self.critic, z, g) @ B  # noqa: E731
-            val, dval = jvp(f, (z1,), (B.expand_as(z1),))
+            f = lambda z: (self.lam(self.critic, z, g) * B).sum(1)  # noqa: E731
+            val, dval = jvp(f, (z1,), (B,))
             with torch.no_grad():
                 gval = 2.0 * self.p.Rs * u + val
                 dg = (2.0 * self.p.Rs + dval).clamp_min(2.0 * self.p.Rs)  # J convex in u
@@ -295,7 +295,11 @@ class DHPTrainer:
         rng_state = self.gen.get_state()
         self.gen.manual_seed(10_007)  # fixed held-out set, independent of the training draws
         zs, g = self._random(self.dist.eval_points)
-        if self.p.mode == "flare":  # P depends on gamma: evaluate on an 11-point gamma grid
+        nodes = getattr(self.p, "eval_gammas", None)
+        if nodes is not None:  # a model family: evaluate at its members, where P is known
+            nodes = torch.tensor(nodes, dtype=torch.float32)
+            g = nodes[(g[:, None] - nodes[None]).abs().argmin(1)]
+        elif self.p.mode == "flare":  # P depends on gamma: evaluate on an 11-point gamma grid
             lo, hi = self.dist.gamma_range
             g = torch.tensor(np.round(lo + (hi - lo) * np.round(
                 (g.numpy() - lo) / (hi - lo) * 10) / 10, 6), dtype=torch.float32)
