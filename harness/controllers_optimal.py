@@ -10,10 +10,14 @@
     checkpoint: checkpoints/dhp_single_2p75   # a checkpoint directory; relative paths are
                                               # resolved against the repository root
     allow_model_mismatch: false               # fly a checkpoint trained on another model
+    allow_flare_mismatch: false               # fly it under another flare law
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
 different sha256, or different derivatives or airspeed, from the one it was trained on,
-unless ``allow_model_mismatch: true``.
+unless ``allow_model_mismatch: true``. The flare law a checkpoint was trained with
+(``h_f_ft``, ``tau_x_ft``, ``hdot_td_fps``: metadata ``flare``) is part of the design: the
+controller carries it as ``flare_law`` and the runner refuses a scenario whose ``flare:``
+differs (:func:`harness.runner.check_flare_law`) unless ``allow_flare_mismatch: true``.
 """
 
 from __future__ import annotations
@@ -22,6 +26,7 @@ from pathlib import Path
 
 from aircraft import Aircraft
 from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
+from linear_model.commands import FLARE_LAW_KEYS
 from linear_model.dhp.config import resolve
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
@@ -74,15 +79,17 @@ def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> No
 def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """A trained DHP controller from ``params['checkpoint']`` (see module docstring)."""
     require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed={"checkpoint", "allow_model_mismatch"}, required={"checkpoint"})
+                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch"},
+                    required={"checkpoint"})
     ck = params["checkpoint"]
     if not isinstance(ck, str) or not ck:
         raise InputError(scenario_file, "controller.params.checkpoint",
                          "a checkpoint directory path", ck)
-    allow = params.get("allow_model_mismatch", False)
-    if not isinstance(allow, bool):
-        raise InputError(scenario_file, "controller.params.allow_model_mismatch",
-                         "true or false", allow)
+    allow, allow_flare = (params.get(k, False) for k in ("allow_model_mismatch",
+                                                         "allow_flare_mismatch"))
+    for k, v in (("allow_model_mismatch", allow), ("allow_flare_mismatch", allow_flare)):
+        if not isinstance(v, bool):
+            raise InputError(scenario_file, f"controller.params.{k}", "true or false", v)
     d = resolve(ck)
     if not ((d / TENSORS).is_file() and (d / META).is_file()):
         raise InputError(scenario_file, "controller.params.checkpoint",
@@ -94,6 +101,15 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                          "a readable autoland DHP checkpoint", f"{type(exc).__name__}: {exc}"
                          ) from None
     check_model(meta, aircraft, file=scenario_file, allow=allow)
-    return DHPController(model_for_aircraft(aircraft),
+    flare = meta.get("flare") or {}
+    if not all(k in flare for k in FLARE_LAW_KEYS):
+        raise InputError(scenario_file, "controller.params.checkpoint",
+                         f"a checkpoint whose metadata states its flare law {FLARE_LAW_KEYS}",
+                         f"{ck}: flare {flare}")
+    ctrl = DHPController(model_for_aircraft(aircraft),
                          {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
                          with_gamma=(meta["kind"] == "multi"))
+    ctrl.flare_law = {k: flare[k] for k in FLARE_LAW_KEYS}
+    ctrl.flare_law_source = ck
+    ctrl.allow_flare_mismatch = allow_flare
+    return ctrl

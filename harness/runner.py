@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.commands import FLARE_LAW_KEYS, flare_law_difference
 from linear_model.gusts import dryden_series
 from linear_model.signals import Observation
 from linear_model.validation import InputError
@@ -82,6 +83,26 @@ def hold_steps(controller, period: float, file: str) -> int:
     return int(round(m))
 
 
+def check_flare_law(controller, flare: dict, file: str) -> None:
+    """Refuse to fly a controller under a flare law other than the one it was designed for.
+
+    A controller that carries ``flare_law`` (a trained DHP checkpoint) was trained for that
+    flare; unless its ``allow_flare_mismatch`` is set, a scenario with an enabled flare whose
+    ``h_f_ft``, ``tau_x_ft`` or ``hdot_td_fps`` differ is an :class:`InputError`.
+    """
+    design = getattr(controller, "flare_law", None)
+    if design is None or not flare["enabled"] or getattr(controller, "allow_flare_mismatch",
+                                                         False):
+        return
+    key = flare_law_difference(design, flare)
+    if key is not None:
+        law = ", ".join(f"{k} {design[k]}" for k in FLARE_LAW_KEYS)
+        raise InputError(file, f"flare.{key}",
+                         f"the flare law {getattr(controller, 'flare_law_source', 'the design')}"
+                         f" was trained with ({law}), or controller.params.allow_flare_mismatch:"
+                         " true", flare[key])
+
+
 def _diverged(s, stop: dict) -> str:
     vals = (s.dalpha_deg, s.dtheta_deg, s.h_ft, s.x_ft, s.q_dps)
     if not all(math.isfinite(v) for v in vals):
@@ -108,6 +129,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     controller = build_controller(r["controller"], aircraft=scenario.aircraft,
                                   scenario_file=scenario.file)
     hold = hold_steps(controller, period, scenario.file)
+    check_flare_law(controller, r["flare"], scenario.file)
     commands = scenario.command_generator()
     gusts = gust_series(scenario, period, n_max + 1)
     ug, wg = gusts.ug_fps, gusts.wg_fps

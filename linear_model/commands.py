@@ -32,6 +32,24 @@ from dataclasses import dataclass, field
 
 from .signals import FLARE, GLIDESLOPE, Command
 
+#: The parameters that define a flare law (scenario ``flare:``, checkpoint metadata ``flare``).
+FLARE_LAW_KEYS = ("h_f_ft", "tau_x_ft", "hdot_td_fps")
+
+
+def flare_law_difference(design: dict, flown: dict, *, rtol: float = 1e-9) -> str | None:
+    """The first key of :data:`FLARE_LAW_KEYS` on which two flare laws differ, or None.
+
+    ``None`` values (``h_f_ft`` with a fixed ``tau_x_ft``; ``tau_x_ft`` for the tangent flare)
+    must match ``None``.
+    """
+    for k in FLARE_LAW_KEYS:
+        a, b = design.get(k), flown.get(k)
+        if (a is None) != (b is None):
+            return k
+        if a is not None and abs(float(a) - float(b)) > rtol * max(1.0, abs(float(a))):
+            return k
+    return None
+
 
 @dataclass(frozen=True)
 class FlareLaw:

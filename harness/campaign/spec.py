@@ -12,6 +12,8 @@ A campaign YAML::
       - {name: pid, type: pid, params: {}}
       - {name: dhp, type: dhp, params: {checkpoint: ...}, sim: {controller_period_s: 1.0}}
                                                # sim: per-controller overrides of the base's sim
+      - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
+                                               # flare, glideslope.aim_x_ft: the design's own
     gust_model: dryden2                        # optional: override the base's gusts.model
     dispersions:                               # every key optional
       w20_fps:      {dist: uniform, lo: 0, hi: 30}
@@ -191,6 +193,8 @@ class Campaign:
         raw["controller"] = {"type": controller["type"], "params": copy.deepcopy(
             controller["params"])}
         raw["sim"].update(copy.deepcopy(controller.get("sim") or {}))
+        raw["flare"].update(copy.deepcopy(controller.get("flare") or {}))
+        raw["glideslope"].update(copy.deepcopy(controller.get("glideslope") or {}))
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
@@ -276,7 +280,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     controllers, names = [], set()
     for n, c in enumerate(ctrls):
         k = f"controllers[{n}]"
-        require_mapping(c, file=file, key=k, allowed={"name", "type", "params", "sim"},
+        require_mapping(c, file=file, key=k,
+                        allowed={"name", "type", "params", "sim", "flare", "glideslope"},
                         required={"type"})
         if c["type"] not in CONTROLLERS:
             raise InputError(file, f"{k}.type", f"one of {list(CONTROLLERS)}", c["type"])
@@ -291,7 +296,14 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
             raise InputError(file, f"{k}.params", "a mapping", params)
         sim = c.get("sim", {}) or {}
         require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
-        controllers.append({"name": name, "type": c["type"], "params": params, "sim": sim})
+        # The flare law (and the aim point) belong to a design: per-controller overrides.
+        flare = c.get("flare", {}) or {}
+        require_mapping(flare, file=file, key=f"{k}.flare", allowed=set(base.resolved["flare"]))
+        gs = c.get("glideslope", {}) or {}
+        require_mapping(gs, file=file, key=f"{k}.glideslope", allowed={"aim_x_ft"})
+        entry = {"name": name, "type": c["type"], "params": params, "sim": sim}
+        entry.update({k: v for k, v in (("flare", flare), ("glideslope", gs)) if v})
+        controllers.append(entry)
     r["controllers"] = controllers
     gm = raw.get("gust_model")
     if gm is not None and gm not in ("none", "dryden1", "dryden2"):
@@ -327,7 +339,7 @@ def validate_up_front(camp: Campaign) -> None:
     value), with an error naming the campaign file and ``dispersions.<key>``.
     """
     from ..controllers import build_controller
-    from ..runner import hold_steps
+    from ..runner import check_flare_law, hold_steps
 
     file = camp.file
     base_dir = Path(camp.base.file).parent
@@ -338,6 +350,7 @@ def validate_up_front(camp: Campaign) -> None:
             ctrl = build_controller(sc.resolved["controller"], aircraft=sc.aircraft,
                                     scenario_file=file)
             hold_steps(ctrl, sc.resolved["sim"]["controller_period_s"], file)
+            check_flare_law(ctrl, sc.resolved["flare"], file)
         except InputError as exc:
             raise InputError(file, f"controllers[{n}]: {exc.key}", exc.expected,
                              exc.found) from None

@@ -11,8 +11,10 @@ Keys (paths relative to the repository root unless absolute)::
     gamma_deg: 2.75                         # single: the glideslope trained on
     gamma_range_deg: [2.0, 7.0]             # multi: the glideslope range (constant extra input)
     flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}  # the flare law trained on (tangent tau_x), or
-    flare: {tau_x_ft: 1178.0}               # a fixed distance constant (h_f follows gamma);
-                                            # that problem does not depend on hdot_TD
+    flare: {tau_x_ft: 1178.0, hdot_td_fps: -2.0}  # a fixed distance constant (h_f follows
+                                            # gamma). The fixed-tau problem does not depend on
+                                            # hdot_TD, but the flare law flown does: the whole
+                                            # law is the design's and is stored in the checkpoint
     network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
     training: {cycles: 30, points: 1000000, horizon_steps: 40, flare_horizon_steps: 30,
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
@@ -58,7 +60,7 @@ class TrainConfig:
     gamma_deg: float = 2.75
     gamma_range_deg: tuple[float, float] = (2.0, 7.0)
     h_f_ft: float | None = 50.0
-    hdot_td_fps: float | None = -2.5
+    hdot_td_fps: float = -2.5
     tau_x_ft: float | None = None
     action_hidden: list = field(default_factory=lambda: [2, 2])
     critic_hidden: list = field(default_factory=lambda: [2, 2])
@@ -123,12 +125,9 @@ def load_config(path: str) -> TrainConfig:
         if "h_f_ft" in fl:
             raise InputError(file, "flare.tau_x_ft", "either flare.h_f_ft or flare.tau_x_ft",
                              "both")
-        if "hdot_td_fps" in fl:
-            raise InputError(file, "flare.hdot_td_fps", "no value with flare.tau_x_ft (the "
-                             "fixed-tau flare problem does not depend on it)", fl["hdot_td_fps"])
         cfg.tau_x_ft = require_number(fl["tau_x_ft"], file=file, key="flare.tau_x_ft", lo=100,
                                       hi=10000)
-        cfg.h_f_ft, cfg.hdot_td_fps = None, None
+        cfg.h_f_ft = None
     if "h_f_ft" in fl:
         cfg.h_f_ft = require_number(fl["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=200)
     if "hdot_td_fps" in fl:
