@@ -4,6 +4,8 @@
 
     a1: 0.01, a2: 1.0, a3: 0.009   # eq. 3.7 weights
     dt_s: 1.0                      # design sample time = the controller period
+    schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
+                                   # (harness.controllers_family), allow_model_mismatch beside it
 
 ``dhp`` params::
 
@@ -11,6 +13,8 @@
                                               # resolved against the repository root
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
+    design_trim: false                        # fly it on another trim, states converted to its
+                                              # design trim (harness.controllers_family)
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
 different sha256, or different derivatives or airspeed, from the one it was trained on,
@@ -34,7 +38,7 @@ from linear_model.lqr import A1, A2, A3, LQRController
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
-_LQR_KEYS = {"a1", "a2", "a3", "dt_s"}
+_LQR_KEYS = {"a1", "a2", "a3", "dt_s", "schedule", "allow_model_mismatch"}
 
 
 def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
@@ -48,7 +52,17 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                         lo_open=True)
     dt = require_number(params.get("dt_s", 1.0), file=scenario_file, key=key("dt_s"),
                         lo=0.001, hi=5.0)
+    allow = params.get("allow_model_mismatch", False)
+    if not isinstance(allow, bool) or ("allow_model_mismatch" in params
+                                       and "schedule" not in params):
+        raise InputError(scenario_file, key("allow_model_mismatch"),
+                         "true or false, with schedule:", allow)
     try:
+        if "schedule" in params:  # gains scheduled over a model family (issue 10)
+            from .controllers_family import build_lqr_schedule
+
+            return build_lqr_schedule(params["schedule"], dt, (a1, a2, a3), aircraft=aircraft,
+                                      scenario_file=scenario_file, allow=allow)
         return LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3))
     except ValueError as exc:
         raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
@@ -79,7 +93,8 @@ def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> No
 def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """A trained DHP controller from ``params['checkpoint']`` (see module docstring)."""
     require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch"},
+                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch",
+                             "design_trim"},
                     required={"checkpoint"})
     ck = params["checkpoint"]
     if not isinstance(ck, str) or not ck:
@@ -100,15 +115,30 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, "controller.params.checkpoint",
                          "a readable autoland DHP checkpoint", f"{type(exc).__name__}: {exc}"
                          ) from None
-    check_model(meta, aircraft, file=scenario_file, allow=allow)
+    design_trim = params.get("design_trim", False)
+    if not isinstance(design_trim, bool):
+        raise InputError(scenario_file, "controller.params.design_trim", "true or false",
+                         design_trim)
+    if meta.get("kind") != "family" and not design_trim:
+        check_model(meta, aircraft, file=scenario_file, allow=allow)
     flare = meta.get("flare") or {}
     if not all(k in flare for k in FLARE_LAW_KEYS):
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a checkpoint whose metadata states its flare law {FLARE_LAW_KEYS}",
                          f"{ck}: flare {flare}")
-    ctrl = DHPController(model_for_aircraft(aircraft),
-                         {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
-                         with_gamma=(meta["kind"] == "multi"))
+    if meta.get("kind") == "family":  # one network across the glideslope family
+        from .controllers_family import build_family_dhp
+
+        ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
+                                allow=allow)
+    elif design_trim:  # a single-model design flown away from its trim (issue 10)
+        from .controllers_family import build_design_trim_dhp
+
+        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
+    else:
+        ctrl = DHPController(model_for_aircraft(aircraft),
+                             {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
+                             with_gamma=(meta["kind"] == "multi"))
     ctrl.flare_law = {k: flare[k] for k in FLARE_LAW_KEYS}
     ctrl.flare_law_source = ck
     ctrl.allow_flare_mismatch = allow_flare

@@ -39,6 +39,10 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
         Bad config or aircraft file (the CLI prints it as one line, exit 2).
     """
     cfg = load_config(config_path)
+    if cfg.kind == "family":
+        from .train_family import run_train_family
+
+        return run_train_family(cfg, config_path, out_dir, quiet=quiet)
     ac_path = resolve(cfg.aircraft)
     if not ac_path.is_file():
         raise InputError(cfg.file, "aircraft", "an existing aircraft file", cfg.aircraft)

@@ -99,6 +99,7 @@ class Trim:
     alpha_deg: float
     theta_deg: float
     elevator_deg: float
+    gamma_deg: float  # trim flight-path angle, negative descending
 
 
 class FamilyModel:
@@ -116,8 +117,8 @@ class FamilyModel:
         self.gammas_deg = [float(g) for g in gammas_deg]
         self.aircraft = list(aircraft)
         self.models = [model_for_aircraft(ac) for ac in self.aircraft]
-        self.trims = [Trim(ac.trim.alpha_deg, ac.trim.theta_deg, ac.trim.elevator_deg)
-                      for ac in self.aircraft]
+        self.trims = [Trim(ac.trim.alpha_deg, ac.trim.theta_deg, ac.trim.elevator_deg,
+                           ac.trim.gamma_deg) for ac in self.aircraft]
         self.v_fps = self.models[0].v_fps
         if any(abs(m.v_fps - self.v_fps) > 1e-9 for m in self.models):
             raise ValueError("family members at different airspeeds")
@@ -149,8 +150,8 @@ class FamilyModel:
         i, j, w = self.weights(gamma_deg)
         a, b = self.trims[i], self.trims[j]
         return Trim(*((1 - w) * x + w * y for x, y in zip(
-            (a.alpha_deg, a.theta_deg, a.elevator_deg), (b.alpha_deg, b.theta_deg,
-                                                         b.elevator_deg))))
+            (a.alpha_deg, a.theta_deg, a.elevator_deg, a.gamma_deg),
+            (b.alpha_deg, b.theta_deg, b.elevator_deg, b.gamma_deg))))
 
     def member_problems(self, mode: str, dt_s: float, weights=(A1, A2, A3),
                         tau_x_ft: float | None = None) -> list[LQProblem]:
@@ -187,17 +188,22 @@ class TrimFrame:
         dalpha = obs.dalpha_deg + self.alpha0 - tr.alpha_deg
         dtheta = obs.dtheta_deg + self.theta0 - tr.theta_deg
         e = obs.h_ft - c.h_cmd_ft
-        i, j, w = fam.weights(c.gamma_gs_deg)
-        g0 = -c.gamma_gs_deg  # the blended member descends on gamma
+        g0 = tr.gamma_deg  # the (blended) member's trim flight-path angle
         kh = D2R * fam.v_fps * math.cos(g0 * D2R)
         if c.mode == FLARE:
-            theta_f = dtheta + math.tan(g0 * D2R) / D2R  # dtheta - theta*(0)
+            theta_f = dtheta - theta_star_deg_at(g0, 0.0)
             return np.array([dalpha, obs.q_dps, theta_f, e, c.hdot_cmd_fps]), tr
         edot = obs.hdot_fps - c.hdot_cmd_fps
         return np.array([dalpha, obs.q_dps, dalpha + edot / kh, e]), tr
 
     def elevator(self, de_member_deg: float, tr: Trim) -> float:
         return de_member_deg + tr.elevator_deg - self.de0
+
+
+def theta_star_deg_at(gamma0_deg: float, gamma_deg: float) -> float:
+    """:func:`linear_model.lqr.theta_star_deg` for a trim flight-path angle ``gamma0_deg``."""
+    g0 = gamma0_deg * D2R
+    return -(math.sin(g0) + math.tan(gamma_deg * D2R)) / (math.cos(g0) * D2R)
 
 
 def frame_for(family: FamilyModel, aircraft) -> TrimFrame:

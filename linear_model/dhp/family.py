@@ -154,8 +154,10 @@ class FamilyDHPController:
 
     name = "dhp"
 
-    def __init__(self, frame: TrimFrame, actions: dict, *, period_s: float):
+    def __init__(self, frame: TrimFrame, actions: dict, *, period_s: float,
+                 with_gamma: bool = True):
         self.frame, self.actions, self.period_s = frame, actions, float(period_s)
+        self.with_gamma = with_gamma
 
     def reset(self) -> None:
         pass
@@ -164,8 +166,9 @@ class FamilyDHPController:
     def __call__(self, obs: Observation, dt_s: float) -> float:
         flare = obs.cmd.mode == FLARE
         z, tr = self.frame.error_state(obs)
-        zs = np.append(z / (FLARE_SCALE if flare else GS_SCALE),
-                       gamma_feature(obs.cmd.gamma_gs_deg))
+        zs = z / (FLARE_SCALE if flare else GS_SCALE)
+        if self.with_gamma:
+            zs = np.append(zs, gamma_feature(obs.cmd.gamma_gs_deg))
         net = self.actions["flare" if flare else "glideslope"]
         de = float(net(torch.tensor(zs, dtype=torch.float32)[None])[0, 0]) * U_SCALE
         return self.frame.elevator(de, tr)
