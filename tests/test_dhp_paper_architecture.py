@@ -1,15 +1,19 @@
-"""What the paper's N(n,2,2,n) critic can do with its 2-unit bottleneck.
+"""The paper's N(4,2,2,1)/N(4,2,2,4) on the single trajectory (issue 10, item 4): what it could
+reach and why this trainer does not get there (README "Architecture").
 
-A critic whose last hidden layer has 2 units has its output in a 2-D affine subspace, so
-it cannot represent the full-rank (rank 4) map lambda = 2Pz exactly: its relative costate
-error is at least the Eckart-Young bound of the fixed point on the training distribution.
-Measured in the scaled coordinates of the metric, P is dominated by one direction, so the
-bound is small (about 1e-4 on the single trajectory, 0.6 % on the multi-trajectory box):
-the rank is not what limits the paper architecture; the tanh units (which must stay in their
-linear range) are. The test trains the paper architecture (no skip path) briefly and checks
-the trained critic is above the bound and the bound is what the docstring says.
+* The rank-2 (Eckart-Young) bound of the fixed point on the trajectory is far below 2 %
+  (1e-4): a 2-unit bottleneck is not what limits the paper's critic.
+* Trained with this trainer it diverges, and where is measured in cycle 1: the Newton
+  action targets (value iteration's first greedy step, a3 = 0.009) are elevator commands of
+  70-270 deg on the trajectory with either architecture; the paper's 2-unit tanh action
+  fitted to them gives a closed loop whose next trajectory leaves the tube by orders of
+  magnitude (|z| 1e3 and more), from where the critic targets grow without bound and the
+  costate error stays near 100 %. Seeds 0, 1, 2. (With the linear skip path the first
+  trajectory also leaves, to |z| of about 130, but later cycles recover; why the paper
+  architecture does not was not resolved: issue 10 item 4 stays open.)
 """
 
+import pytest
 import torch
 
 from aircraft.model import load_aircraft
@@ -19,23 +23,53 @@ from linear_model.dhp.trainer import DHPTrainer, Distribution, TrainSettings, ra
 from linear_model.dynamics import model_for_aircraft
 
 
-def test_bottleneck_error_is_bounded_below():
+def _trainer(seed: int, linear_skip: bool) -> DHPTrainer:
     torch.set_num_threads(1)
     model = model_for_aircraft(load_aircraft("aircraft/b737_approach.yaml"))
     prob = P.make_problem("glideslope", model, 1.0, (0.01, 1.0, 0.009))
-    g = torch.Generator().manual_seed(0)
-    action = MLP(4, [2, 2], 1, linear_skip=False, zero_output=False, generator=g)
-    critic = MLP(4, [2, 2], 4, linear_skip=False, zero_output=True, generator=g)
+    g = torch.Generator().manual_seed(seed)
+    action = MLP(4, [2, 2], 1, linear_skip=linear_skip, zero_output=False, generator=g)
+    critic = MLP(4, [2, 2], 4, linear_skip=linear_skip, zero_output=True, generator=g)
     dist = Distribution("trajectory", z0=P.paper_initial_state(model), horizon=40, tube=20)
-    s = TrainSettings(cycles=8, critic_steps=50, action_steps=50, init_steps=100,
+    s = TrainSettings(cycles=3, critic_steps=50, action_steps=50, init_steps=100,
                       optimizer="lbfgs")
-    tr = DHPTrainer(prob, action, critic, dist, s, with_gamma=False, seed=0)
-    res = tr.train()
-    ze, ge = tr.eval_set()
-    bound = rank_bound(prob, ze.double().numpy(), ge.double().numpy(), rank=2)
-    assert 0 < bound < 0.01
-    assert bound - 1e-6 <= res.final["costate_error"]
-    z = torch.rand(20000, 4, generator=g).double().numpy() * 2 - 1  # the multi-trajectory box
-    box = rank_bound(prob, z, z[:, 0] * 0 + 4.0, rank=2)
-    assert 0.001 < box < 0.02
-    assert rank_bound(prob, z, z[:, 0] * 0 + 4.0, rank=1) > 0.1
+    return DHPTrainer(prob, action, critic, dist, s, with_gamma=False, seed=seed)
+
+
+def _cycle1(tr: DHPTrainer) -> tuple[float, float, float]:
+    """(max |dE*| deg of cycle 1 on the trajectory, max |z| of the next trajectory, costate)."""
+    out = {}
+
+    def log(row):
+        if row["cycle"] == 1:
+            with torch.no_grad():
+                zs, g = tr._trajectory()
+                out["z"] = float(zs[:tr.dist.horizon].abs().max())
+            out["costate"] = row["costate_error"]
+        raise StopIteration
+
+    tr_targets = tr.action_targets
+
+    def spy(zs, g):
+        u = tr_targets(zs, g)
+        out.setdefault("u_deg", float(u[: tr.dist.horizon].abs().max()) * P.U_SCALE)
+        return u
+
+    tr.action_targets = spy
+    with pytest.raises(StopIteration):
+        tr.train(log=log)
+    return out["u_deg"], out["z"], out["costate"]
+
+
+def test_rank2_bound_is_far_below_two_percent():
+    tr = _trainer(0, False)
+    zs, g = tr._trajectory()
+    assert rank_bound(tr.p, zs.double().numpy(), g.double().numpy(), rank=2) < 1e-3
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_paper_architecture_diverges_in_cycle_one(seed):
+    u_deg, z_max, costate = _cycle1(_trainer(seed, False))
+    assert u_deg > 50.0  # an elevator command no 737 has
+    assert z_max > 300.0  # the paper's trajectory starts at |z| < 1 (e = -0.03 ft ...)
+    assert costate > 0.9

@@ -47,14 +47,16 @@ def test_trim_frame_is_identity_on_the_member():
 
 
 def test_schedule_flies_through_the_runner():
+    """3 deg member, calm: lands in the window (aim arithmetic as benchmarks/family_compare.py)."""
     from harness.runner import run
     from harness.scenario import parse_scenario
 
-    raw = {"name": "sched7", "aircraft": str(INDEX.parent / "b737_gs_7p0.yaml"),
+    raw = {"name": "sched3", "aircraft": str(INDEX.parent / "b737_gs_3p0.yaml"),
            "controller": {"type": "lqr", "params": {"schedule": "aircraft/b737_gs_family.yaml"}},
-           "initial": {"x_ft": -3794.0, "h_ft": 300.0},
-           "glideslope": {"gamma_deg": 7.0, "aim_x_ft": -1350.7},
+           "initial": {"x_ft": -6181.5, "h_ft": 300.0},
+           "glideslope": {"gamma_deg": 3.0, "aim_x_ft": -457.2},
            "flare": {"h_f_ft": None, "tau_x_ft": 1178.0, "hdot_td_fps": -2.0},
            "outputs": {"plots": False}}
-    res = run(parse_scenario(raw, file="<sched7>", base_dir=INDEX.parent.parent), "linear")
+    res = run(parse_scenario(raw, file="<sched3>", base_dir=INDEX.parent.parent), "linear")
     assert res.summary["outcome"] == "landed"
+    assert res.summary["touchdown"]["hdot_td_fps"] == pytest.approx(-2.45, abs=0.1)
