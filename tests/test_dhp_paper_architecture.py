@@ -63,6 +63,7 @@ def _cycle1(tr: DHPTrainer) -> tuple[float, float, float]:
 
 def test_rank2_bound_is_far_below_two_percent():
     tr = _trainer(0, False)
+    tr._eq38 = True  # the paper's first trajectory (eq. 3.8) and its tube
     zs, g = tr._trajectory()
     assert rank_bound(tr.p, zs.double().numpy(), g.double().numpy(), rank=2) < 1e-3
 
