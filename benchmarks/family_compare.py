@@ -14,7 +14,7 @@ Run: ``.venv/bin/python benchmarks/family_compare.py [--models-only] [--seeds N]
 2. Closed loop through the runner, on the linear plant with the member at that angle and on
    JSBSim trimmed on that glideslope (the same aircraft file): the paper's initial
    perturbation on the path at 300 ft, the fixed-tau flare of the checkpoints (tau_x 1178 ft,
-   2.0 ft/s), commanded touchdown at x = 700 ft, Dryden gusts W20 = 25 ft/s with seeds
+   2.0 ft/s), commanded touchdown at x = 700 ft, Dryden gusts (dryden2) W20 = 25 ft/s with seeds
    1..N (default 5; seeds no tuning used). Per angle, controller and plant: landings in the
    window, RMS height error on the glideslope, mean hdot_TD.
 """
@@ -59,7 +59,7 @@ def scenario_raw(gamma_deg: float, controller: dict, seed: int) -> dict:
             "initial": {"x_ft": aim - 300.0 / t, "h_ft": 300.0},
             "glideslope": {"gamma_deg": gamma_deg, "aim_x_ft": aim},
             "flare": {"h_f_ft": None, "tau_x_ft": TAU_X, "hdot_td_fps": HDOT_TD},
-            "gusts": {"model": "dryden1", "seed": seed, "w20_fps": 25.0},
+            "gusts": {"model": "dryden2", "seed": seed, "w20_fps": 25.0},
             "outputs": {"plots": False}}
 
 
