@@ -10,7 +10,9 @@ trajectory, glideslope, 737 level trim, 1 s; seeds 0, 1, 2. Prints:
 2. Policy evaluation alone: the optimal action held fixed, the critic refitted to its own
    DHP target for 40 cycles (eq. 3.9 and the full target), paper critic against the
    linear-skip critic.
-3. The trainer with remedies for the saturating action, step sizes and the tube: a relaxed
+3. Policy evaluation by Bellman-residual minimisation instead (optimal action fixed):
+   L-BFGS on ``||lambda(z) - T lambda||`` through both ``lambda(z)`` and ``lambda(z')``.
+4. The trainer with remedies for the saturating action, step sizes and the tube: a relaxed
    action target ``u + beta (u* - u)``, a trust region on ``u* - u``, a wider tube; costate
    error after 30 cycles (``overflow``: L-BFGS overflowed).
 """
@@ -110,7 +112,7 @@ def evaluation():
 
 
 def remedies():
-    print("3. the trainer with remedies (paper architecture, costate error after 30 cycles)")
+    print("4. the trainer with remedies (paper architecture, costate error after 30 cycles)")
     for label, kw, sigma in (("as is", {}, 0.3), ("beta 0.1", {"beta": 0.1}, 0.3),
                              ("trust 0.1, full target", {"trust": 0.1, "full": True}, 0.3),
                              ("trust 0.3, full target", {"trust": 0.3, "full": True}, 0.3),
@@ -128,7 +130,39 @@ def remedies():
             print(f"   {label:24s} seed {seed}: {out}", flush=True)
 
 
+def residual():
+    print("3. Bellman-residual minimisation, optimal action fixed (costate error)")
+    B = PROB.Bs[:, 0]
+    for seed in (0, 1, 2):
+        a, c = nets(seed, zero=False)
+        tr = OptimalAction(PROB, a, c, dist(), TrainSettings(), with_gamma=False, seed=0)
+        zs, g = tr._trajectory()
+        u = tr.act(zs, g)
+        z1 = PROB.step(zs, u, g)
+        dU = PROB.dU_dz(zs, g)
+        lam = torch.tensor(P.fixed_point(PROB, zs.double().numpy(), g.double().numpy())[0],
+                           dtype=torch.float32)
+        w = 1.0 / lam.pow(2).mean(0).sqrt()
+        opt = torch.optim.LBFGS(c.parameters(), lr=1, max_iter=3000, history_size=50,
+                                line_search_fn="strong_wolfe", tolerance_grad=1e-12,
+                                tolerance_change=1e-16)
+
+        def closure():
+            opt.zero_grad()
+            l1 = c(z1)
+            T = (PROB.transpose_step(l1, g) + dU
+                 - KS[0][None, :] * (2 * PROB.Rs * u + (l1 * B).sum(1, keepdim=True)))
+            loss = ((c(zs) - T) * w).pow(2).mean()
+            loss.backward()
+            return loss
+
+        opt.step(closure)
+        with torch.no_grad():
+            print(f"   seed {seed}: {float((c(zs) - lam).norm() / lam.norm()):.4f}", flush=True)
+
+
 if __name__ == "__main__":
     representation()
     evaluation()
+    residual()
     remedies()
