@@ -14,5 +14,5 @@ flare: {tau_x_ft: 1178.0, hdot_td_fps: -2.0}
 # The optimal gain is bilinear in (z, gamma) and jumps by 10 % between 6 and 6.5 deg: wider
 # tanh layers than the paper's [2, 2] beside the linear skip path.
 network: {action_hidden: [8, 8], critic_hidden: [16, 16], linear_skip: true}
-training: {cycles: 30, points: 50000, critic_sweeps: 2, critic_target: full, fit_iters: 50,
+training: {cycles: 50, points: 50000, critic_sweeps: 2, critic_target: full, fit_iters: 50,
            init_iters: 100, threads: 1}
