@@ -6,13 +6,17 @@ Keys (paths relative to the repository root unless absolute)::
     output: checkpoints/dhp_single_2p75     # default checkpoint directory
     seed: 0
     kind: single | multi                    # paper 3.1 (one trajectory) or 3.2 (random states)
+          | family                          # 3.2 across a model family: aircraft names the
+                                            # family index (linear_model.dhp.family)
     dt_s: 1.0                               # DHP sample time (paper: 1 s)
     weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7
     gamma_deg: 2.75                         # single: the glideslope trained on
     gamma_range_deg: [2.0, 7.0]             # multi: the glideslope range (constant extra input)
     flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}  # the flare law trained on (tangent tau_x), or
-    flare: {tau_x_ft: 1178.0}               # a fixed distance constant (h_f follows gamma);
-                                            # that problem does not depend on hdot_TD
+    flare: {tau_x_ft: 1178.0, hdot_td_fps: -2.0}  # a fixed distance constant (h_f follows
+                                            # gamma). The fixed-tau problem does not depend on
+                                            # hdot_TD, but the flare law flown does: the whole
+                                            # law is the design's and is stored in the checkpoint
     network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}
     training: {cycles: 30, points: 1000000, horizon_steps: 40, flare_horizon_steps: 30,
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
@@ -58,7 +62,7 @@ class TrainConfig:
     gamma_deg: float = 2.75
     gamma_range_deg: tuple[float, float] = (2.0, 7.0)
     h_f_ft: float | None = 50.0
-    hdot_td_fps: float | None = -2.5
+    hdot_td_fps: float = -2.5
     tau_x_ft: float | None = None
     action_hidden: list = field(default_factory=lambda: [2, 2])
     critic_hidden: list = field(default_factory=lambda: [2, 2])
@@ -96,7 +100,8 @@ def load_config(path: str) -> TrainConfig:
         if not isinstance(raw[k], str) or not raw[k]:
             raise InputError(file, k, "a path string", raw[k])
     cfg = TrainConfig(file=file, aircraft=raw["aircraft"], output=raw["output"])
-    cfg.kind = require_choice(raw["kind"], file=file, key="kind", choices=("single", "multi"))
+    cfg.kind = require_choice(raw["kind"], file=file, key="kind",
+                              choices=("single", "multi", "family"))
     cfg.seed = require_int(raw.get("seed", 0), file=file, key="seed", lo=0)
     cfg.dt_s = require_number(raw.get("dt_s", 1.0), file=file, key="dt_s", lo=0.01, hi=5.0)
     w = require_mapping(raw.get("weights", {}), file=file, key="weights",
@@ -112,8 +117,8 @@ def load_config(path: str) -> TrainConfig:
                                        lo=0.5, hi=10.0)
     if "gamma_range_deg" in raw:
         g = raw["gamma_range_deg"]
-        if cfg.kind != "multi" or not isinstance(g, list) or len(g) != 2:
-            raise InputError(file, "gamma_range_deg", "[lo, hi] with kind: multi", g)
+        if cfg.kind == "single" or not isinstance(g, list) or len(g) != 2:
+            raise InputError(file, "gamma_range_deg", "[lo, hi] with kind: multi or family", g)
         lo = require_number(g[0], file=file, key="gamma_range_deg[0]", lo=0.5, hi=10.0)
         hi = require_number(g[1], file=file, key="gamma_range_deg[1]", lo=lo, hi=10.0)
         cfg.gamma_range_deg = (lo, hi)
@@ -123,12 +128,9 @@ def load_config(path: str) -> TrainConfig:
         if "h_f_ft" in fl:
             raise InputError(file, "flare.tau_x_ft", "either flare.h_f_ft or flare.tau_x_ft",
                              "both")
-        if "hdot_td_fps" in fl:
-            raise InputError(file, "flare.hdot_td_fps", "no value with flare.tau_x_ft (the "
-                             "fixed-tau flare problem does not depend on it)", fl["hdot_td_fps"])
         cfg.tau_x_ft = require_number(fl["tau_x_ft"], file=file, key="flare.tau_x_ft", lo=100,
                                       hi=10000)
-        cfg.h_f_ft, cfg.hdot_td_fps = None, None
+        cfg.h_f_ft = None
     if "h_f_ft" in fl:
         cfg.h_f_ft = require_number(fl["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=200)
     if "hdot_td_fps" in fl:
