@@ -20,6 +20,7 @@ controllers:
   - {name: pid, type: pid}
   - {name: lqr, type: lqr}                      # the 1 s LQR optimum, held between samples
   - {name: dhp_single, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75},
+     flare: {h_f_ft: 50.0, tau_x_ft: null, hdot_td_fps: -2.5},   # the law it was trained with
      only: {gamma_deg: [2.75]}}
   - {name: dhp_multi, type: dhp, params: {checkpoint: checkpoints/dhp_multi_2to7}}
 # Within every cell: a small spread of the initial state, so the calm column is not 30 copies

@@ -1,6 +1,7 @@
 """The committed envelope envelopes/paper_designs.yaml (issue 9) parses and plans what the
 README says: 8 x 5 cells, the single-trajectory DHP at 2.75 deg only, both plants, and every
-run on its own glideslope with the commanded touchdown at x = 700 ft."""
+run on its own glideslope with the commanded touchdown at x = 700 ft, under each controller's
+own flare law (the single-trajectory DHP keeps the 50 ft tangent flare it was trained with)."""
 
 import math
 from collections import Counter
@@ -27,9 +28,14 @@ def test_paper_designs_plan():
         h0 = s["initial"]["h_ft"] - j.dispersions["dh0_ft"]
         assert abs((s["glideslope"]["aim_x_ft"] - s["initial"]["x_ft"]) * tan_g - h0) < 1e-6
         f = s["flare"]
-        h_f = f["tau_x_ft"] * (V * tan_g + f["hdot_td_fps"]) / V
+        if f["tau_x_ft"] is None:  # tangent flare engaged at h_f (dhp_single's own law)
+            h_f = f["h_f_ft"]
+            tau = h_f * V / (V * tan_g + f["hdot_td_fps"])
+        else:  # fixed tau_x, engaged at the tangent height
+            tau = f["tau_x_ft"]
+            h_f = tau * (V * tan_g + f["hdot_td_fps"]) / V
         x_td = (s["glideslope"]["aim_x_ft"] - h_f / tan_g
-                + f["tau_x_ft"] * math.log(V * tan_g / -f["hdot_td_fps"]))
+                + tau * math.log(V * tan_g / -f["hdot_td_fps"]))
         assert abs(x_td - 700.0) < 1e-6
     assert camp.resolved["envelope"]["tolerances"] == {"hdot_td_fps": 0.5, "x_td_ft": 200.0,
                                                        "theta_td_deg": 1.0}
