@@ -7,8 +7,10 @@ plant logs the same core columns; a plant may add its own (``extra_columns``).
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Protocol
+
+import numpy as np
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,6 +63,71 @@ class PlantEvent:
     kind: str
     contact: Contact | None = None
     reason: str = ""
+
+
+@dataclass(slots=True)
+class BatchState:
+    """The states of N aircraft: the fields of :class:`PlantState` as arrays of N."""
+
+    t_s: np.ndarray
+    dalpha_deg: np.ndarray
+    q_dps: np.ndarray
+    dtheta_deg: np.ndarray
+    x_ft: np.ndarray
+    h_ft: np.ndarray
+    hdot_fps: np.ndarray
+    xdot_fps: np.ndarray
+    de_deg: np.ndarray
+
+    def one(self, i: int) -> PlantState:
+        return PlantState(*(float(getattr(self, f)[i]) for f in PlantState.__slots__))
+
+
+@dataclass
+class BatchEvents:
+    """What one ``advance`` of a batch reported: per aircraft, like :class:`PlantEvent`."""
+
+    contacts: dict[int, Contact] = field(default_factory=dict)  # touchdowns
+    failures: dict[int, str] = field(default_factory=dict)  # reasons
+
+    def event(self, i: int) -> PlantEvent | None:
+        if i in self.failures:
+            return PlantEvent("failure", reason=self.failures[i])
+        if i in self.contacts:
+            return PlantEvent("touchdown", contact=self.contacts[i])
+        return None
+
+
+class BatchPlant(Protocol):
+    """N aircraft advanced together (see :class:`harness.linear_plant.LinearBatchPlant`).
+
+    The runner drives every plant through this interface; a one-aircraft :class:`Plant` is
+    lifted to it by :class:`harness.runner.OneAircraft`. ``live`` masks the aircraft still
+    flying: the others are not advanced and keep their state.
+    """
+
+    name: str
+    extra_columns: tuple[str, ...]
+
+    def reset(self, initials: list[InitialState]) -> BatchState:
+        """Place aircraft i at ``initials[i]``, t = 0."""
+
+    def advance(self, de_deg: np.ndarray, ug_fps: np.ndarray, wg_fps: np.ndarray,
+                duration_s: float, live: np.ndarray) -> BatchEvents:
+        """Fly ``duration_s`` with each live aircraft's elevator and gust held."""
+
+    @property
+    def state(self) -> BatchState:
+        """The current states (arrays updated in place or replaced: copy to keep)."""
+
+    def extras(self, i: int) -> tuple[float, ...]:
+        """Aircraft i's current ``extra_columns``."""
+
+    def info(self) -> dict:
+        """Run metadata for the log sidecar (the same for every aircraft)."""
+
+    def close(self) -> None:
+        """Release resources."""
 
 
 class Plant(Protocol):

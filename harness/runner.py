@@ -5,27 +5,58 @@ its own design sample time (``period_s``: LQR and DHP at 1 s) is called every k-
 its output held. Each row of the log is the state at ``t_k`` together with the command, the
 elevator and the gust applied over ``[t_k, t_k + period)``; the last row is the state at the
 end (touchdown, failure or time limit). The plant sub-steps internally.
+
+The loop flies a *batch*: N scenarios that differ only in their per-run values
+(:data:`PER_RUN`: initial state, glideslope angle and aim point, wind, gust seed and W20) go
+through it together as arrays, each aircraft with its own done mask, in :func:`run_batch`.
+:func:`run` is the batch of one. Plants are driven through :class:`harness.plants.BatchPlant`
+(the linear plant natively, a one-aircraft plant such as JSBSim through :class:`OneAircraft`);
+controllers with ``batched = True`` take the N observations as arrays, others are called once
+per aircraft with scalars. Every per-aircraft operation is elementwise, so an aircraft gets the
+same bits in a batch of N as alone.
 """
 
 from __future__ import annotations
 
+import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from types import SimpleNamespace
 from typing import Any
 
 import numpy as np
 
-from linear_model.gusts import dryden_series
-from linear_model.signals import Observation
+from linear_model.gusts import dryden_batch
+from linear_model.signals import Command, Observation
 from linear_model.validation import InputError
 
 from .controllers import build_controller
 from .criteria import judge, touchdown_metrics
 from .diagnostics import nonlinear_findings
-from .linear_plant import LinearPlant
 from .log import CORE_COLUMNS
-from .plants import Plant
+from .plants import BatchEvents, BatchState, InitialState, Plant
 from .scenario import Scenario
+
+#: Scenario values that may differ between the runs of one batch (dotted paths).
+PER_RUN = ("initial", "glideslope.gamma_deg", "glideslope.aim_x_ft", "wind", "gusts.seed",
+           "gusts.w20_fps")
+#: Sections that do not change the flight (names, outputs, verification, the other plant's
+#: options, the criteria the touchdown is judged by: each run keeps its own).
+_NOT_FLOWN = ("name", "description", "outputs", "checks", "compare", "golden", "plant",
+              "jsbsim", "criteria")
+
+
+def batch_key(resolved: dict) -> str:
+    """Runs with equal keys can fly one linear batch (everything but :data:`PER_RUN`)."""
+    d = {k: v for k, v in resolved.items() if k not in _NOT_FLOWN}
+    d = json.loads(json.dumps(d, default=str))
+    for path in PER_RUN:
+        *head, last = path.split(".")
+        sec = d
+        for h in head:
+            sec = sec.get(h, {})
+        sec.pop(last, None)
+    return json.dumps(d, sort_keys=True)
 
 
 @dataclass
@@ -45,9 +76,11 @@ class RunResult:
 
 
 def make_plant(name: str, scenario: Scenario) -> Plant:
-    """Instantiate the plant ``name`` for ``scenario``."""
+    """Instantiate the one-aircraft plant ``name`` for ``scenario``."""
     wind = scenario.resolved["wind"]["tailwind_fps"]
     if name == "linear":
+        from .linear_plant import LinearPlant
+
         return LinearPlant(scenario.aircraft, dt_s=scenario.resolved["sim"]["dt_s"],
                            wind_fps=wind)
     from .jsbsim_plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
@@ -56,16 +89,94 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
                               scenario_file=scenario.file)
 
 
-def gust_series(scenario: Scenario, period_s: float, n: int):
-    """The run's gust series, a function of the scenario alone (not of the plant)."""
-    r = scenario.resolved
-    v = scenario.aircraft.condition.vt_fps
-    wind = r["wind"]["tailwind_fps"]
-    h_nom = scenario.command_generator().nominal_heights(
-        r["initial"]["x_ft"], r["initial"]["h_ft"], v + wind, period_s, n)
-    g = r["gusts"]
-    return dryden_series(seed=g["seed"], w20_fps=g["w20_fps"], v_fps=v, dt_s=period_s,
-                         h_ft=np.asarray(h_nom), model=g["model"], wind_fps=wind)
+def make_batch_plant(name: str, scenarios: list[Scenario]):
+    """The :class:`harness.plants.BatchPlant` flying ``scenarios`` (JSBSim: one only)."""
+    if name == "linear":
+        from .linear_plant import LinearBatchPlant
+
+        return LinearBatchPlant(scenarios[0].aircraft,
+                                dt_s=scenarios[0].resolved["sim"]["dt_s"],
+                                wind_fps=[s.resolved["wind"]["tailwind_fps"] for s in scenarios])
+    if len(scenarios) != 1:
+        raise ValueError(f"the {name} plant flies one aircraft per run, got a batch of "
+                         f"{len(scenarios)}")
+    return OneAircraft(make_plant(name, scenarios[0]))
+
+
+class OneAircraft:
+    """A one-aircraft :class:`harness.plants.Plant` as a batch of one."""
+
+    def __init__(self, plant: Plant):
+        self.plant, self.name = plant, plant.name
+        self.extra_columns = tuple(plant.extra_columns)
+        self.set_mode = getattr(plant, "set_mode", None)
+        self.has_rollout = hasattr(plant, "rollout_complete")
+
+    def reset(self, initials: list[InitialState]) -> BatchState:
+        self.plant.reset(initials[0])
+        return self.state
+
+    def advance(self, de_deg, ug_fps, wg_fps, duration_s, live) -> BatchEvents:
+        ev = BatchEvents()
+        if live[0]:
+            e = self.plant.advance(float(de_deg[0]), float(ug_fps[0]), float(wg_fps[0]),
+                                   duration_s)
+            if e is not None and e.kind == "failure":
+                ev.failures[0] = e.reason
+            elif e is not None and e.kind == "touchdown":
+                ev.contacts[0] = e.contact
+        return ev
+
+    @property
+    def state(self) -> BatchState:
+        s = self.plant.state
+        return BatchState(*(np.array([getattr(s, f)]) for f in BatchState.__slots__))
+
+    def rollout_complete(self, i: int) -> bool:
+        return bool(self.plant.rollout_complete())
+
+    def extras(self, i: int) -> tuple[float, ...]:
+        return tuple(self.plant.extras())
+
+    def touchdown_details(self, i: int) -> dict:
+        return getattr(self.plant, "touchdown_details", dict)()
+
+    def info(self) -> dict:
+        return self.plant.info()
+
+    def close(self) -> None:
+        self.plant.close()
+
+
+def batch_commands(scenarios: list[Scenario]):
+    """One command generator for the batch (per-run glideslope angle and aim point)."""
+    gen = scenarios[0].command_generator()
+    g = [s.resolved["glideslope"] for s in scenarios]
+    return replace(gen, gamma_deg=np.array([x["gamma_deg"] for x in g], dtype=float),
+                   aim_x_ft=np.array([x["aim_x_ft"] for x in g], dtype=float))
+
+
+def gust_arrays(scenarios: list[Scenario], period_s: float, n: int):
+    """Each run's gust series (a :class:`linear_model.gusts.DrydenBatch`: ``row(k)``), a
+    function of its scenario alone (not of the plant nor of the batch): Dryden on the nominal
+    heights of the commanded path."""
+    r0 = scenarios[0].resolved
+    v = scenarios[0].aircraft.condition.vt_fps
+    wind = np.array([s.resolved["wind"]["tailwind_fps"] for s in scenarios], dtype=float)
+    init = [s.resolved["initial"] for s in scenarios]
+    h_nom = batch_commands(scenarios).nominal_heights(
+        np.array([i["x_ft"] for i in init]), np.array([i["h_ft"] for i in init], dtype=float),
+        v + wind, period_s, n)
+    g = [s.resolved["gusts"] for s in scenarios]
+    return dryden_batch(seeds=[x["seed"] for x in g], w20_fps=[x["w20_fps"] for x in g],
+                        v_fps=v, dt_s=period_s, h_ft=h_nom, model=r0["gusts"]["model"],
+                        wind_fps=wind)
+
+
+def gust_series(scenario: Scenario, period_s: float, n: int) -> SimpleNamespace:
+    """One run's gust series (``ug_fps``, ``wg_fps``)."""
+    ug, wg = gust_arrays([scenario], period_s, n).all()
+    return SimpleNamespace(ug_fps=ug[:, 0], wg_fps=wg[:, 0])
 
 
 def hold_steps(controller, period: float, file: str) -> int:
@@ -95,100 +206,196 @@ def _diverged(s, stop: dict) -> str:
     return ""
 
 
+def _diverging(s: BatchState, stop: dict) -> np.ndarray:
+    """Mask of the aircraft :func:`_diverged` would stop (it then gives the reason)."""
+    with np.errstate(invalid="ignore"):
+        bad = ~(np.isfinite(s.dalpha_deg) & np.isfinite(s.dtheta_deg) & np.isfinite(s.h_ft)
+                & np.isfinite(s.x_ft) & np.isfinite(s.q_dps))
+        return (bad | (np.abs(s.dalpha_deg) > stop["max_abs_dalpha_deg"])
+                | (np.abs(s.dtheta_deg) > stop["max_abs_dtheta_deg"])
+                | (s.h_ft > stop["max_h_ft"]))
+
+
+class _PerAircraft:
+    """A controller without a batched law, one instance per aircraft, called with scalars."""
+
+    def __init__(self, controllers: list):
+        self.controllers = controllers
+        self.name = controllers[0].name
+        self.period_s = getattr(controllers[0], "period_s", None)
+
+    def reset(self) -> None:
+        for c in self.controllers:
+            c.reset()
+
+    def __call__(self, obs: Observation, dt_s: float) -> np.ndarray:
+        out = np.empty(len(self.controllers))
+        c = obs.cmd
+        for i, ctl in enumerate(self.controllers):
+            cmd = Command(float(c.h_cmd_ft[i]), float(c.hdot_cmd_fps[i]), str(c.mode[i]),
+                          float(c.gamma_gs_deg[i]), float(c.tau_x_ft[i]))
+            out[i] = float(ctl(Observation(obs.t_s, *(float(getattr(obs, f)[i]) for f in (
+                "dalpha_deg", "q_dps", "dtheta_deg", "x_ft", "h_ft", "hdot_fps", "xdot_fps")),
+                cmd), dt_s))
+        return out
+
+
+def _batch_controller(spec: dict, scenario: Scenario, n: int):
+    """The controller law of the batch: ``(callable(obs, dt) -> array of n, controller)``."""
+    ctl = build_controller(spec, aircraft=scenario.aircraft, scenario_file=scenario.file)
+    if getattr(ctl, "batched", False):
+        return getattr(ctl, "batch", ctl), ctl
+    per = _PerAircraft([ctl] + [build_controller(spec, aircraft=scenario.aircraft,
+                                                 scenario_file=scenario.file)
+                                for _ in range(n - 1)])
+    return per, per
+
+
 def run(scenario: Scenario, plant_name: str) -> RunResult:
     """Fly ``scenario`` on ``plant_name`` ("linear" or "jsbsim") and return the log and summary.
 
-    A diverging or crashing simulation is a result: ``summary["outcome"]`` is ``"failed"``
-    with its ``reason``. Only invalid input raises (:class:`InputError`).
+    The batch of one (:func:`run_batch`). A diverging or crashing simulation is a result:
+    ``summary["outcome"]`` is ``"failed"`` with its ``reason``. Only invalid input raises
+    (:class:`InputError`).
     """
-    r = scenario.resolved
+    return run_batch([scenario], plant_name)[0]
+
+
+def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
+              ) -> list[RunResult]:
+    """Fly N scenarios together (one :func:`batch_key`) and return one result per scenario.
+
+    ``log=False`` keeps no log rows (campaigns need only the summaries); the summaries are
+    the same either way. JSBSim flies one aircraft per batch.
+    """
+    sc0 = scenarios[0]
+    key = batch_key(sc0.resolved)
+    for s in scenarios[1:]:
+        if batch_key(s.resolved) != key or s.aircraft.path != sc0.aircraft.path:
+            raise ValueError(f"{s.file}: cannot share a batch with {sc0.file} (they differ "
+                             f"in more than {', '.join(PER_RUN)})")
+    N = len(scenarios)
+    r = sc0.resolved
     period = r["sim"]["controller_period_s"]
     stop = r["stop"]
     n_max = int(math.ceil(r["sim"]["t_max_s"] / period - 1e-9))
-    controller = build_controller(r["controller"], aircraft=scenario.aircraft,
-                                  scenario_file=scenario.file)
-    hold = hold_steps(controller, period, scenario.file)
-    commands = scenario.command_generator()
-    gusts = gust_series(scenario, period, n_max + 1)
-    ug, wg = gusts.ug_fps, gusts.wg_fps
+    law, controller = _batch_controller(r["controller"], sc0, N)
+    hold = hold_steps(controller, period, sc0.file)
+    commands = batch_commands(scenarios)
+    gusts = gust_arrays(scenarios, period, n_max + 1)
 
-    plant = make_plant(plant_name, scenario)
+    plant = make_batch_plant(plant_name, scenarios)
     columns = CORE_COLUMNS + tuple(plant.extra_columns)
-    rows: list[tuple] = []
-    reason = ""
+    rows: list[list[tuple]] = [[] for _ in range(N)]
+    reason = [""] * N
     set_mode = getattr(plant, "set_mode", None)
-    rollout_complete = getattr(plant, "rollout_complete", None)
-    mode = None
-    contact = None
-    de_cmd = 0.0
+    has_rollout = getattr(plant, "has_rollout", False)
+    contact: list = [None] * N
+    live = np.ones(N, dtype=bool)
+    rolling = np.zeros(N, dtype=bool)  # touched down, rollout continues (JSBSim)
+    de_cmd = np.zeros(N)
+    max_de = np.zeros(N)
+    mode = np.full(N, None, dtype=object)
     try:
-        s = plant.reset(scenario.initial_state())
+        s = plant.reset([sc.initial_state() for sc in scenarios])
         controller.reset()
         commands.reset()
         cmd = commands.update(0.0, s.x_ft, s.h_ft, s.xdot_fps)
+        cmd_h, cmd_hd, cmd_mode = cmd.h_cmd_ft.copy(), cmd.hdot_cmd_fps.copy(), cmd.mode.copy()
+        cmd_g = cmd.gamma_gs_deg.copy()
         k = 0
-        while True:
+        while live.any():
             t = k * period
-            if contact is None:
-                if k >= n_max:
-                    reason = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
-                    break
-                cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
-                if cmd.mode != mode:
-                    mode = cmd.mode
-                    if set_mode is not None:
-                        set_mode(mode)
-                obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
-                                  s.hdot_fps, s.xdot_fps, cmd)
+            air = live & ~rolling
+            if k >= n_max:
+                for i in np.flatnonzero(air):
+                    reason[i] = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
+                live &= ~air
+                air[:] = False
+            if air.any():
+                cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps, active=air)
+                cmd_h = np.where(air, cmd.h_cmd_ft, cmd_h)
+                cmd_hd = np.where(air, cmd.hdot_cmd_fps, cmd_hd)
+                cmd_mode = np.where(air, cmd.mode, cmd_mode)
+                cmd_g = np.where(air, cmd.gamma_gs_deg, cmd_g)
+                if set_mode is not None:
+                    for i in np.flatnonzero(air & (cmd_mode != mode)):
+                        set_mode(str(cmd_mode[i]))
+                mode = np.where(air, cmd_mode, mode)
                 if k % hold == 0:
-                    de_cmd = float(controller(obs, hold * period))
-                if not math.isfinite(de_cmd):
-                    reason = "controller output NaN/inf"
-                    break
+                    obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
+                                      s.hdot_fps, s.xdot_fps, cmd)
+                    with np.errstate(all="ignore"):
+                        de_cmd = np.where(air, np.asarray(law(obs, hold * period), dtype=float),
+                                          de_cmd)
+                bad = air & ~np.isfinite(de_cmd)
+                for i in np.flatnonzero(bad):
+                    reason[i] = "controller output NaN/inf"
+                live &= ~bad
             # After touchdown (rollout) the elevator is held and the air is calm.
-            ug_k, wg_k = (float(ug[k]), float(wg[k])) if contact is None else (0.0, 0.0)
-            rows.append(_row(s, de_cmd, cmd, ug_k, wg_k, plant))
-            event = plant.advance(de_cmd, ug_k, wg_k, period)
+            ug_k, wg_k = gusts.row(min(k, n_max))
+            ug_k = np.where(rolling, 0.0, ug_k)
+            wg_k = np.where(rolling, 0.0, wg_k)
+            max_de = np.where(live, np.maximum(max_de, np.abs(s.de_deg)), max_de)
+            if log:
+                for i in np.flatnonzero(live):
+                    rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g,
+                                        ug_k[i], wg_k[i], plant))
+            was_live = live.copy()
+            ev = plant.advance(de_cmd, ug_k, wg_k, period, live)
             s = plant.state
             k += 1
-            if event is not None and event.kind == "failure":
-                reason = event.reason if contact is None else f"after touchdown: {event.reason}"
-                break
-            if event is not None and event.kind == "touchdown" and contact is None:
-                contact = event.contact
-            if contact is not None:
-                if rollout_complete is None or rollout_complete():
-                    break
-                continue
-            reason = _diverged(s, stop)
-            if reason:
-                break
-        rows.append(_row(s, de_cmd, cmd, 0.0, 0.0, plant))
+            for i, why in ev.failures.items():
+                reason[i] = f"after touchdown: {why}" if rolling[i] else why
+                live[i] = False
+            for i, c in ev.contacts.items():
+                if not rolling[i]:
+                    contact[i] = c
+                    rolling[i] = True
+            for i in np.flatnonzero(live & rolling):
+                if not has_rollout or plant.rollout_complete(i):
+                    live[i] = False
+            div = live & ~rolling & was_live & _diverging(s, stop)
+            for i in np.flatnonzero(div):
+                reason[i] = _diverged(s.one(i), stop)
+                live[i] = False
+        zeros = np.zeros(N)
+        max_de = np.maximum(max_de, np.abs(s.de_deg))
+        if log:
+            for i in range(N):
+                rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g, 0.0, 0.0,
+                                    plant))
         info = plant.info()
-        details = getattr(plant, "touchdown_details", dict)()
+        details = [getattr(plant, "touchdown_details", lambda i: {})(i) for i in range(N)]
     finally:
         plant.close()
 
-    metrics = touchdown_metrics(contact) if contact is not None else None
-    verdicts = judge(metrics, scenario.criteria)
-    if contact is None:
-        outcome = "failed"
-    else:
-        outcome = "landed" if all(v["pass"] for v in verdicts.values()) else "out_of_window"
-    summary = {
-        "plant": plant_name, "outcome": outcome, "reason": reason,
-        "touchdown": metrics, "touchdown_details": details, "criteria": verdicts,
-        "events": [{"t_s": t, "event": name, "x_ft": x, "h_ft": h}
-                   for (t, name, x, h) in commands.events],
-        "controller": controller.name,
-        "max_abs_de_deg": max((abs(row[9]) for row in rows), default=0.0),
-    }
-    result = RunResult(scenario, plant_name, columns, rows, summary, info)
-    summary["nonlinear_findings"] = nonlinear_findings(result)
-    return result
+    results = []
+    for i, sc in enumerate(scenarios):
+        metrics = touchdown_metrics(contact[i]) if contact[i] is not None else None
+        verdicts = judge(metrics, sc.criteria)
+        if contact[i] is None:
+            outcome = "failed"
+        else:
+            outcome = "landed" if all(v["pass"] for v in verdicts.values()) else "out_of_window"
+        summary = {
+            "plant": plant_name, "outcome": outcome, "reason": reason[i],
+            "touchdown": metrics, "touchdown_details": details[i], "criteria": verdicts,
+            "events": [{"t_s": t, "event": name, "x_ft": x, "h_ft": h}
+                       for (t, name, x, h) in commands.events[i]],
+            "controller": controller.name,
+            "max_abs_de_deg": float(max_de[i]),
+        }
+        result = RunResult(sc, plant_name, columns, rows[i], summary, info)
+        summary["nonlinear_findings"] = nonlinear_findings(result) if log else {}
+        results.append(result)
+    return results
 
 
-def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant) -> tuple:
-    return (s.t_s, s.x_ft, s.h_ft, s.hdot_fps, s.xdot_fps, s.dalpha_deg, s.q_dps, s.dtheta_deg,
-            de_cmd, s.de_deg, cmd.h_cmd_ft, cmd.hdot_cmd_fps, cmd.mode, cmd.gamma_gs_deg, ug, wg
-            ) + tuple(plant.extras())
+def _row(s: BatchState, i: int, de_cmd, h_cmd, hdot_cmd, mode, gamma, ug: float, wg: float,
+         plant) -> tuple:
+    return (float(s.t_s[i]), float(s.x_ft[i]), float(s.h_ft[i]), float(s.hdot_fps[i]),
+            float(s.xdot_fps[i]), float(s.dalpha_deg[i]), float(s.q_dps[i]),
+            float(s.dtheta_deg[i]), float(de_cmd[i]), float(s.de_deg[i]), float(h_cmd[i]),
+            float(hdot_cmd[i]), str(mode[i]), float(gamma[i]), float(ug), float(wg)
+            ) + tuple(plant.extras(i))

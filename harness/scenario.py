@@ -135,6 +135,19 @@ def resolve_aircraft_path(value: Any, *, file: str, base_dir: Path) -> Path:
     return p if p.is_absolute() else (base_dir / p)
 
 
+_AIRCRAFT_CACHE: dict[tuple, Aircraft] = {}
+
+
+def _load_aircraft_cached(path: Path) -> Aircraft:
+    """:func:`aircraft.load_aircraft`, once per file version (a campaign parses thousands of
+    scenarios on the same aircraft; reading and validating its YAML takes ~60 ms)."""
+    st = path.stat()
+    key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
+    if key not in _AIRCRAFT_CACHE:
+        _AIRCRAFT_CACHE[key] = load_aircraft(path)
+    return _AIRCRAFT_CACHE[key]
+
+
 def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
     """Validate a raw mapping and fill defaults."""
     r: dict[str, Any] = {}
@@ -148,7 +161,7 @@ def parse_scenario(raw: dict, *, file: str, base_dir: Path) -> Scenario:
     ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)
     if not ac_path.is_file():
         raise InputError(file, "aircraft", "an existing aircraft file", str(ac_path))
-    aircraft = load_aircraft(ac_path)
+    aircraft = _load_aircraft_cached(ac_path)
     r["plant"] = require_choice(raw.get("plant", "linear"), file=file, key="plant",
                                 choices=PLANTS + ("both",))
 

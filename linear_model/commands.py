@@ -27,10 +27,21 @@ flare's time constant fixed and engages it at the tangent height
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from .signals import FLARE, GLIDESLOPE, Command
+
+
+def flare_command(k, sink_fps, tau_ft, x_f_ft, hdot_td_fps, x_ft):
+    """``(h_cmd, dh_cmd/dx)`` of the eq. 2.2 flare, elementwise over arrays.
+
+    ``h_cmd = k (sink exp(-(x - x_f)/tau) + hdot_TD)`` with ``k = h_f / (sink + hdot_TD)``;
+    the one formula behind :class:`FlareLaw` and the batched :class:`CommandGenerator`.
+    """
+    e = np.exp(-(x_ft - x_f_ft) / tau_ft)
+    return k * (sink_fps * e + hdot_td_fps), -k * sink_fps / tau_ft * e
 
 
 @dataclass(frozen=True)
@@ -69,7 +80,7 @@ class FlareLaw:
     @property
     def sink_fps(self) -> float:
         """Glideslope sink rate ``V tan(gamma)`` (ft/s, positive)."""
-        return self.v_fps * math.tan(math.radians(self.gamma_deg))
+        return float(self.v_fps * np.tan(np.radians(self.gamma_deg)))
 
     @property
     def tau_ft(self) -> float:
@@ -78,18 +89,22 @@ class FlareLaw:
         return self.h_f_ft * self.v_fps / (self.sink_fps + self.hdot_td_fps)
 
     @property
+    def k(self) -> float:
+        """``h_f / (V tan g + hdot_TD)``."""
+        return self.h_f_ft / (self.sink_fps + self.hdot_td_fps)
+
+    @property
     def x_td_ft(self) -> float:
         """Where the commanded path reaches h = 0."""
-        return self.x_f_ft + self.tau_ft * math.log(self.sink_fps / -self.hdot_td_fps)
+        return self.x_f_ft + self.tau_ft * float(np.log(self.sink_fps / -self.hdot_td_fps))
 
-    def h_cmd(self, x_ft: float) -> float:
-        k = self.h_f_ft / (self.sink_fps + self.hdot_td_fps)
-        return k * (self.sink_fps * math.exp(-(x_ft - self.x_f_ft) / self.tau_ft)
-                    + self.hdot_td_fps)
+    def h_cmd(self, x_ft):
+        return flare_command(self.k, self.sink_fps, self.tau_ft, self.x_f_ft,
+                             self.hdot_td_fps, x_ft)[0]
 
-    def dh_dx(self, x_ft: float) -> float:
-        k = self.h_f_ft / (self.sink_fps + self.hdot_td_fps)
-        return -k * self.sink_fps / self.tau_ft * math.exp(-(x_ft - self.x_f_ft) / self.tau_ft)
+    def dh_dx(self, x_ft):
+        return flare_command(self.k, self.sink_fps, self.tau_ft, self.x_f_ft,
+                             self.hdot_td_fps, x_ft)[1]
 
 
 @dataclass(frozen=True)
@@ -106,7 +121,9 @@ class CommandGenerator:
 
     Call :meth:`reset` before a run and :meth:`update` once per controller period.
     ``events`` collects ``(t_s, name, x_ft, h_ft)`` for the log (flare engage, glideslope
-    change).
+    change). With ``gamma_deg`` or ``aim_x_ft`` an array of N values the generator holds N
+    aircraft (see module docstring): ``update`` takes and returns arrays and ``events`` is a
+    list of N lists.
     """
 
     gamma_deg: float
@@ -120,60 +137,116 @@ class CommandGenerator:
     events: list = field(default_factory=list, init=False)
 
     def __post_init__(self):
+        self._scalar = np.ndim(self.gamma_deg) == 0 and np.ndim(self.aim_x_ft) == 0
+        self.n = int(np.broadcast(np.asarray(self.gamma_deg), np.asarray(self.aim_x_ft)).size)
         self.reset()
 
     def reset(self) -> None:
-        self._gamma = self.gamma_deg
-        self._x_a, self._h_a = self.aim_x_ft, 0.0
+        n = self.n
+        self._gamma = np.broadcast_to(np.asarray(self.gamma_deg, dtype=float), (n,)).copy()
+        self._tan = np.tan(np.radians(self._gamma))
+        self._x_a = np.broadcast_to(np.asarray(self.aim_x_ft, dtype=float), (n,)).copy()
+        self._h_a = np.zeros(n)
         self._pending = sorted(self.schedule, key=lambda c: -c.h_ft)
-        self._flare: FlareLaw | None = None
-        self.events = []
+        self._next = np.zeros(n, dtype=int)  # index of each aircraft's next schedule entry
+        self._in_flare = np.zeros(n, dtype=bool)
+        self._laws: list[FlareLaw | None] = [None] * n
+        # the flare laws in force as arrays (placeholders where not in the flare)
+        self._k, self._sink, self._x_f = np.zeros(n), np.zeros(n), np.zeros(n)
+        self._tau = np.full(n, np.inf)
+        self._events = [[] for _ in range(n)]
+        self.events = self._events[0] if self._scalar else self._events
 
     @property
     def flare(self) -> FlareLaw | None:
-        return self._flare
+        """The flare law in force (scalar generator; ``flare_laws`` for a batch)."""
+        return self._laws[0]
 
-    def _glideslope_h(self, x_ft: float) -> float:
-        return self._h_a - (x_ft - self._x_a) * math.tan(math.radians(self._gamma))
+    @property
+    def flare_laws(self) -> list[FlareLaw | None]:
+        return self._laws
 
-    def flare_height_ft(self, gamma_deg: float) -> float:
+    def flare_height_ft(self, gamma_deg):
         """Engagement height: ``h_f_ft``, or the tangent height for ``tau_x_ft`` if it is None."""
         if self.h_f_ft is not None:
-            return self.h_f_ft
-        sink = self.v_fps * math.tan(math.radians(gamma_deg))
+            return self.h_f_ft + 0.0 * np.asarray(gamma_deg, dtype=float)
+        sink = self.v_fps * np.tan(np.radians(gamma_deg))
         return self.tau_x_ft * (sink + self.hdot_td_fps) / self.v_fps
 
-    def update(self, t_s: float, x_ft: float, h_ft: float, xdot_fps: float) -> Command:
-        """Advance mode logic with the aircraft at ``(x_ft, h_ft)`` and return the command."""
-        if self._flare is None:
-            while self._pending and h_ft <= self._pending[0].h_ft:
-                change = self._pending.pop(0)
-                self._h_a, self._x_a = self._glideslope_h(x_ft), x_ft
-                self._gamma = change.gamma_deg
-                self.events.append((t_s, "glideslope_change", x_ft, h_ft))
-            h_f = self.flare_height_ft(self._gamma)
-            if self.flare_enabled and h_ft <= h_f:
-                self._flare = FlareLaw(h_f, self.hdot_td_fps, self._gamma, self.v_fps,
-                                       x_f_ft=x_ft, tau_x_ft=self.tau_x_ft)
-                self.events.append((t_s, "flare", x_ft, h_ft))
-        if self._flare is not None:
-            f = self._flare
-            return Command(f.h_cmd(x_ft), f.dh_dx(x_ft) * xdot_fps, FLARE, self._gamma, f.tau_ft)
-        tan_g = math.tan(math.radians(self._gamma))
-        return Command(self._glideslope_h(x_ft), -tan_g * xdot_fps, GLIDESLOPE, self._gamma)
+    def update(self, t_s: float, x_ft, h_ft, xdot_fps, active=None) -> Command:
+        """Advance mode logic with the aircraft at ``(x_ft, h_ft)`` and return the command.
 
-    def nominal_heights(self, x0_ft: float, h0_ft: float, xdot_fps: float, dt_s: float,
-                        n: int) -> list[float]:
-        """Commanded heights along ``x = x0 + xdot t`` with perfect tracking (n samples).
+        ``active`` (batch): a boolean mask of the aircraft whose mode logic may advance (the
+        others, landed or failed, keep their mode); default all.
+        """
+        x = np.broadcast_to(np.asarray(x_ft, dtype=float), (self.n,))
+        h = np.broadcast_to(np.asarray(h_ft, dtype=float), (self.n,))
+        xdot = np.broadcast_to(np.asarray(xdot_fps, dtype=float), (self.n,))
+        free = ~self._in_flare if active is None else ~self._in_flare & active
+        for j, change in enumerate(self._pending):
+            for i in np.flatnonzero(free & (self._next == j) & (h <= change.h_ft)):
+                self._h_a[i] = self._h_a[i] - (x[i] - self._x_a[i]) * self._tan[i]
+                self._x_a[i] = x[i]
+                self._gamma[i] = change.gamma_deg
+                self._tan[i] = np.tan(np.radians(self._gamma[i]))
+                self._next[i] = j + 1
+                self._events[i].append((t_s, "glideslope_change", float(x[i]), float(h[i])))
+        if self.flare_enabled:
+            h_f = self.flare_height_ft(self._gamma)
+            for i in np.flatnonzero(free & (h <= h_f)):
+                law = FlareLaw(float(h_f[i]), self.hdot_td_fps, float(self._gamma[i]),
+                               self.v_fps, x_f_ft=float(x[i]), tau_x_ft=self.tau_x_ft)
+                self._laws[i] = law
+                self._k[i], self._sink[i], self._tau[i] = law.k, law.sink_fps, law.tau_ft
+                self._x_f[i] = law.x_f_ft
+                self._in_flare[i] = True
+                self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
+        fl = self._in_flare
+        h_gs = self._h_a - (x - self._x_a) * self._tan
+        hd_gs = -self._tan * xdot
+        if fl.any():
+            h_fl, dh_dx = flare_command(self._k, self._sink, self._tau, self._x_f,
+                                        self.hdot_td_fps, x)
+            h_cmd = np.where(fl, h_fl, h_gs)
+            hdot_cmd = np.where(fl, dh_dx * xdot, hd_gs)
+            tau = np.where(fl, self._tau, 0.0)
+        else:
+            h_cmd, hdot_cmd, tau = h_gs, hd_gs, np.zeros(self.n)
+        if self._scalar:
+            return Command(float(h_cmd[0]), float(hdot_cmd[0]), FLARE if fl[0] else GLIDESLOPE,
+                           float(self._gamma[0]), float(tau[0]))
+        return Command(h_cmd, hdot_cmd, np.where(fl, FLARE, GLIDESLOPE), self._gamma.copy(), tau)
+
+    def nominal_heights(self, x0_ft, h0_ft, xdot_fps, dt_s: float, n: int) -> np.ndarray:
+        """Commanded heights along ``x = x0 + xdot t`` with perfect tracking, shape (n,) or
+        (n, N) for a batch.
 
         Plant-independent: used to parameterise the altitude-dependent gust model so that
-        both plants see the same gust series. Leaves this generator reset.
+        both plants see the same gust series. Leaves this generator reset. Once every
+        aircraft is on the ground in its last mode the remaining heights are 0.
         """
         self.reset()
-        out, h = [], h0_ft
+        out = np.zeros((n, self.n))
+        x0 = np.broadcast_to(np.asarray(x0_ft, dtype=float), (self.n,))
+        xdot = np.broadcast_to(np.asarray(xdot_fps, dtype=float), (self.n,))
+        h = np.broadcast_to(np.asarray(h0_ft, dtype=float), (self.n,)).copy()
         for k in range(n):
-            x = x0_ft + xdot_fps * dt_s * k
-            h = max(self.update(k * dt_s, x, h, xdot_fps).h_cmd_ft, 0.0)
-            out.append(h)
+            x = x0 + xdot * dt_s * k
+            h = np.maximum(self._update_quiet(k * dt_s, x, h, xdot), 0.0)
+            out[k] = h
+            if not h.any() and self._settled():
+                break
         self.reset()
-        return out
+        return out[:, 0] if self._scalar else out
+
+    def _update_quiet(self, t, x, h, xdot) -> np.ndarray:
+        scalar, self._scalar = self._scalar, False
+        try:
+            return self.update(t, x, h, xdot).h_cmd_ft
+        finally:
+            self._scalar = scalar
+
+    def _settled(self) -> bool:
+        """No mode change can happen any more (all in the flare, or no flare and no schedule)."""
+        done_sched = bool(np.all(self._next >= len(self._pending)))
+        return done_sched and (bool(self._in_flare.all()) or not self.flare_enabled)

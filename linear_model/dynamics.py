@@ -151,6 +151,26 @@ class LongitudinalModel:
         k4 = self.derivative(X + dt_s * k3, u, gust, wind_fps)
         return X + (dt_s / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4)
 
+    def rk4_maps(self, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
+        """The classical RK4 step of :meth:`rk4_step` written as matrices.
+
+        For ``X_dot = A X + F`` with the forcing ``F = B u + G g + c (+ wind)`` held over the
+        step, the four stages collapse to ``X+ = M X + N F`` with (``h = dt_s``)::
+
+            M = I + hA + (hA)^2/2 + (hA)^3/6 + (hA)^4/24
+            N = h (I + hA/2 + (hA)^2/6 + (hA)^3/24)
+
+        the same step up to rounding (the batched linear plant uses it: two small products
+        per step instead of four stage evaluations).
+        """
+        hA = dt_s * self.A
+        I = np.eye(self.n)
+        hA2 = hA @ hA
+        hA3 = hA2 @ hA
+        M = I + hA + hA2 / 2.0 + hA3 / 6.0 + hA3 @ hA / 24.0
+        N = dt_s * (I + hA / 2.0 + hA2 / 6.0 + hA3 / 24.0)
+        return M, N
+
 
 @dataclass(frozen=True)
 class DiscreteModel:

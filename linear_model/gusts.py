@@ -36,7 +36,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.signal import lfilter
 
 MODELS = ("none", "dryden1", "dryden2")
 
@@ -101,8 +100,9 @@ def dryden_parameters(h_ft: np.ndarray, w20_fps: float) -> tuple[np.ndarray, ...
     ----------
     h_ft : array_like
         Height above the runway [ft]; clipped to ``[H_MIN_FT, H_MAX_FT]``.
-    w20_fps : float
-        Wind speed at 20 ft [ft/s] (light 25, moderate 50, severe 75).
+    w20_fps : float or ndarray
+        Wind speed at 20 ft [ft/s] (light 25, moderate 50, severe 75); one per column of
+        ``h_ft`` for a batch.
 
     Returns
     -------
@@ -112,7 +112,7 @@ def dryden_parameters(h_ft: np.ndarray, w20_fps: float) -> tuple[np.ndarray, ...
     """
     h = np.clip(np.asarray(h_ft, dtype=float), H_MIN_FT, H_MAX_FT)
     base = 0.177 + 0.000823 * h
-    sigma_w = np.full_like(h, 0.1 * float(w20_fps))
+    sigma_w = np.broadcast_to(0.1 * np.asarray(w20_fps, dtype=float), h.shape).copy()
     sigma_u = sigma_w / base**0.4
     return sigma_u, sigma_w, h / base**1.2, h.copy()
 
@@ -145,6 +145,8 @@ def _ar1(a: np.ndarray, c: np.ndarray, x0: float, e: np.ndarray, loop: bool) -> 
     if n == 1:
         return np.array([x0])
     if not loop:
+        from scipy.signal import lfilter  # costs ~1.6 s to import: only for constant heights
+
         y = lfilter([1.0], [1.0, -a[0]], c[0] * e[1:], zi=[a[0] * x0])[0]
         return np.concatenate(([x0], y))
     out = [x0] * n
@@ -194,6 +196,8 @@ def _dryden2_w(U: np.ndarray, xi: np.ndarray, loop: bool) -> np.ndarray:
     if n == 1:
         x1, x2 = np.array([x1_0]), np.array([x2_0])
     elif not loop:
+        from scipy.signal import lfilter
+
         x1 = _ar1(e, l11, x1_0, xi[:, 0], loop=False)
         d = e[0] * U[0] * x1[:-1] + l21[0] * xi[1:, 0] + l22[0] * xi[1:, 1]
         x2 = np.concatenate(([x2_0], lfilter([1.0], [1.0, -e[0]], d, zi=[e[0] * x2_0])[0]))
@@ -278,18 +282,17 @@ def dryden_series(*, seed: int, w20_fps: float, v_fps: float, dt_s: float, h_ft:
     if model == "none":
         ug, wg = np.zeros(n), np.zeros(n)
         sigma_u, sigma_w = np.zeros(n), np.zeros(n)
+    elif loop:
+        _check_dryden1(model, T, V, L_w, hc)
+        ug, wg = (a[:, 0] for a in _recursions([int(seed)], np.array([float(w20_fps)]), V, T,
+                                               h[:, None], model))
     else:
+        _check_dryden1(model, T, V, L_w, hc)
         rng_u, rng_w = (np.random.default_rng(s) for s in np.random.SeedSequence(int(seed)).spawn(2))
         Uu = T * V / L_u  # T / tau_u
         Uw = T * V / L_w  # T / tau_w
         nu = rng_u.standard_normal(n)
         if model == "dryden1":
-            if np.any(Uw > 0.5):
-                k = int(np.argmax(Uw))
-                raise ValueError(
-                    f"model 'dryden1' (JSBSim's Euler recursion) needs dt_s <= L_w/(2 V) = "
-                    f"{L_w[k] / (2 * V):.4g} s at h = {hc[k]:.4g} ft (sample {k}), got dt_s = {T}; "
-                    f"use a smaller dt_s (JSBSim runs at 1/120 s) or model 'dryden2'")
             au, cu = 1.0 - Uu, sigma_u * np.sqrt(2.0 * Uu)
             aw, cw = 1.0 - 2.0 * Uw, sigma_w * np.sqrt(4.0 * Uw)
             nw = rng_w.standard_normal(n)
@@ -306,3 +309,175 @@ def dryden_series(*, seed: int, w20_fps: float, v_fps: float, dt_s: float, h_ft:
     for a in arrays:
         a.setflags(write=False)
     return GustSeries(*arrays, wind_fps=float(wind_fps), model=model, seed=int(seed), dt_s=T)
+
+
+def _check_dryden1(model, T, V, L_w, hc) -> None:
+    Uw = T * V / L_w
+    if model == "dryden1" and np.any(Uw > 0.5):
+        k = np.unravel_index(int(np.argmax(Uw)), Uw.shape)
+        raise ValueError(
+            f"model 'dryden1' (JSBSim's Euler recursion) needs dt_s <= L_w/(2 V) = "
+            f"{L_w[k] / (2 * V):.4g} s at h = {hc[k]:.4g} ft (sample {k[0]}), got dt_s = {T}; "
+            f"use a smaller dt_s (JSBSim runs at 1/120 s) or model 'dryden2'")
+
+
+class DrydenBatch:
+    """The dryden1/dryden2 recursions of :func:`dryden_series` for N runs, produced on demand.
+
+    ``h`` has shape (n, N), one column of nominal heights per run; ``seeds`` and ``w20`` hold
+    one value per run. Each run draws its own streams from ``SeedSequence(seed).spawn(2)``,
+    in blocks of ``block`` samples as :meth:`row` asks for them (a Generator's stream drawn
+    in pieces is the stream drawn at once), and every operation is elementwise, so column i
+    is bit-identical to ``dryden_series`` of run i alone. A batch whose runs all land after
+    600 of 1800 samples never draws the other 1200. Rows after the last change of any
+    column's (clipped) height reuse that row's coefficients (they are equal).
+    """
+
+    def __init__(self, seeds, w20, V: float, T: float, h: np.ndarray, model: str,
+                 block: int = 128):
+        n, N = h.shape
+        self.n, self.N, self.model, self.block = n, N, model, block
+        self.V, self.T, self.h, self.w20 = V, T, h, np.asarray(w20, dtype=float)
+        self.kc = _last_change(h)
+        self._rngs = [tuple(np.random.default_rng(q)
+                            for q in np.random.SeedSequence(int(seed)).spawn(2))
+                      for seed in seeds]
+        self.ug, self.wg = np.empty((n, N)), np.empty((n, N))
+        self._done = 0  # rows filled
+
+    def _coefficients(self, a: int, b: int) -> tuple[np.ndarray, ...]:
+        """Recursion coefficients of rows a..b-1 (rows past ``kc`` share row kc's)."""
+        rows = np.minimum(np.arange(a, b), self.kc)
+        lo, hi = int(rows[0]), int(rows[-1]) + 1
+        sigma_u, sigma_w, L_u, L_w = dryden_parameters(self.h[lo:hi], self.w20)
+        T, V = self.T, self.V
+        Uu, Uw = T * V / L_u, T * V / L_w
+        if self.model == "dryden1":
+            c = (1.0 - Uu, sigma_u * np.sqrt(2.0 * Uu), 1.0 - 2.0 * Uw,
+                 sigma_w * np.sqrt(4.0 * Uw))
+        else:
+            c = (np.exp(-Uu), np.sqrt(-np.expm1(-2.0 * Uu)), np.exp(-Uw),
+                 *w_noise_cholesky(Uw), Uw, sigma_u, sigma_w)
+        return tuple(x[rows - lo] for x in c) if hi - lo != b - a else c
+
+    def _draw(self, m: int) -> tuple[np.ndarray, ...]:
+        """The next m samples of every run's noise streams, shape (m, N) each."""
+        nu, xa = np.empty((m, self.N)), np.empty((m, self.N))
+        xb = np.empty((m, self.N)) if self.model == "dryden2" else None
+        for j, (ru, rw) in enumerate(self._rngs):
+            nu[:, j] = ru.standard_normal(m)
+            if xb is None:
+                xa[:, j] = rw.standard_normal(m)
+            else:
+                w = rw.standard_normal((m, 2))
+                xa[:, j], xb[:, j] = w[:, 0], w[:, 1]
+        return nu, xa, xb
+
+    def _fill(self, upto: int) -> None:
+        a, b = self._done, min(max(upto, self._done + self.block), self.n)
+        nu, xa, xb = self._draw(b - a)
+        ug, wg = self.ug, self.wg
+        coef = self._coefficients(a, b)
+        if self.N == 1:  # the same loop on Python floats: numpy's per-call cost dominates
+            nu, xa, xb, *coef = (None if x is None else x[:, 0].tolist()
+                                 for x in (nu, xa, xb, *coef))
+        if self.model == "dryden1":
+            au, cu, aw, cw = coef
+            for c, k in enumerate(range(a, b)):
+                if k == 0:
+                    self._u = cu[0] / np.sqrt(1.0 - au[0] ** 2) * nu[0]
+                    self._w = cw[0] / np.sqrt(1.0 - aw[0] ** 2) * xa[0]
+                else:
+                    self._u = au[c] * self._u + cu[c] * nu[c]
+                    self._w = aw[c] * self._w + cw[c] * xa[c]
+                ug[k], wg[k] = self._u, self._w
+        else:
+            au, cu, e, l11, l21, l22, Uw, sigma_u, sigma_w = coef
+            (p11, _), (p21, p22) = _P_CHOL
+            for c, k in enumerate(range(a, b)):
+                r = c
+                if k == 0:
+                    self._u = nu[0] * 1.0
+                    self._a1 = p11 * xa[0]
+                    self._a2 = p21 * xa[0] + p22 * xb[0]
+                else:
+                    a1 = self._a1
+                    self._u = au[c] * self._u + cu[c] * nu[r]
+                    self._a1 = e[c] * a1 + l11[c] * xa[r]
+                    self._a2 = e[c] * (Uw[c] * a1 + self._a2) + l21[c] * xa[r] + l22[c] * xb[r]
+                ug[k] = sigma_u[c] * self._u
+                wg[k] = sigma_w[c] * (_C_W[0] * self._a1 + _C_W[1] * self._a2)
+        self._done = b
+
+    def row(self, k: int) -> tuple[np.ndarray, np.ndarray]:
+        """``(ug_fps, wg_fps)`` of sample k for every run (arrays of N, read-only views)."""
+        if k >= self._done:
+            self._fill(k + 1)
+        return self.ug[k], self.wg[k]
+
+    def all(self) -> tuple[np.ndarray, np.ndarray]:
+        """The whole series, shape (n, N) each."""
+        while self._done < self.n:
+            self._fill(self.n)
+        return self.ug, self.wg
+
+
+class _Zeros:
+    """``model: none`` with the interface of :class:`DrydenBatch`."""
+
+    def __init__(self, n: int, N: int):
+        self.ug = self.wg = np.zeros((n, N))
+
+    def row(self, k):
+        return self.ug[k], self.wg[k]
+
+    def all(self):
+        return self.ug, self.wg
+
+
+def _last_change(h: np.ndarray) -> int:
+    """``kc``: every row from kc on has the (clipped) heights of the last row."""
+    last = np.clip(h[-1], H_MIN_FT, H_MAX_FT)
+    k = h.shape[0] - 1
+    if np.all(last == H_MIN_FT):  # the usual case, on the ground at the end: scan back
+        while k > 0 and not np.any(h[k - 1] > H_MIN_FT):
+            k -= 1
+        return k
+    varying = np.flatnonzero(np.any(np.clip(h, H_MIN_FT, H_MAX_FT) != last, axis=1))
+    return int(varying[-1]) + 1 if varying.size else 0
+
+
+def _recursions(seeds, w20, V: float, T: float, h: np.ndarray, model: str):
+    return DrydenBatch(seeds, w20, V, T, h, model).all()
+
+
+def dryden_batch(*, seeds, w20_fps, v_fps: float, dt_s: float, h_ft: np.ndarray, model: str,
+                 wind_fps=0.0) -> DrydenBatch:
+    """Gust series of N runs at once, produced on demand: ``.row(k)`` gives sample k of every
+    run, ``.all()`` the arrays ``(ug_fps, wg_fps)`` of shape (n, N).
+
+    Column i equals ``dryden_series(seed=seeds[i], w20_fps=w20_fps[i], h_ft=h_ft[:, i], ...)``
+    for every model (the same recursions, :class:`DrydenBatch`); the runner's batch uses it.
+    ``wind_fps`` (one per run or one for all) is validated, not added, as in
+    :func:`dryden_series`.
+    """
+    h = np.asarray(h_ft, dtype=float)
+    if h.ndim != 2:
+        raise ValueError(f"h_ft must have shape (n, N), got {h.shape}")
+    n, N = h.shape
+    w20 = np.broadcast_to(np.asarray(w20_fps, dtype=float), (N,))
+    winds = np.broadcast_to(np.asarray(wind_fps, dtype=float), (N,))
+    seeds = list(seeds)
+    if len(seeds) != N:
+        raise ValueError(f"seeds: one per run ({N}), got {len(seeds)}")
+    for i in range(N):
+        _check(seeds[i], float(w20[i]), v_fps, dt_s, h[:1, i], model, float(winds[i]))
+    if not np.all(np.isfinite(h)):
+        raise ValueError(f"h_ft must be finite, found {int(np.sum(~np.isfinite(h)))} NaN/inf")
+    if model == "none":
+        return _Zeros(n, N)
+    T, V = float(dt_s), float(v_fps)
+    if model == "dryden1":  # its recursion needs T <= tau_w/2, worst at the lowest height
+        hmin = max(float(np.min(h)), H_MIN_FT)
+        _check_dryden1(model, T, V, np.array([min(hmin, H_MAX_FT)]), np.array([hmin]))
+    return DrydenBatch(seeds, w20, V, T, h, model)

@@ -237,13 +237,32 @@ def error_state(obs: Observation, model: LongitudinalModel) -> np.ndarray:
 
     ``theta_e`` is built from the measured height-rate error, ``theta_e = dalpha + edot/k_h``,
     identical to ``dtheta - theta*`` on the linear plant and robust to wind on JSBSim.
+    For a batch observation (arrays of N) use :func:`error_states`.
     """
+    z_gs, z_fl = error_states(obs, model)
+    return z_fl if obs.cmd.mode == FLARE else z_gs
+
+
+def error_states(obs: Observation, model: LongitudinalModel) -> tuple[np.ndarray, np.ndarray]:
+    """Both modes' error states, ``(z_glideslope (..., 4), z_flare (..., 5))``, elementwise
+    over the observation's fields (scalars or arrays of N aircraft)."""
     c = obs.cmd
     e = obs.h_ft - c.h_cmd_ft
-    if c.mode == FLARE:
-        return np.array([obs.dalpha_deg, obs.q_dps, obs.dtheta_deg, e, c.hdot_cmd_fps])
     edot = obs.hdot_fps - c.hdot_cmd_fps
-    return np.array([obs.dalpha_deg, obs.q_dps, obs.dalpha_deg + edot / k_h(model), e])
+    z_gs = np.stack(np.broadcast_arrays(obs.dalpha_deg, obs.q_dps,
+                                        obs.dalpha_deg + edot / k_h(model), e), axis=-1)
+    z_fl = np.stack(np.broadcast_arrays(obs.dalpha_deg, obs.q_dps, obs.dtheta_deg, e,
+                                        c.hdot_cmd_fps), axis=-1).astype(float)
+    return z_gs.astype(float), z_fl
+
+
+def gain_product(K: np.ndarray, z: np.ndarray) -> np.ndarray:
+    """``K z`` for one gain row ``K`` (n,) and states ``z`` (..., n), summed in a fixed order
+    (elementwise, so a batch of N gives each aircraft the bits it gets alone)."""
+    out = K[0] * z[..., 0]
+    for j in range(1, K.shape[0]):
+        out = out + K[j] * z[..., j]
+    return out
 
 
 def paper_state_map(model: LongitudinalModel, gamma_deg: float) -> np.ndarray:
@@ -271,9 +290,11 @@ class LQRController:
     the flare law in force (``obs.cmd.tau_x_ft``). Its first four gains equal the glideslope
     gains (``r`` is exogenous); the ``r`` gain is the feed-forward of the exponential command.
     Called every ``period_s`` (the design sample time); the runner holds the output.
+    ``batched``: accepts an observation of N aircraft (arrays) and returns N elevators.
     """
 
     name = "lqr"
+    batched = True
 
     def __init__(self, model: LongitudinalModel, dt_s: float = 1.0,
                  weights: tuple[float, float, float] = (A1, A2, A3)):
@@ -291,7 +312,14 @@ class LQRController:
                                                self.weights).K
         return self._flare_K[key]
 
-    def __call__(self, obs: Observation, dt_s: float) -> float:
-        z = error_state(obs, self.model)
-        K = self.flare_gain(obs.cmd.tau_x_ft) if obs.cmd.mode == FLARE else self.gs.K
-        return float(-(K @ z)[0])
+    def __call__(self, obs: Observation, dt_s: float):
+        """``de`` (deg) for one observation, or an array for a batch observation."""
+        z_gs, z_fl = error_states(obs, self.model)
+        flare = np.asarray(obs.cmd.mode) == FLARE
+        de = -gain_product(self.gs.K[0], z_gs)
+        if flare.any():
+            tau = np.broadcast_to(np.asarray(obs.cmd.tau_x_ft, dtype=float), flare.shape)
+            for t in np.unique(tau[flare]):
+                m = flare & (tau == t)
+                de = np.where(m, -gain_product(self.flare_gain(float(t))[0], z_fl), de)
+        return float(de) if de.ndim == 0 else de

@@ -24,6 +24,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, fields
 
+import numpy as np
+
 from .signals import Observation
 
 PID_DEFAULTS = {
@@ -38,7 +40,11 @@ PID_DEFAULTS = {
 
 @dataclass
 class PIDController:
-    """Pitch SAS with altitude-hold outer loop; gains in :data:`PID_DEFAULTS` units."""
+    """Pitch SAS with altitude-hold outer loop; gains in :data:`PID_DEFAULTS` units.
+
+    ``batched``: the observation's fields may be arrays of N aircraft (the runner's batch);
+    the law is elementwise and the integrator holds one value per aircraft.
+    """
 
     v_fps: float
     gamma0_deg: float = 0.0
@@ -49,6 +55,7 @@ class PIDController:
     k_hdot: float = PID_DEFAULTS["k_hdot"]
     i_limit_deg: float = PID_DEFAULTS["i_limit_deg"]
     name: str = "pid"
+    batched = True
 
     def __post_init__(self):
         self.reset()
@@ -65,9 +72,9 @@ class PIDController:
         e_h = c.h_cmd_ft - obs.h_ft
         e_hdot = c.hdot_cmd_fps - obs.hdot_fps
         lim = self.i_limit_deg / self.k_i if self.k_i > 0 else 0.0
-        self._integral = min(max(self._integral + e_h * dt_s, -lim), lim)
+        self._integral = np.minimum(np.maximum(self._integral + e_h * dt_s, -lim), lim)
         g0 = math.radians(self.gamma0_deg)
         gamma_ff = (c.hdot_cmd_fps - self.v_fps * math.sin(g0)) / (self.v_fps * math.cos(g0))
         theta_cmd = (self.k_h * e_h + self.k_i * self._integral + self.k_hdot * e_hdot
-                     + math.degrees(gamma_ff))
+                     + np.degrees(gamma_ff))
         return self.k_theta * (obs.dtheta_deg - theta_cmd) + self.k_q * obs.q_dps

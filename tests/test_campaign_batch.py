@@ -1,13 +1,19 @@
-"""The vectorised linear batch gives the per-run path's results: same outcomes, reasons and
-events, touchdown metrics within 1e-9 (numpy's array exp/tan/matmul may round the last bit
-differently from math and the per-run 5x5 products; the closed loop keeps that at ~1e-12)."""
+"""Campaigns fly linear runs as batches of the one runner (issue 14): the records equal the
+per-run path's (a batch of one per job) - same outcomes, reasons and events, touchdown
+metrics within 1e-9 (in fact bit-identical for PID and LQR: every per-aircraft operation is
+elementwise)."""
 
 import pytest
 
 from _campaign_util import SMALL, write_campaign
-from harness.campaign.batch import simulate
-from harness.campaign.execute import execute_job, run_campaign
+from harness.campaign.execute import execute_job, run_campaign, run_linear_batches
 from harness.campaign.spec import load_campaign
+
+
+def simulate(jobs: list[dict]) -> list[dict]:
+    out: list[dict] = []
+    run_linear_batches(jobs, out.append)
+    return out
 
 
 def test_batch_equals_per_run(tmp_path):
@@ -41,8 +47,8 @@ def test_batch_equals_per_run(tmp_path):
 
 def test_batch_executor_through_run_campaign(tmp_path):
     camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=4))
-    a = run_campaign(camp, tmp_path / "batch", batch=True, quiet=True)
-    b = run_campaign(camp, tmp_path / "pool", workers=0, quiet=True)
+    a = run_campaign(camp, tmp_path / "batch", quiet=True)
+    b = run_campaign(camp, tmp_path / "pool", workers=0, batch=False, quiet=True)
     for g in a["groups"]:
         assert a["groups"][g]["outcomes"] == b["groups"][g]["outcomes"]
         for m, d in b["groups"][g]["metrics"].items():

@@ -18,7 +18,8 @@ def add_campaign_parsers(sub, cmd_campaign, cmd_rerun) -> None:
     c.add_argument("--scheduler", metavar="ADDRESS",
                    help="Dask scheduler, e.g. tcp://host:8786, instead of the local pool")
     c.add_argument("--batch", action="store_true",
-                   help="fly linear-plant PID runs as one vectorised numpy batch")
+                   help="no-op, kept for old command lines: linear-plant runs always fly "
+                        "as batches of the one runner")
     c.add_argument("--json", action="store_true", help="print the statistics as JSON")
     c.add_argument("--quiet", action="store_true", help="no progress bar")
     c.set_defaults(func=cmd_campaign)
@@ -40,7 +41,7 @@ def cmd_campaign(args) -> int:
     camp = load_campaign(args.campaign)
     out = Path(args.out) if args.out else Path("campaigns_out") / camp.name
     res = run_campaign(camp, out, workers=args.workers, scheduler=args.scheduler,
-                       batch=args.batch, quiet=args.quiet)
+                       quiet=args.quiet)
     if args.json:
         print(json.dumps(res, indent=2))
     else:

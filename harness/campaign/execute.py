@@ -54,16 +54,63 @@ def execute_job(job: dict) -> dict:
 
         sc = parse_scenario(job["scenario"], file=job["scenario_file"],
                             base_dir=Path(job["base_dir"]))
-        s = run(sc, job["plant"]).summary
-        rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
-                   criteria=s["criteria"], events=s["events"],
-                   max_abs_de_deg=s["max_abs_de_deg"],
-                   touchdown_details=s.get("touchdown_details") or {}, error=None)
+        _fill_record(rec, run(sc, job["plant"]).summary)
     except Exception as exc:  # noqa: BLE001 - a crash is a result, never the campaign's end
         rec.update(outcome="crashed", reason=f"{type(exc).__name__}: {exc}", touchdown=None,
                    criteria=_no_touchdown_verdicts(job), events=[], max_abs_de_deg=None,
                    touchdown_details={}, error=traceback.format_exc())
     return _jsonable(rec)
+
+
+def _fill_record(rec: dict, s: dict) -> dict:
+    rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
+               criteria=s["criteria"], events=s["events"], max_abs_de_deg=s["max_abs_de_deg"],
+               touchdown_details=s.get("touchdown_details") or {}, error=None)
+    return rec
+
+
+#: Linear runs per batch (memory: the gust arrays are 2 x n_steps x CHUNK floats).
+CHUNK = 2500
+
+
+def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHUNK) -> None:
+    """Fly linear-plant jobs through :func:`harness.runner.run_batch` in this process.
+
+    Jobs are grouped by :func:`harness.runner.batch_key` (they may differ in the per-run
+    values: initial state, glideslope, wind, gusts) and flown ``chunk`` at a time; the
+    records are those :func:`execute_job` gives (an aircraft's numbers do not depend on the
+    batch it flies in). A job that cannot be parsed, or a batch that raises, falls back to
+    :func:`execute_job` per job, which records the crash.
+    """
+    from ..runner import batch_key, run_batch
+
+    groups: dict[tuple, list] = {}
+    crash = set(os.environ.get(CRASH_ENV, "").split(","))
+    for j in jobs:
+        try:
+            if j["run_id"] in crash:
+                raise RuntimeError("injected crash")
+            sc = parse_scenario(j["scenario"], file=j["scenario_file"],
+                                base_dir=Path(j["base_dir"]))
+        except Exception:  # noqa: BLE001 - recorded by the per-run path
+            on_record(execute_job(j))
+            continue
+        groups.setdefault((batch_key(sc.resolved), str(sc.aircraft.path)), []).append((j, sc))
+    for grp in groups.values():
+        for a in range(0, len(grp), chunk):
+            part = grp[a:a + chunk]
+            try:
+                results = run_batch([sc for _, sc in part], "linear", log=False)
+            except Exception:  # noqa: BLE001
+                for j, _ in part:
+                    on_record(execute_job(j))
+                continue
+            for (j, _), res in zip(part, results):
+                rec = {k: j[k] for k in ("run_id", "index", "controller", "plant", "gust_seed",
+                                         "dispersions")}
+                rec["scenario_hash"] = scenario_hash(j["scenario"])
+                rec["scenario"] = j["scenario"]
+                on_record(_jsonable(_fill_record(rec, res.summary)))
 
 
 def _no_touchdown_verdicts(job: dict) -> dict:
@@ -216,13 +263,15 @@ def run_dask(jobs: list[dict], on_record: OnRecord, address: str) -> None:
 
 # ---------------------------------------------------------------- the campaign
 def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
-                 scheduler: str | None = None, batch: bool = False, quiet: bool = False,
+                 scheduler: str | None = None, batch: bool = True, quiet: bool = False,
                  progress: bool | None = None) -> dict:
     """Fly every missing run of ``camp`` into ``out_dir``; return the statistics.
 
     ``workers``: process-pool size (default ``os.cpu_count()``; 0 = in this process).
-    ``scheduler``: a Dask scheduler address instead of the pool. ``batch``: linear-plant PID
-    jobs as one vectorised numpy batch (others go to the pool/Dask).
+    ``scheduler``: a Dask scheduler address instead of the pool. ``batch`` (default): the
+    linear-plant jobs fly in this process as batches of the one runner
+    (:func:`run_linear_batches`); JSBSim jobs (one aircraft per run) go to the pool or Dask.
+    ``batch=False`` sends every job to the pool/Dask one by one (the same records).
     """
     from tqdm import tqdm
 
@@ -246,12 +295,10 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
 
     try:
         if batch:
-            from .batch import batchable, run_batch
-
-            vec = [j for j in todo if batchable(j)]
-            todo = [j for j in todo if not batchable(j)]
+            vec = [j for j in todo if j["plant"] == "linear"]
+            todo = [j for j in todo if j["plant"] != "linear"]
             if vec:
-                run_batch(vec, on_record)
+                run_linear_batches(vec, on_record)
         if todo:
             if scheduler:
                 run_dask(todo, on_record, scheduler)

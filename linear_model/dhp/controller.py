@@ -7,6 +7,9 @@ feature ``(gamma - 4.5)/2.5`` for a multi-trajectory network, and returns
 ``dE = U_SCALE * action(zs)``. The glideslope network flies until ``obs.cmd.mode`` is
 ``"flare"``, then the flare network (the switch at ``h_f`` made by the command generator).
 ``period_s`` is the training sample time.
+
+:meth:`DHPController.batch` is the same law for N aircraft at once (the runner's batch, also
+for one aircraft): the networks evaluated in float64, one row per aircraft.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ import numpy as np
 import torch
 
 from ..dynamics import LongitudinalModel
-from ..lqr import error_state
+from ..lqr import error_state, error_states
 from ..signals import FLARE, Observation
 from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
 
@@ -41,3 +44,27 @@ class DHPController:
             z = np.append(z, gamma_feature(obs.cmd.gamma_gs_deg))
         net = self.actions["flare" if flare else "glideslope"]
         return float(net(torch.tensor(z, dtype=torch.float32)[None])[0, 0]) * U_SCALE
+
+    batched = True
+
+    @torch.no_grad()
+    def batch(self, obs: Observation, dt_s: float) -> np.ndarray:
+        """``de`` (deg) for an observation whose fields are arrays of N aircraft."""
+        if not hasattr(self, "_actions64"):
+            import copy
+
+            self._actions64 = {m: copy.deepcopy(n).double() for m, n in self.actions.items()}
+        z_gs, z_fl = error_states(obs, self.model)
+        flare = np.asarray(obs.cmd.mode) == FLARE
+        de = np.zeros(flare.shape)
+        for mode, z, scale, rows in (("glideslope", z_gs, GS_SCALE, ~flare),
+                                     ("flare", z_fl, FLARE_SCALE, flare)):
+            if not rows.any():
+                continue
+            zs = z[rows] / scale
+            if self.with_gamma:
+                g = np.broadcast_to(np.asarray(obs.cmd.gamma_gs_deg, dtype=float), flare.shape)
+                zs = np.column_stack([zs, gamma_feature(g[rows])])
+            out = self._actions64[mode](torch.from_numpy(np.ascontiguousarray(zs)))
+            de[rows] = out[:, 0].numpy() * U_SCALE
+        return de
