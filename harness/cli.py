@@ -25,6 +25,9 @@ def cmd_run(args) -> int:
     from .scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
+    if getattr(args, "no_plots", False):
+        scenario = scenario.with_overrides(outputs={**scenario.resolved["outputs"],
+                                                    "plots": False})
     plants = _plants(scenario, args.plant)
     if getattr(args, "update_golden", False):
         from .golden import update_golden
@@ -145,6 +148,8 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--plant", choices=["linear", "jsbsim", "both"])
     r.add_argument("--out", help="output folder (default runs/<scenario name>)")
     r.add_argument("--json", action="store_true", help="print the summary as JSON")
+    r.add_argument("--no-plots", action="store_true",
+                   help="no PNGs and no figures in report.html (outputs.plots: false)")
     r.add_argument("--update-golden", action="store_true",
                    help="rewrite the scenario's golden CSV(s) and nothing else")
     r.set_defaults(func=cmd_run)

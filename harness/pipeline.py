@@ -60,8 +60,9 @@ def run_scenario(scenario, plants: list[str], out_dir: Path, *, report: bool = T
             rs.extra_files.update({f"compare_{k}": v for k, v in write_overlay_plots(
                 logs, out_dir / f"{scenario.name}_compare", scenario.name).items()})
     if report:
-        rs.extra_files["report"] = write_report(out_dir / "report.html", logs, rs.comparison,
-                                                title=scenario.name)
+        rs.extra_files["report"] = write_report(
+            out_dir / "report.html", logs, rs.comparison, title=scenario.name,
+            with_figures=scenario.resolved["outputs"]["plots"])
     return rs
 
 

@@ -17,6 +17,8 @@ from .criteria import X_TD_WINDOW_FT  # noqa: E402
 
 
 def _save(fig, path: Path) -> None:
+    # Figures use the constrained layout, solved once while saving (tight_layout draws the
+    # figure an extra time: it was a fifth of a plotted `autoland run`).
     write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
 
@@ -24,7 +26,7 @@ def _save(fig, path: Path) -> None:
 def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], path: Path,
              title: str) -> None:
     """Height against along-track distance for each plant, the commanded path and events."""
-    fig, ax = plt.subplots(figsize=(8, 4.5))
+    fig, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")
     first = True
     for plant, d in logs.items():
         if first:
@@ -42,7 +44,6 @@ def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], pa
     ax.set_title(title)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
     _save(fig, path)
 
 
@@ -50,7 +51,7 @@ def plot_signals(logs: dict[str, dict[str, np.ndarray]], signals: list[str], pat
                  title: str) -> None:
     """Stacked time histories of ``signals`` for each plant (signals a plant lacks are skipped)."""
     fig, axes = plt.subplots(len(signals), 1, figsize=(8, 2.2 * len(signals)), sharex=True,
-                             squeeze=False)
+                             squeeze=False, layout="constrained")
     for ax, sig in zip(axes[:, 0], signals):
         for plant, d in logs.items():
             if sig in d:
@@ -60,5 +61,4 @@ def plot_signals(logs: dict[str, dict[str, np.ndarray]], signals: list[str], pat
         ax.legend(fontsize=7)
     axes[-1, 0].set_xlabel("t (s)")
     axes[0, 0].set_title(title)
-    fig.tight_layout()
     _save(fig, path)

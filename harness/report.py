@@ -165,9 +165,9 @@ def comparison_html(c: Comparison) -> str:
 
 
 def write_report(path: str | Path, logs: list[RunLog], comparison: Comparison | None = None,
-                 *, title: str | None = None) -> str:
+                 *, title: str | None = None, with_figures: bool = True) -> str:
     """Write the report atomically; return its path."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(p, render_report(logs, comparison, title=title))
+    write_atomic(p, render_report(logs, comparison, title=title, with_figures=with_figures))
     return str(p)
