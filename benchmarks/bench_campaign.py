@@ -63,13 +63,13 @@ def main() -> int:
                  (f"1000 JSBSim landings, 2 workers{lab}", t2 * sc, "<= 120 s"),
                  ("parallel efficiency t1/(2 t2)", None, f"{t1 / (2 * t2):.1%} (>= 85 %)")]
         lb = campaign("pid_linear_1000.yaml", a.batch_n, tmp)
-        tb = timed(lb, tmp / "batch", batch=True)
+        tb = timed(lb, tmp / "batch")
         scb = 10000 / a.batch_n
         lab = "" if a.batch_n == 10000 else f" (N={a.batch_n}, scaled x{scb:g})"
-        rows.append((f"10,000 linear gusty landings, vectorised batch{lab}", tb * scb,
+        rows.append((f"10,000 linear gusty landings, whole campaign (batch){lab}", tb * scb,
                      "<= 10 s"))
         ll = campaign("pid_linear_1000.yaml", a.linear_n, tmp)
-        tl = timed(ll, tmp / "lin", workers=2)
+        tl = timed(ll, tmp / "lin", workers=2, batch=False)
         rows.append((f"10,000 linear landings, per-run, 2 workers (N={a.linear_n}, scaled "
                      f"x{10000 / a.linear_n:g})", tl * 10000 / a.linear_n,
                      f"batch speed-up {tl * 10000 / a.linear_n / (tb * scb):.1f}x"))

@@ -322,10 +322,15 @@ def finish(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
 
     crit = camp.base.criteria
     rows = write_summary(out_dir / "summary.csv", records, list(crit))
+    from .parquet import write_parquet
+    from .stats import summary_columns
+
+    write_parquet(out_dir / "summary.parquet", rows, summary_columns(list(crit)))
     stats = statistics(rows, crit)
     payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(records),
                "criteria_bound": "two-sided 95 % Clopper-Pearson upper bound",
                "groups": stats, "files": {"summary_csv": str(out_dir / "summary.csv"),
+                                          "summary_parquet": str(out_dir / "summary.parquet"),
                                           "runs": str(out_dir / "runs")}}
     if camp.resolved["outputs"]["plots"]:
         from .report import write_report

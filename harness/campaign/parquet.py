@@ -1,0 +1,39 @@
+"""Campaign tables as Parquet (pyarrow), beside the CSV, for pandas/polars users.
+
+The same rows and columns as ``summary.csv`` (:func:`harness.campaign.stats.summary_columns`)
+with types instead of text: ``index`` and ``gust_seed`` int64, ``pass_*`` bool, the text
+columns string, every other column float64; a missing value (no touchdown, a dispersion not
+drawn) is null. Written atomically.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from linear_model.atomic import write_atomic
+
+_INT = ("index", "gust_seed")
+_TEXT = ("run_id", "controller", "plant", "outcome", "reason")
+
+
+def column_type(name: str):
+    import pyarrow as pa
+
+    if name in _INT:
+        return pa.int64()
+    if name in _TEXT:
+        return pa.string()
+    if name.startswith("pass_"):
+        return pa.bool_()
+    return pa.float64()
+
+
+def write_parquet(path: str | Path, rows: list[dict], columns: list[str]) -> Path:
+    """Write ``rows`` (dicts keyed by ``columns``) as one Parquet table at ``path``."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    schema = pa.schema([(c, column_type(c)) for c in columns])
+    table = pa.table({c: pa.array([r.get(c) for r in rows], type=schema.field(c).type)
+                      for c in columns}, schema=schema)
+    return write_atomic(path, lambda tmp: pq.write_table(table, tmp))
