@@ -1,13 +1,15 @@
 """``autoland train CONFIG [--out DIR]``: DHP training of both modes and the checkpoint.
 
 Prints one line per adaptive-critic cycle (losses, costate and gain errors against the
-Riccati solution, elapsed time) and writes ``model.safetensors`` + ``metadata.json``
+Riccati solution, elapsed time), shows a progress bar with an ETA over the cycles of both modes
+(stderr, only on a terminal, off with ``--quiet``, like the campaigns) and writes ``model.safetensors`` + ``metadata.json``
 (:mod:`linear_model.dhp.checkpoint`) into ``--out`` or the config's ``output``.
 """
 
 from __future__ import annotations
 
 import platform
+import sys
 import time
 from pathlib import Path
 
@@ -30,8 +32,12 @@ def _rel(path: str) -> str:
         return str(p)
 
 
-def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> int:
+def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
+              progress: bool | None = None) -> int:
     """Train the config's networks and write the checkpoint; returns the exit code (0).
+
+    ``progress``: the cycle progress bar (default: on when stderr is a terminal and not
+    ``quiet``).
 
     Raises
     ------
@@ -46,23 +52,36 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
     model = model_for_aircraft(ac)
     torch.set_num_threads(cfg.t("threads"))
     out = Path(out_dir) if out_dir else resolve(cfg.output)  # --out: relative to the cwd
-    say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
+    from tqdm import tqdm
+
+    if progress is None:
+        progress = not quiet and sys.stderr.isatty()
+    bar = tqdm(total=len(MODES) * cfg.t("cycles"), unit="cycle", file=sys.stderr,
+               disable=not progress, smoothing=0.3, desc=f"train {Path(config_path).stem}")
+    # the cycle lines go above the bar (tqdm.write), not through it
+    say = ((lambda *a: None) if quiet else
+           (lambda *a: tqdm.write(" ".join(map(str, a)), file=sys.stdout)) if progress else
+           (lambda *a: print(*a, flush=True)))
     t0 = time.perf_counter()
     nets, results = {}, {}
-    for mode in MODES:
+    for k, mode in enumerate(MODES):
         say(f"[{mode}] training ({cfg.kind}, dt {cfg.dt_s} s)")
 
         def log(row, mode=mode):
+            bar.update(1)
             say(f"[{mode}] cycle {row['cycle']:3d}  critic loss {row['critic_loss']:.3e}  "
                 f"action loss {row['action_loss']:.3e}  costate err {row['costate_error']:.4f}  "
                 f"gain err {row['gain_error']:.4f}  elapsed {row['elapsed_s']:.1f} s")
 
         tr, res, bound = train_mode(cfg, model, mode, log=log)
+        bar.n = (k + 1) * cfg.t("cycles")  # a mode that stopped early: skip its rest
+        bar.refresh()
         nets[mode] = (res.action, res.critic, torch.as_tensor(res.critic_out_scale))
         results[mode] = {"final": res.final, "history": res.history, "seconds": res.seconds,
                          "rank2_costate_error_bound": bound, "cycles_run": len(res.history),
                          "state_scale": list(tr.p.scale), "critic_out_scale":
                          [float(v) for v in res.critic_out_scale]}
+    bar.close()
     seconds = time.perf_counter() - t0
     regen = f".venv/bin/autoland train {_rel(config_path)}" + (f" --out {out_dir}" if out_dir else "")
     meta = {
