@@ -46,17 +46,21 @@ _NOT_FLOWN = ("name", "description", "outputs", "checks", "compare", "golden", "
               "jsbsim", "criteria")
 
 
-def batch_key(resolved: dict) -> str:
-    """Runs with equal keys can fly one linear batch (everything but :data:`PER_RUN`)."""
+def _flown(resolved: dict) -> dict:
+    """The resolved scenario without :data:`PER_RUN` and the sections not flown."""
     d = {k: v for k, v in resolved.items() if k not in _NOT_FLOWN}
-    d = json.loads(json.dumps(d, default=str))
     for path in PER_RUN:
         *head, last = path.split(".")
-        sec = d
-        for h in head:
-            sec = sec.get(h, {})
-        sec.pop(last, None)
-    return json.dumps(d, sort_keys=True)
+        if head:
+            d[head[0]] = {k: v for k, v in d.get(head[0], {}).items() if k != last}
+        else:
+            d.pop(last, None)
+    return d
+
+
+def batch_key(resolved: dict) -> str:
+    """Runs with equal keys can fly one linear batch (everything but :data:`PER_RUN`)."""
+    return json.dumps(_flown(resolved), sort_keys=True, default=str)
 
 
 @dataclass
@@ -269,9 +273,9 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     the same either way. JSBSim flies one aircraft per batch.
     """
     sc0 = scenarios[0]
-    key = batch_key(sc0.resolved)
+    flown = _flown(sc0.resolved)
     for s in scenarios[1:]:
-        if batch_key(s.resolved) != key or s.aircraft.path != sc0.aircraft.path:
+        if _flown(s.resolved) != flown or s.aircraft.path != sc0.aircraft.path:
             raise ValueError(f"{s.file}: cannot share a batch with {sc0.file} (they differ "
                              f"in more than {', '.join(PER_RUN)})")
     N = len(scenarios)
@@ -314,14 +318,15 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                 air[:] = False
             if air.any():
                 cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps, active=air)
-                cmd_h = np.where(air, cmd.h_cmd_ft, cmd_h)
-                cmd_hd = np.where(air, cmd.hdot_cmd_fps, cmd_hd)
-                cmd_mode = np.where(air, cmd.mode, cmd_mode)
-                cmd_g = np.where(air, cmd.gamma_gs_deg, cmd_g)
+                if log:  # the command logged (held after touchdown)
+                    cmd_h = np.where(air, cmd.h_cmd_ft, cmd_h)
+                    cmd_hd = np.where(air, cmd.hdot_cmd_fps, cmd_hd)
+                    cmd_mode = np.where(air, cmd.mode, cmd_mode)
+                    cmd_g = np.where(air, cmd.gamma_gs_deg, cmd_g)
                 if set_mode is not None:
-                    for i in np.flatnonzero(air & (cmd_mode != mode)):
-                        set_mode(str(cmd_mode[i]))
-                mode = np.where(air, cmd_mode, mode)
+                    for i in np.flatnonzero(air & (cmd.mode != mode)):
+                        set_mode(str(cmd.mode[i]))
+                    mode = np.where(air, cmd.mode, mode)
                 if k % hold == 0:
                     obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                       s.hdot_fps, s.xdot_fps, cmd)

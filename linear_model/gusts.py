@@ -362,16 +362,16 @@ class DrydenBatch:
 
     def _draw(self, m: int) -> tuple[np.ndarray, ...]:
         """The next m samples of every run's noise streams, shape (m, N) each."""
-        nu, xa = np.empty((m, self.N)), np.empty((m, self.N))
-        xb = np.empty((m, self.N)) if self.model == "dryden2" else None
-        for j, (ru, rw) in enumerate(self._rngs):
-            nu[:, j] = ru.standard_normal(m)
-            if xb is None:
-                xa[:, j] = rw.standard_normal(m)
-            else:
-                w = rw.standard_normal((m, 2))
-                xa[:, j], xb[:, j] = w[:, 0], w[:, 1]
-        return nu, xa, xb
+        N = self.N
+        nu = np.empty((N, m))
+        w = np.empty((N, m) if self.model == "dryden1" else (N, m, 2))
+        for j, (ru, rw) in enumerate(self._rngs):  # each run's streams, drawn in place
+            ru.standard_normal(out=nu[j])
+            rw.standard_normal(out=w[j])
+        if self.model == "dryden1":
+            return np.ascontiguousarray(nu.T), np.ascontiguousarray(w.T), None
+        return (np.ascontiguousarray(nu.T), np.ascontiguousarray(w[:, :, 0].T),
+                np.ascontiguousarray(w[:, :, 1].T))
 
     def _fill(self, upto: int) -> None:
         a, b = self._done, min(max(upto, self._done + self.block), self.n)
