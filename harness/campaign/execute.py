@@ -343,6 +343,16 @@ def finish(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
 
 
 # ---------------------------------------------------------------- rerun
+def _close(a, b, tol: float = 1e-9) -> bool:
+    """Equal, numbers within ``tol``: a campaign flies linear runs in batches, and the DHP's
+    float64 torch products may round the last bit differently in a batch than alone."""
+    if isinstance(a, dict) and isinstance(b, dict):
+        return a.keys() == b.keys() and all(_close(a[k], b[k], tol) for k in a)
+    if isinstance(a, float) and isinstance(b, float) and not isinstance(a, bool):
+        return a == b or abs(a - b) <= tol
+    return a == b
+
+
 def rerun(out_dir: Path, run_id: str, dest: Path | None = None) -> dict:
     """Fly one recorded run again from its saved resolved scenario.
 
@@ -372,8 +382,8 @@ def rerun(out_dir: Path, run_id: str, dest: Path | None = None) -> dict:
     res = run(sc, rec["plant"])
     files = write_run(res, dest)
     new = _jsonable(res.summary)
-    same = (new["outcome"] == rec["outcome"] and new["touchdown"] == rec["touchdown"]
-            and new["criteria"] == rec["criteria"])
+    same = (new["outcome"] == rec["outcome"] and _close(new["touchdown"], rec["touchdown"])
+            and _close(new["criteria"], rec["criteria"]))
     return {"run_id": run_id, "plant": rec["plant"], "scenario": str(yml),
             "matches_record": same, "summary": new, "recorded_outcome": rec["outcome"],
             "files": files}
