@@ -58,7 +58,7 @@ def cpu() -> float:
 
 
 def fly(jobs: list[dict]) -> tuple[float, float, float, dict]:
-    t0, c0 = time.perf_counter(), cpu()
+    t0 = time.perf_counter()
     scs = [parse_scenario(j["scenario"], file=j["scenario_file"], base_dir=Path(j["base_dir"]))
            for j in jobs]
     assert len({batch_key(s.resolved) for s in scs}) == 1
@@ -107,10 +107,8 @@ def main() -> int:
                          f"<= 5 s; parse {prep * sc:.1f} s; " + ", ".join(
                              f"{k} {v}" for k, v in sorted(outcomes.items()))))
         if a.campaign:
-            sub = campaign(a.n, tmp)
-            sub.resolved["controllers"] = sub.resolved["controllers"][:1]
             t, c0 = time.perf_counter(), cpu()
-            pid_only = load_campaign(_pid_only(sub, tmp))
+            pid_only = load_campaign(_pid_only(camp, tmp))
             run_campaign(pid_only, tmp / "camp", quiet=True)
             rows.append((f"whole campaign of 10,000 PID runs, records written{lab}",
                          (time.perf_counter() - t) * sc, (cpu() - c0) * sc,

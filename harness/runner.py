@@ -212,12 +212,11 @@ def _diverged(s, stop: dict) -> str:
 
 def _diverging(s: BatchState, stop: dict) -> np.ndarray:
     """Mask of the aircraft :func:`_diverged` would stop (it then gives the reason)."""
-    with np.errstate(invalid="ignore"):
-        bad = ~(np.isfinite(s.dalpha_deg) & np.isfinite(s.dtheta_deg) & np.isfinite(s.h_ft)
-                & np.isfinite(s.x_ft) & np.isfinite(s.q_dps))
-        return (bad | (np.abs(s.dalpha_deg) > stop["max_abs_dalpha_deg"])
-                | (np.abs(s.dtheta_deg) > stop["max_abs_dtheta_deg"])
-                | (s.h_ft > stop["max_h_ft"]))
+    bad = ~(np.isfinite(s.dalpha_deg) & np.isfinite(s.dtheta_deg) & np.isfinite(s.h_ft)
+            & np.isfinite(s.x_ft) & np.isfinite(s.q_dps))
+    return (bad | (np.abs(s.dalpha_deg) > stop["max_abs_dalpha_deg"])
+            | (np.abs(s.dtheta_deg) > stop["max_abs_dtheta_deg"])
+            | (s.h_ft > stop["max_h_ft"]))
 
 
 class _PerAircraft:
@@ -300,6 +299,9 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     de_cmd = np.zeros(N)
     max_de = np.zeros(N)
     mode = np.full(N, None, dtype=object)
+    # A diverging aircraft's inf/NaN is a result (it fails with its reason), not a warning.
+    errstate = np.errstate(all="ignore")
+    errstate.__enter__()
     try:
         s = plant.reset([sc.initial_state() for sc in scenarios])
         controller.reset()
@@ -330,9 +332,8 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                 if k % hold == 0:
                     obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                       s.hdot_fps, s.xdot_fps, cmd)
-                    with np.errstate(all="ignore"):
-                        de_cmd = np.where(air, np.asarray(law(obs, hold * period), dtype=float),
-                                          de_cmd)
+                    de_cmd = np.where(air, np.asarray(law(obs, hold * period), dtype=float),
+                                      de_cmd)
                 bad = air & ~np.isfinite(de_cmd)
                 for i in np.flatnonzero(bad):
                     reason[i] = "controller output NaN/inf"
@@ -364,7 +365,6 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             for i in np.flatnonzero(div):
                 reason[i] = _diverged(s.one(i), stop)
                 live[i] = False
-        zeros = np.zeros(N)
         max_de = np.maximum(max_de, np.abs(s.de_deg))
         if log:
             for i in range(N):
@@ -373,6 +373,7 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
         info = plant.info()
         details = [getattr(plant, "touchdown_details", lambda i: {})(i) for i in range(N)]
     finally:
+        errstate.__exit__(None, None, None)
         plant.close()
 
     results = []

@@ -65,6 +65,13 @@ class DHPController:
             if self.with_gamma:
                 g = np.broadcast_to(np.asarray(obs.cmd.gamma_gs_deg, dtype=float), flare.shape)
                 zs = np.column_stack([zs, gamma_feature(g[rows])])
-            out = self._actions64[mode](torch.from_numpy(np.ascontiguousarray(zs)))
+            # One thread: these tensors are small, and torch's intra-op pool costs ~1000 x the
+            # arithmetic on a busy machine (measured 7.6 ms against 8 us per tanh call).
+            threads = torch.get_num_threads()
+            torch.set_num_threads(1)
+            try:
+                out = self._actions64[mode](torch.from_numpy(np.ascontiguousarray(zs)))
+            finally:
+                torch.set_num_threads(threads)
             de[rows] = out[:, 0].numpy() * U_SCALE
         return de
