@@ -93,3 +93,38 @@ def test_batch_refuses_scenarios_that_differ_beyond_the_per_run_values():
     other = base.with_overrides(sim={**base.resolved["sim"], "t_max_s": 60.0})
     with pytest.raises(ValueError, match="cannot share a batch"):
         run_batch([base, other], "linear")
+
+
+def test_a_controller_without_a_batched_law_flies_one_instance_per_aircraft(monkeypatch):
+    """A controller that only takes scalars (no ``batched``) still flies in a batch: the
+    runner builds one per aircraft and calls each with its own floats."""
+    import harness.runner as runner
+    from linear_model.pid import PIDController
+
+    class ScalarPID:
+        name = "scalar_pid"
+
+        def __init__(self, **kw):
+            self.pid = PIDController(**kw)
+
+        def reset(self):
+            self.pid.reset()
+
+        def __call__(self, obs, dt_s):
+            assert isinstance(obs.h_ft, float) and isinstance(obs.cmd.mode, str)
+            return float(self.pid(obs, dt_s))
+
+    real = runner.build_controller
+    base = load_scenario(REPO / "scenarios" / "paper_fig4_pid_gust.yaml")
+    # an integrator, so that instances shared between aircraft would show
+    base = base.with_overrides(controller={"type": "pid", "params": {"k_i": 0.05}})
+    scs = [base.with_overrides(gusts={**base.resolved["gusts"], "seed": s}) for s in (1, 2, 3)]
+    want = run_batch(scs, "linear", log=False)
+    monkeypatch.setattr(runner, "build_controller", lambda spec, aircraft, scenario_file:
+                        ScalarPID(v_fps=aircraft.condition.vt_fps,
+                                  gamma0_deg=aircraft.trim.gamma_deg, k_i=0.05))
+    got = run_batch(scs, "linear", log=False)
+    assert real is not runner.build_controller
+    for a, b in zip(want, got):
+        assert b.summary["controller"] == "scalar_pid"
+        assert a.summary["touchdown"] == pytest.approx(b.summary["touchdown"], abs=1e-9)
