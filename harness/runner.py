@@ -347,7 +347,6 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                 for i in np.flatnonzero(live):
                     rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g,
                                         ug_k[i], wg_k[i], plant))
-            was_live = live.copy()
             ev = plant.advance(de_cmd, ug_k, wg_k, period, live)
             s = plant.state
             k += 1
@@ -361,7 +360,7 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             for i in np.flatnonzero(live & rolling):
                 if not has_rollout or plant.rollout_complete(i):
                     live[i] = False
-            div = live & ~rolling & was_live & _diverging(s, stop)
+            div = live & ~rolling & _diverging(s, stop)
             for i in np.flatnonzero(div):
                 reason[i] = _diverged(s.one(i), stop)
                 live[i] = False
