@@ -166,6 +166,13 @@ class LinearBatchPlant:
             ev.failures[int(i)] = "state became NaN/inf"
         return ev
 
+    def select(self, idx: np.ndarray) -> None:
+        """Keep only aircraft ``idx`` (the runner drops the ones that are done)."""
+        self._X, self._t, self._de = self._X[:, idx], self._t[idx], self._de[idx]
+        self._wind, self._cw = self._wind[idx], self._cw[:, idx]
+        self._maps = {}
+        self._state = self._make_state()
+
     @property
     def state(self) -> BatchState:
         return self._state

@@ -231,6 +231,9 @@ class _PerAircraft:
         for c in self.controllers:
             c.reset()
 
+    def select(self, idx) -> None:
+        self.controllers = [self.controllers[i] for i in idx]
+
     def __call__(self, obs: Observation, dt_s: float) -> np.ndarray:
         out = np.empty(len(self.controllers))
         c = obs.cmd
@@ -299,6 +302,13 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     de_cmd = np.zeros(N)
     max_de = np.zeros(N)
     mode = np.full(N, None, dtype=object)
+    # Without a log, aircraft that are done are dropped from the arrays once they are half of
+    # them (a batch runs until its last aircraft is down); ids maps positions to scenarios.
+    ids = np.arange(N)
+    compact = (not log and hasattr(plant, "select") and hasattr(controller, "select")
+               and hasattr(gusts, "select"))
+    final_max_de = np.zeros(N)
+    events_of: list = [None] * N
     # A diverging aircraft's inf/NaN is a result (it fails with its reason), not a warning.
     errstate = np.errstate(all="ignore")
     errstate.__enter__()
@@ -315,7 +325,7 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             air = live & ~rolling
             if k >= n_max:
                 for i in np.flatnonzero(air):
-                    reason[i] = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
+                    reason[ids[i]] = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
                 live &= ~air
                 air[:] = False
             if air.any():
@@ -336,7 +346,7 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                                       de_cmd)
                 bad = air & ~np.isfinite(de_cmd)
                 for i in np.flatnonzero(bad):
-                    reason[i] = "controller output NaN/inf"
+                    reason[ids[i]] = "controller output NaN/inf"
                 live &= ~bad
             # After touchdown (rollout) the elevator is held and the air is calm.
             ug_k, wg_k = gusts.row(min(k, n_max))
@@ -351,26 +361,40 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             s = plant.state
             k += 1
             for i, why in ev.failures.items():
-                reason[i] = f"after touchdown: {why}" if rolling[i] else why
+                reason[ids[i]] = f"after touchdown: {why}" if rolling[i] else why
                 live[i] = False
             for i, c in ev.contacts.items():
                 if not rolling[i]:
-                    contact[i] = c
+                    contact[ids[i]] = c
                     rolling[i] = True
             for i in np.flatnonzero(live & rolling):
                 if not has_rollout or plant.rollout_complete(i):
                     live[i] = False
             div = live & ~rolling & _diverging(s, stop)
             for i in np.flatnonzero(div):
-                reason[i] = _diverged(s.one(i), stop)
+                reason[ids[i]] = _diverged(s.one(i), stop)
                 live[i] = False
-        max_de = np.maximum(max_de, np.abs(s.de_deg))
+            if compact and live.size >= 64 and 2 * np.count_nonzero(live) <= live.size:
+                _keep_done(~live, ids, max_de, s, commands, final_max_de, events_of)
+                keep = np.flatnonzero(live)
+                for part in (plant, commands, gusts, controller):
+                    part.select(keep)
+                ids, live, rolling, de_cmd, max_de, mode = (
+                    a[keep] for a in (ids, live, rolling, de_cmd, max_de, mode))
+                cmd_h, cmd_hd, cmd_mode, cmd_g = (a[keep] for a in (cmd_h, cmd_hd, cmd_mode,
+                                                                    cmd_g))
+                s = plant.state
+        _keep_done(np.ones(ids.size, dtype=bool), ids, max_de, s, commands, final_max_de,
+                   events_of)
         if log:
             for i in range(N):
                 rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g, 0.0, 0.0,
                                     plant))
         info = plant.info()
-        details = [getattr(plant, "touchdown_details", lambda i: {})(i) for i in range(N)]
+        details = [{} for _ in range(N)]
+        if hasattr(plant, "touchdown_details"):
+            for j, i in enumerate(ids):
+                details[i] = plant.touchdown_details(j)
     finally:
         errstate.__exit__(None, None, None)
         plant.close()
@@ -387,14 +411,22 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             "plant": plant_name, "outcome": outcome, "reason": reason[i],
             "touchdown": metrics, "touchdown_details": details[i], "criteria": verdicts,
             "events": [{"t_s": t, "event": name, "x_ft": x, "h_ft": h}
-                       for (t, name, x, h) in commands.events[i]],
+                       for (t, name, x, h) in events_of[i]],
             "controller": controller.name,
-            "max_abs_de_deg": float(max_de[i]),
+            "max_abs_de_deg": float(final_max_de[i]),
         }
         result = RunResult(sc, plant_name, columns, rows[i], summary, info)
         summary["nonlinear_findings"] = nonlinear_findings(result) if log else {}
         results.append(result)
     return results
+
+
+def _keep_done(done, ids, max_de, s, commands, final_max_de, events_of) -> None:
+    """Store what the summaries need of the aircraft at positions ``done``."""
+    peak = np.maximum(max_de, np.abs(s.de_deg))  # with the state it ended in
+    for j in np.flatnonzero(done):
+        final_max_de[ids[j]] = peak[j]
+        events_of[ids[j]] = commands.events[j]
 
 
 def _row(s: BatchState, i: int, de_cmd, h_cmd, hdot_cmd, mode, gamma, ug: float, wg: float,

@@ -217,6 +217,16 @@ class CommandGenerator:
                            float(self._gamma[0]), float(tau[0]))
         return Command(h_cmd, hdot_cmd, np.where(fl, FLARE, GLIDESLOPE), self._gamma.copy(), tau)
 
+    def select(self, idx: np.ndarray) -> None:
+        """Keep only aircraft ``idx`` of a batch (the runner drops the ones that are done)."""
+        for name in ("_gamma", "_tan", "_x_a", "_h_a", "_next", "_in_flare", "_k", "_sink",
+                     "_x_f", "_tau"):
+            setattr(self, name, getattr(self, name)[idx])
+        self._laws = [self._laws[i] for i in idx]
+        self._events = [self._events[i] for i in idx]
+        self.events = self._events
+        self.n = len(idx)
+
     def nominal_heights(self, x0_ft, h0_ft, xdot_fps, dt_s: float, n: int) -> np.ndarray:
         """Commanded heights along ``x = x0 + xdot t`` with perfect tracking, shape (n,) or
         (n, N) for a batch.

@@ -409,6 +409,17 @@ class DrydenBatch:
                 wg[k] = sigma_w[c] * (_C_W[0] * self._a1 + _C_W[1] * self._a2)
         self._done = b
 
+    def select(self, idx: np.ndarray) -> None:
+        """Keep only runs ``idx`` (their streams and recursion states go on unchanged)."""
+        self.N = len(idx)
+        self.h, self.w20 = self.h[:, idx], np.broadcast_to(self.w20, (len(self._rngs),))[idx]
+        self._rngs = [self._rngs[i] for i in idx]
+        self.ug, self.wg = self.ug[:, idx], self.wg[:, idx]
+        for name in ("_u", "_w", "_a1", "_a2"):
+            v = getattr(self, name, None)
+            if isinstance(v, np.ndarray):
+                setattr(self, name, v[idx])
+
     def row(self, k: int) -> tuple[np.ndarray, np.ndarray]:
         """``(ug_fps, wg_fps)`` of sample k for every run (arrays of N, read-only views)."""
         if k >= self._done:
@@ -430,6 +441,9 @@ class _Zeros:
 
     def row(self, k):
         return self.ug[k], self.wg[k]
+
+    def select(self, idx):
+        self.ug = self.wg = self.ug[:, idx]
 
     def all(self):
         return self.ug, self.wg

@@ -305,6 +305,9 @@ class LQRController:
     def reset(self) -> None:
         pass
 
+    def select(self, idx) -> None:
+        """A batch dropped aircraft: nothing per aircraft to keep (the law is static)."""
+
     def flare_gain(self, tau_x_ft: float) -> np.ndarray:
         key = round(tau_x_ft, 6)
         if key not in self._flare_K:

@@ -63,6 +63,11 @@ class PIDController:
     def reset(self) -> None:
         self._integral = 0.0
 
+    def select(self, idx) -> None:
+        """Keep the integrators of aircraft ``idx`` of a batch."""
+        if isinstance(self._integral, np.ndarray):
+            self._integral = self._integral[idx]
+
     @classmethod
     def gain_names(cls) -> tuple[str, ...]:
         return tuple(f.name for f in fields(cls) if f.name in PID_DEFAULTS)

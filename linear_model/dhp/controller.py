@@ -47,6 +47,9 @@ class DHPController:
 
     batched = True
 
+    def select(self, idx) -> None:
+        """A batch dropped aircraft: nothing per aircraft to keep (the law is static)."""
+
     @torch.no_grad()
     def batch(self, obs: Observation, dt_s: float) -> np.ndarray:
         """``de`` (deg) for an observation whose fields are arrays of N aircraft."""
