@@ -74,7 +74,10 @@ def sweep_sink_aim(aims=SINK_AIMS) -> dict:
             sc = sc.with_overrides(
                 initial=dict(r["initial"], x_ft=g["x0_ft"]),
                 glideslope=dict(r["glideslope"], aim_x_ft=g["aim_x_ft"]),
-                flare=dict(r["flare"], hdot_td_fps=aim))
+                flare=dict(r["flare"], hdot_td_fps=aim),
+                # the sweep flies the trained design under candidate aims on purpose
+                controller=dict(r["controller"], params=dict(r["controller"]["params"],
+                                                             allow_flare_mismatch=True)))
             td = run(sc, "linear").summary["touchdown"]
             h = -math.inf if td is None else td["hdot_td_fps"]
             per[str(gamma)] = {"hdot_td_fps": h, "x_td_ft": None if td is None else td["x_td_ft"]}

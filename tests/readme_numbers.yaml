@@ -337,6 +337,18 @@ entries:
   - text: "| 1000 JSBSim landings, 2 workers |"
     command: python benchmarks/bench_campaign.py
     slow: true
-  - text: "| 10,000 gusty linear landings, vectorised batch |"
-    command: python benchmarks/bench_campaign.py
+  - text: "| 10,000 gusty linear landings, PID (dryden2"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, LQR (1 s) |"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, DHP single trajectory"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| whole campaign of 10,000 PID runs"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| `autoland run scenarios/jsbsim_fig4_pid_gust.yaml --plant jsbsim --no-plots`"
+    command: python benchmarks/bench_batch.py --campaign
     slow: true

@@ -21,8 +21,8 @@ class SignFlippedElevator:
     def __init__(self, plant):
         self._plant = plant
 
-    def advance(self, de_deg, ug, wg, dt):
-        return self._plant.advance(-de_deg, ug, wg, dt)
+    def advance(self, de_deg, *args):
+        return self._plant.advance(-np.asarray(de_deg), *args)
 
     def __getattr__(self, name):
         return getattr(self._plant, name)
@@ -43,8 +43,9 @@ def scenario():
     ("identified G", {"innovation_bound": 100.0, "max_model_step": 1.0, "rls_p0": 100.0}),
 ])
 def test_supervisor_freezes_on_sign_flipped_elevator(scenario, monkeypatch, check, params):
-    make = runner.make_plant
-    monkeypatch.setattr(runner, "make_plant", lambda n, sc: SignFlippedElevator(make(n, sc)))
+    make = runner.make_batch_plant  # the one loop drives every plant as a batch
+    monkeypatch.setattr(runner, "make_batch_plant",
+                        lambda n, scs: SignFlippedElevator(make(n, scs)))
     c = scenario.resolved["controller"]
     r = run(scenario.with_overrides(controller={"type": "dhp_adaptive", "params": {
         **c["params"], **params}}), "linear")

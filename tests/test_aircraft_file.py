@@ -8,7 +8,9 @@ import yaml
 from aircraft import AIRCRAFT_DIR, load_aircraft
 from linear_model.validation import InputError
 
-COMMITTED = sorted(AIRCRAFT_DIR.glob("*.yaml"))
+# Aircraft files only: a family index (``members:``) lists aircraft files, it is not one.
+COMMITTED = sorted(p for p in AIRCRAFT_DIR.glob("*.yaml")
+                   if "\nmembers:" not in p.read_text())
 BASE = AIRCRAFT_DIR / "b737_approach.yaml"
 
 

@@ -116,11 +116,7 @@ def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHU
                     on_record(execute_job(j))
                 continue
             for (j, _), res in zip(part, results):
-                rec = {k: j[k] for k in ("run_id", "index", "controller", "plant", "gust_seed",
-                                         "dispersions")}
-                rec["scenario_hash"] = scenario_hash(j["scenario"])
-                rec["scenario"] = j["scenario"]
-                on_record(_jsonable(_fill_record(rec, res.summary)))
+                on_record(_jsonable(_fill_record(record_head(j), res.summary)))
 
 
 def _no_touchdown_verdicts(job: dict) -> dict:
