@@ -3,7 +3,14 @@
 ``lqr`` params (all optional)::
 
     a1: 0.01, a2: 1.0, a3: 0.009   # eq. 3.7 weights
+    a4: null                       # elevator-rate weight per (deg per sample)^2: the
+                                   # incremental design (linear_model.lqr.rate_augment)
     dt_s: 1.0                      # design sample time = the controller period
+    speed: false                   # flare designed on the 6-state model with the throttle
+                                   # retard (linear_model.lqr.speed_flare_problem)
+    retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
+    horizon_s: 10.0                # discount horizon of the speed flare
+    max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
 
 ``dhp`` params::
 
@@ -11,6 +18,7 @@
                                               # resolved against the repository root
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
+    max_rate_dps: null                        # elevator command rate limit, deg/s
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
 different sha256, or different derivatives or airspeed, from the one it was trained on,
@@ -30,11 +38,19 @@ from linear_model.commands import FLARE_LAW_KEYS
 from linear_model.dhp.config import resolve
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
-from linear_model.lqr import A1, A2, A3, LQRController
+from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
-_LQR_KEYS = {"a1", "a2", "a3", "dt_s"}
+_LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
+             "max_rate_dps"}
+
+
+def _max_rate(params: dict, file: str) -> float | None:
+    v = params.get("max_rate_dps")
+    return None if v is None else require_number(v, file=file,
+                                                 key="controller.params.max_rate_dps",
+                                                 lo=0.0, lo_open=True)
 
 
 def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
@@ -48,11 +64,27 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                         lo_open=True)
     dt = require_number(params.get("dt_s", 1.0), file=scenario_file, key=key("dt_s"),
                         lo=0.001, hi=5.0)
+    a4 = params.get("a4")
+    if a4 is not None:
+        a4 = require_number(a4, file=scenario_file, key=key("a4"), lo=0.0, lo_open=True)
+    speed = params.get("speed", False)
+    if not isinstance(speed, bool):
+        raise InputError(scenario_file, key("speed"), "true or false", speed)
+    spec = None
+    if speed:
+        rt = require_number(params.get("retard_time_s", 8.0), file=scenario_file,
+                            key=key("retard_time_s"), lo=0.5, hi=60.0)
+        hz = require_number(params.get("horizon_s", 10.0), file=scenario_file,
+                            key=key("horizon_s"), lo=1.0, hi=1000.0)
+        m6 = model_for_aircraft(aircraft, keep_speed=True)
+        spec = (m6, retard_for(m6, aircraft.trim.throttle_norm, time_s=rt), hz)
     try:
-        return LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3))
+        ctrl = LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), a4, speed=spec)
     except ValueError as exc:
         raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
                          str(exc)) from None
+    ctrl.max_rate_dps = _max_rate(params, scenario_file)
+    return ctrl
 
 
 def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> None:
@@ -79,7 +111,8 @@ def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> No
 def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """A trained DHP controller from ``params['checkpoint']`` (see module docstring)."""
     require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch"},
+                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch",
+                             "max_rate_dps"},
                     required={"checkpoint"})
     ck = params["checkpoint"]
     if not isinstance(ck, str) or not ck:
@@ -106,10 +139,15 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a checkpoint whose metadata states its flare law {FLARE_LAW_KEYS}",
                          f"{ck}: flare {flare}")
+    dsn = meta.get("design") or {}
+    retard = Retard(**dsn["retard"]) if dsn.get("retard") else None
     ctrl = DHPController(model_for_aircraft(aircraft),
                          {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"],
-                         with_gamma=(meta["kind"] == "multi"))
+                         with_gamma=(meta["kind"] == "multi"),
+                         scales={m: meta["state_scaling"][m] for m in ("glideslope", "flare")},
+                         incremental=bool(dsn.get("incremental")), retard=retard)
     ctrl.flare_law = {k: flare[k] for k in FLARE_LAW_KEYS}
     ctrl.flare_law_source = ck
     ctrl.allow_flare_mismatch = allow_flare
+    ctrl.max_rate_dps = _max_rate(params, scenario_file)
     return ctrl

@@ -570,6 +570,7 @@ class JSBSimPlant:
         s.hdot_fps = self._hdot()
         s.xdot_fps = self._vn()
         s.de_deg = self._de_cur
+        s.airspeed_fps = self._vt()
 
     # ------------------------------------------------------------------ outputs
     @property

@@ -35,6 +35,7 @@ class PlantState:
     hdot_fps: float = 0.0
     xdot_fps: float = 0.0
     de_deg: float = 0.0  # elevator perturbation actually applied (after limits)
+    airspeed_fps: float | None = None  # true airspeed (JSBSim); None: held at V (linear)
 
 
 @dataclass(frozen=True, slots=True)

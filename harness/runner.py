@@ -142,6 +142,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     rollout_complete = getattr(plant, "rollout_complete", None)
     mode = None
     contact = None
+    n_air = None
     de_cmd = 0.0
     try:
         s = plant.reset(scenario.initial_state())
@@ -161,7 +162,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
                     if set_mode is not None:
                         set_mode(mode)
                 obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
-                                  s.hdot_fps, s.xdot_fps, cmd)
+                                  s.hdot_fps, s.xdot_fps, cmd, s.airspeed_fps)
                 if k % hold == 0:
                     de_cmd = float(controller(obs, hold * period))
                 if not math.isfinite(de_cmd):
@@ -178,6 +179,7 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
                 break
             if event is not None and event.kind == "touchdown" and contact is None:
                 contact = event.contact
+                n_air = len(rows)
             if contact is not None:
                 if rollout_complete is None or rollout_complete():
                     break
@@ -204,10 +206,23 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
                    for (t, name, x, h) in commands.events],
         "controller": controller.name,
         "max_abs_de_deg": max((abs(row[9]) for row in rows), default=0.0),
+        "max_de_step_deg": max_de_step_deg(rows[:n_air]),
     }
     result = RunResult(scenario, plant_name, columns, rows, summary, info)
     summary["nonlinear_findings"] = nonlinear_findings(result)
     return result
+
+
+def max_de_step_deg(rows: list[tuple], after_s: float = 1.0) -> float:
+    """Largest elevator-command change between two controller periods, t >= after_s.
+
+    ``rows`` are the airborne log rows (``t_s`` first, ``de_cmd_deg`` ninth); a held output
+    changes only at its own samples, so consecutive rows give the change between controller
+    samples. The first second (the push-over onto the path from the initial state) is left out.
+    """
+    steps = [abs(rows[i][8] - rows[i - 1][8]) for i in range(1, len(rows))
+             if rows[i - 1][0] >= after_s - 1e-9]
+    return float(max(steps, default=0.0))
 
 
 def _row(s, de_cmd: float, cmd, ug: float, wg: float, plant: Plant) -> tuple:

@@ -44,6 +44,9 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
         raise InputError(cfg.file, "aircraft", "an existing aircraft file", cfg.aircraft)
     ac = load_aircraft(ac_path)
     model = model_for_aircraft(ac)
+    from linear_model.dhp.run import design
+
+    dsn = design(cfg, model_for_aircraft(ac, keep_speed=True), ac.trim.throttle_norm)
     torch.set_num_threads(cfg.t("threads"))
     out = Path(out_dir) if out_dir else resolve(cfg.output)  # --out: relative to the cwd
     say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
@@ -57,7 +60,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
                 f"action loss {row['action_loss']:.3e}  costate err {row['costate_error']:.4f}  "
                 f"gain err {row['gain_error']:.4f}  elapsed {row['elapsed_s']:.1f} s")
 
-        tr, res, bound = train_mode(cfg, model, mode, log=log)
+        tr, res, bound = train_mode(cfg, model, mode, log=log, dsn=dsn)
         nets[mode] = (res.action, res.critic, torch.as_tensor(res.critic_out_scale))
         results[mode] = {"final": res.final, "history": res.history, "seconds": res.seconds,
                          "rank2_costate_error_bound": bound, "cycles_run": len(res.history),
@@ -73,22 +76,28 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False) -> 
                  "h_agl_ft": ac.condition.h_agl_ft},
         "config_file": _rel(config_path), "config_sha256": checkpoint.sha256_file(config_path),
         "kind": cfg.kind, "dt_s": cfg.dt_s,
-        "weights": dict(zip(("a1", "a2", "a3"), cfg.weights)),
+        "weights": dict(zip(("a1", "a2", "a3"), cfg.weights),
+                        **({"a4": cfg.a4} if cfg.a4 is not None else {})),
         "gamma_deg": cfg.gamma_deg if cfg.kind == "single" else None,
         "gamma_range_deg": list(cfg.gamma_range_deg) if cfg.kind == "multi" else None,
         "flare": {"h_f_ft": cfg.h_f_ft, "hdot_td_fps": cfg.hdot_td_fps,
                   "tau_x_ft": cfg.tau_x_ft},
-        "state_scaling": {"glideslope": list(problems.GS_SCALE),
-                          "flare": list(problems.FLARE_SCALE), "u_scale_deg": problems.U_SCALE,
+        "state_scaling": {"glideslope": list(problems.state_scale("glideslope", dsn)),
+                          "flare": list(problems.state_scale("flare", dsn)),
+                          "u_scale_deg": problems.U_SCALE,
                           "gamma_feature": "(gamma_deg - 4.5) / 2.5"},
         "network_sizes": {"action_hidden": cfg.action_hidden, "critic_hidden": cfg.critic_hidden,
                           "linear_skip": cfg.linear_skip},
         "seed": cfg.seed, "training": {k: cfg.t(k) for k in (
             "cycles", "points", "horizon_steps", "flare_horizon_steps", "tube", "tube_sigma",
-            "critic_sweeps", "fit_iters", "init_iters", "threads", "l2", "critic_target")},
+            "critic_sweeps", "fit_iters", "init_iters", "threads", "l2", "critic_target")
+            + (("target_steps",) if cfg.t("target_steps") > 1 else ())},
         "training_time_s": seconds, "modes": results,
         "final_errors": {m: {k: results[m]["final"].get(k) for k in
                              ("costate_error", "gain_error", "gain_fit_error")} for m in MODES},
+        **({"design": dict(cfg.design, incremental=cfg.a4 is not None,
+                           retard=(vars(dsn.retard) if dsn and dsn.retard else None))}
+           if dsn is not None else {}),
         "torch_version": torch.__version__, "python": platform.python_version(),
         "regenerate": regen,
     }

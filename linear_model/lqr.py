@@ -50,6 +50,7 @@ from .signals import FLARE, Observation
 A1, A2, A3 = 0.01, 1.0, 0.009  # paper eq. 3.7 weights
 GS_STATES = ("dalpha_deg", "q_dps", "theta_e_deg", "e_ft")
 FLARE_STATES = ("dalpha_deg", "q_dps", "dtheta_deg", "e_ft", "r_fps")
+DE_PREV = "de_prev_deg"  # the incremental designs' extra state (see rate_augment)
 
 
 def dare_hamiltonian(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray) -> np.ndarray:
@@ -138,6 +139,7 @@ class LQProblem:
     dt_s: float
     P: np.ndarray
     K: np.ndarray
+    discount: float = 1.0  # A, B hold sqrt(discount) x the model's (see speed_flare_problem)
 
 
 def _discretize(Ac: np.ndarray, Bc: np.ndarray, dt_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -148,14 +150,40 @@ def _discretize(Ac: np.ndarray, Bc: np.ndarray, dt_s: float) -> tuple[np.ndarray
     return E[:n, :n], E[:n, n:]
 
 
-def _problem(Ac, Bc, c_edot, e_index, states, dt_s, weights) -> LQProblem:
+def _problem(Ac, Bc, c_edot, e_index, states, dt_s, weights, rate_weight=None) -> LQProblem:
     a1, a2, a3 = weights
     A, B = _discretize(Ac, Bc, dt_s)
     Q = a2 * np.outer(c_edot, c_edot)
     Q[e_index, e_index] += a1
     R = np.array([[a3]])
+    if rate_weight is not None:
+        A, B, Q, R = rate_augment(A, B, Q, a3, rate_weight)
+        states = states + (DE_PREV,)
+        c_edot = np.append(c_edot, 0.0)
     P = dare_hamiltonian(A, B, Q, R)
     return LQProblem(A, B, Q, R, c_edot, states, dt_s, P, lqr_gain(A, B, R, P))
+
+
+def rate_augment(A: np.ndarray, B: np.ndarray, Q: np.ndarray, a3: float, a4: float
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    r"""The incremental (elevator-rate) form of a discrete problem.
+
+    The held elevator becomes a state and the control its change per sample,
+    :math:`\delta_{k} = \delta_{k-1} + v_k`::
+
+        [z; d]+ = [[A, B], [0, 1]] [z; d] + [B; 1] v,    U = z^T Q z + a3 d^2 + a4 v^2
+
+    (``d`` is the elevator held over the previous sample, deg; ``a4`` per deg^2 of change per
+    sample). The step between two controller periods is then a weighted cost, not free: at
+    0.05 s the plain eq. 3.7 optimum commands 20 deg steps at the flare engagement.
+    """
+    n, m = A.shape[0], B.shape[1]
+    Aa = np.block([[A, B], [np.zeros((m, n)), np.eye(m)]])
+    Ba = np.vstack([B, np.eye(m)])
+    Qa = np.zeros((n + m, n + m))
+    Qa[:n, :n] = Q
+    Qa[n:, n:] = a3 * np.eye(m)
+    return Aa, Ba, Qa, np.array([[a4]])
 
 
 def _attitude(model: LongitudinalModel) -> np.ndarray:
@@ -189,7 +217,8 @@ def theta_star_deg(model: LongitudinalModel, gamma_deg: float) -> float:
 
 
 def glideslope_problem(model: LongitudinalModel, dt_s: float,
-                       weights: tuple[float, float, float] = (A1, A2, A3)) -> LQProblem:
+                       weights: tuple[float, float, float] = (A1, A2, A3),
+                       rate_weight: float | None = None) -> LQProblem:
     """Glideslope mode in ``z = [dalpha, q, theta_e, e]`` (independent of gamma)."""
     _check_model(model)
     kh = k_h(model)
@@ -199,7 +228,7 @@ def glideslope_problem(model: LongitudinalModel, dt_s: float,
     Ac[3] = c
     Bc = np.zeros((4, 1))
     Bc[:3] = model.B[:3]
-    return _problem(Ac, Bc, c, 3, GS_STATES, dt_s, weights)
+    return _problem(Ac, Bc, c, 3, GS_STATES, dt_s, weights, rate_weight)
 
 
 def flare_tau_ft(model: LongitudinalModel, gamma_deg: float, h_f_ft: float = 50.0,
@@ -210,7 +239,8 @@ def flare_tau_ft(model: LongitudinalModel, gamma_deg: float, h_f_ft: float = 50.
 
 
 def flare_problem(model: LongitudinalModel, dt_s: float, tau_x_ft: float,
-                  weights: tuple[float, float, float] = (A1, A2, A3)) -> LQProblem:
+                  weights: tuple[float, float, float] = (A1, A2, A3),
+                  rate_weight: float | None = None) -> LQProblem:
     """Flare mode in ``z = [dalpha, q, dtheta, e, r]``, ``r = hdot_cmd``, ``r_dot = -V r/tau``.
 
     The flare command of eq. 2.2 obeys ``hdot_cmd = -(V/tau_x)(h_cmd - h_inf)``, so its rate
@@ -229,7 +259,116 @@ def flare_problem(model: LongitudinalModel, dt_s: float, tau_x_ft: float,
     Ac[4, 4] = -model.v_fps / tau_x_ft
     Bc = np.zeros((5, 1))
     Bc[:3] = model.B[:3]
-    return _problem(Ac, Bc, c, 3, FLARE_STATES, dt_s, weights)
+    return _problem(Ac, Bc, c, 3, FLARE_STATES, dt_s, weights, rate_weight)
+
+
+SPEED_FLARE_STATES = ("u_fps", "dalpha_deg", "q_dps", "dtheta_deg", "e_ft", "r_fps",
+                      "s_retard", "c_one")
+
+
+@dataclass(frozen=True)
+class Retard:
+    """The flare throttle retard as a design model sees it (normalised throttle, both engines).
+
+    The plant's autothrottle ramps the throttle linearly from its glideslope value to idle in
+    ``time_s`` from the flare engagement (:mod:`harness.autothrottle`). The design model
+    replaces the ramp by the first-order ``dT(t) = idle_delta + (start_delta - idle_delta) s``,
+    ``s = exp(-t/tau_r)``, ``tau_r = time_s / 2`` (the ramp's mean delay), so the retard is the
+    output of two exogenous states, ``s`` (stable) and the constant ``c = 1``.
+
+    Attributes
+    ----------
+    time_s : float
+        Ramp duration of the plant's retard (s).
+    idle_delta : float
+        Idle minus the level-trim throttle.
+    start_delta : float
+        Glideslope throttle minus the level-trim throttle (the u row's equilibrium at the
+        design glideslope).
+    """
+
+    time_s: float
+    idle_delta: float
+    start_delta: float
+
+    @property
+    def tau_s(self) -> float:
+        return 0.5 * self.time_s
+
+
+def retard_for(model6: LongitudinalModel, throttle_trim: float, gamma_deg: float = 2.75,
+               time_s: float = 8.0, idle: float = 0.0) -> Retard:
+    """:class:`Retard` of ``model6`` (the 6-state model) from its level-trim throttle.
+
+    The glideslope throttle balances the along-path gravity, ``Xtheta theta* + XdT dT = 0``.
+    """
+    dT_gs = -model6.A[0, 3] * theta_star_deg(model6, gamma_deg) / model6.B[0, 1]
+    return Retard(float(time_s), float(idle - throttle_trim), float(dT_gs))
+
+
+def speed_flare_problem(model6: LongitudinalModel, dt_s: float, tau_x_ft: float,
+                        weights: tuple[float, float, float] = (A1, A2, A3),
+                        rate_weight: float | None = None, *, retard: Retard,
+                        horizon_s: float = 10.0) -> LQProblem:
+    r"""Flare with the speed kept: ``z = [u, dalpha, q, dtheta, e, r, s, c]`` (issue 10).
+
+    The 6-state model's ``u, alpha, q, theta`` rows (``Xu, Zu, Mu`` and the throttle column),
+    the flare's ``e, r`` as in :func:`flare_problem`, and the retard of :class:`Retard` as
+    exogenous ``s_dot = -s/tau_r`` and ``c = 1``: the design sees the airspeed bleed of the
+    throttle going to idle and the lift it costs. ``u`` is the air-relative speed
+    perturbation (ft/s). With idle thrust there is no equilibrium, so the cost is discounted,
+    :math:`\sum_k \gamma^k U_k`, :math:`\gamma = e^{-dt/T_h}` (``horizon_s`` = ``T_h``, about
+    the flare's duration); the problem is solved as the undiscounted one with
+    :math:`\sqrt\gamma A, \sqrt\gamma B` (same gain), which is what ``A``, ``B`` hold.
+    """
+    if model6.n != 6:
+        raise ValueError("the speed flare needs the 6-state model (keep_speed=True)")
+    if abs(model6.gamma0_deg) > 1e-9:
+        raise ValueError("flare problem needs a level trim (gamma0 = 0)")
+    kh = k_h(model6)
+    Ac = np.zeros((8, 8))
+    Ac[:4, :4] = model6.A[:4, :4]
+    Ac[1:3, 3] = 0.0  # as _attitude: theta* is an equilibrium of the alpha and q rows
+    bT = model6.B[:4, 1]
+    Ac[:4, 6] = bT * (retard.start_delta - retard.idle_delta)
+    Ac[:4, 7] = bT * retard.idle_delta
+    c = np.array([0.0, -kh, 0.0, kh, 0.0, -1.0, 0.0, 0.0])
+    Ac[4] = c
+    Ac[5, 5] = -model6.v_fps / tau_x_ft
+    Ac[6, 6] = -1.0 / retard.tau_s
+    Bc = np.zeros((8, 1))
+    Bc[:4, 0] = model6.B[:4, 0]
+    a1, a2, a3 = weights
+    A, B = _discretize(Ac, Bc, dt_s)
+    Q = a2 * np.outer(c, c)
+    Q[4, 4] += a1
+    R = np.array([[a3]])
+    states = SPEED_FLARE_STATES
+    if rate_weight is not None:
+        A, B, Q, R = rate_augment(A, B, Q, a3, rate_weight)
+        states, c = states + (DE_PREV,), np.append(c, 0.0)
+    gam = math.exp(-dt_s / horizon_s)
+    A, B = math.sqrt(gam) * A, math.sqrt(gam) * B
+    P = dare_hamiltonian(A, B, Q, R)
+    return LQProblem(A, B, Q, R, c, states, dt_s, P, lqr_gain(A, B, R, P), gam)
+
+
+def speed_flare_state(obs: Observation, model: LongitudinalModel, t_flare_s: float,
+                      retard: Retard) -> np.ndarray:
+    """``[u, dalpha, q, dtheta, e, r, s, 1]`` of :func:`speed_flare_problem`.
+
+    ``u`` is the measured airspeed minus V and ``s = exp(-(t - t_flare)/tau_r)``. A plant
+    without an airspeed (the linear model) holds the speed at V: its throttle never retards,
+    so ``u``, ``s`` and ``c`` are 0 there (the design's retard does not exist on that plant).
+    """
+    c = obs.cmd
+    e = obs.h_ft - c.h_cmd_ft
+    if obs.airspeed_fps is None:  # the plant holds the speed: no airspeed, no retard
+        return np.array([0.0, obs.dalpha_deg, obs.q_dps, obs.dtheta_deg, e, c.hdot_cmd_fps,
+                         0.0, 0.0])
+    s = math.exp(-max(obs.t_s - t_flare_s, 0.0) / retard.tau_s)
+    return np.array([obs.airspeed_fps - model.v_fps, obs.dalpha_deg, obs.q_dps,
+                     obs.dtheta_deg, e, c.hdot_cmd_fps, s, 1.0])
 
 
 def error_state(obs: Observation, model: LongitudinalModel) -> np.ndarray:
@@ -263,6 +402,19 @@ def paper_state_map(model: LongitudinalModel, gamma_deg: float) -> np.ndarray:
     return T
 
 
+def limit_rate(de: float, de_prev: float, max_rate_dps: float | None, period_s: float) -> float:
+    """Limit the change of the elevator command to ``max_rate_dps * period_s`` per sample.
+
+    A command faster than the surface can follow (the 737's actuator: 60 deg/s) only winds up
+    the difference between command and surface; an incremental design then holds the limited
+    value as its state, so design and plant agree on what was commanded.
+    """
+    if max_rate_dps is None:
+        return de
+    step = max_rate_dps * period_s
+    return min(max(de, de_prev - step), de_prev + step)
+
+
 class LQRController:
     """The LQR of section 3.3 as a :class:`signals.Controller`, glideslope and flare.
 
@@ -270,28 +422,56 @@ class LQRController:
     flare-specific LQR ``de = -K_f z_f`` of :func:`flare_problem` for the distance constant of
     the flare law in force (``obs.cmd.tau_x_ft``). Its first four gains equal the glideslope
     gains (``r`` is exogenous); the ``r`` gain is the feed-forward of the exponential command.
+    With ``rate_weight`` (``a4``) it is the incremental design of :func:`rate_augment`: the
+    state carries the elevator it last commanded and ``de = de_prev - K [z; de_prev]``.
     Called every ``period_s`` (the design sample time); the runner holds the output.
     """
 
     name = "lqr"
 
     def __init__(self, model: LongitudinalModel, dt_s: float = 1.0,
-                 weights: tuple[float, float, float] = (A1, A2, A3)):
+                 weights: tuple[float, float, float] = (A1, A2, A3),
+                 rate_weight: float | None = None, *, speed: tuple | None = None):
         self.model, self.period_s, self.weights = model, float(dt_s), tuple(weights)
-        self.gs = glideslope_problem(model, dt_s, weights)
+        self.rate_weight = rate_weight
+        self.gs = glideslope_problem(model, dt_s, weights, rate_weight)
         self._flare_K: dict[float, np.ndarray] = {}
+        self._de_prev = 0.0
+        # speed: (6-state model, Retard, horizon_s): the flare of speed_flare_problem
+        self.speed = speed
+        self._t_flare = None
+        self.max_rate_dps = None  # optional command rate limit (see limit_rate)
 
     def reset(self) -> None:
-        pass
+        self._de_prev = 0.0
+        self._t_flare = None
 
     def flare_gain(self, tau_x_ft: float) -> np.ndarray:
         key = round(tau_x_ft, 6)
         if key not in self._flare_K:
-            self._flare_K[key] = flare_problem(self.model, self.period_s, tau_x_ft,
-                                               self.weights).K
+            if self.speed is None:
+                p = flare_problem(self.model, self.period_s, tau_x_ft, self.weights,
+                                  self.rate_weight)
+            else:
+                m6, retard, horizon = self.speed
+                p = speed_flare_problem(m6, self.period_s, tau_x_ft, self.weights,
+                                        self.rate_weight, retard=retard, horizon_s=horizon)
+            self._flare_K[key] = p.K
         return self._flare_K[key]
 
     def __call__(self, obs: Observation, dt_s: float) -> float:
-        z = error_state(obs, self.model)
-        K = self.flare_gain(obs.cmd.tau_x_ft) if obs.cmd.mode == FLARE else self.gs.K
-        return float(-(K @ z)[0])
+        flare = obs.cmd.mode == FLARE
+        if flare and self._t_flare is None:
+            self._t_flare = obs.t_s
+        if flare and self.speed is not None:
+            z = speed_flare_state(obs, self.model, self._t_flare, self.speed[1])
+        else:
+            z = error_state(obs, self.model)
+        K = self.flare_gain(obs.cmd.tau_x_ft) if flare else self.gs.K
+        if self.rate_weight is None:
+            de = float(-(K @ z)[0])
+        else:
+            de = self._de_prev - float((K @ np.append(z, self._de_prev))[0])
+        de = limit_rate(de, self._de_prev, self.max_rate_dps, self.period_s)
+        self._de_prev = de
+        return de

@@ -53,6 +53,8 @@ class Observation:
     hdot_fps: float
     xdot_fps: float
     cmd: Command
+    airspeed_fps: float | None = None  # true airspeed where the plant has it (JSBSim); None:
+    #                                    the plant holds it at V (the paper's linear model)
 
 
 class Controller(Protocol):

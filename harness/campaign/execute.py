@@ -58,6 +58,7 @@ def execute_job(job: dict) -> dict:
         rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
                    criteria=s["criteria"], events=s["events"],
                    max_abs_de_deg=s["max_abs_de_deg"],
+                   max_de_step_deg=s["max_de_step_deg"],
                    touchdown_details=s.get("touchdown_details") or {}, error=None)
     except Exception as exc:  # noqa: BLE001 - a crash is a result, never the campaign's end
         rec.update(outcome="crashed", reason=f"{type(exc).__name__}: {exc}", touchdown=None,

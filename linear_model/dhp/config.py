@@ -7,7 +7,11 @@ Keys (paths relative to the repository root unless absolute)::
     seed: 0
     kind: single | multi                    # paper 3.1 (one trajectory) or 3.2 (random states)
     dt_s: 1.0                               # DHP sample time (paper: 1 s)
-    weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7
+    weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7; a4: elevator-rate weight per (deg per
+                                            # sample)^2, the incremental design (issue 10)
+    design: {speed: false, retard_time_s: 8.0, horizon_s: 10.0}  # speed: the flare on the
+                                            # 6-state model with the throttle retard
+                                            # (linear_model.lqr.speed_flare_problem)
     gamma_deg: 2.75                         # single: the glideslope trained on
     gamma_range_deg: [2.0, 7.0]             # multi: the glideslope range (constant extra input)
     flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}  # the flare law trained on (tangent tau_x), or
@@ -20,8 +24,9 @@ Keys (paths relative to the repository root unless absolute)::
                tube: 20, tube_sigma: 0.3, critic_sweeps: 1, fit_iters: 50, init_iters: 100,
                threads: 2,
                l2: 1.0e-6,           # penalty on the tanh branch's output weights (L-BFGS)
-               critic_target: eq39}  # or "full": + (du/dz)^T (dU/du + B^T lambda'), needed
+               critic_target: eq39,  # or "full": + (du/dz)^T (dU/du + B^T lambda'), needed
                                      # for critic_sweeps > 1
+               target_steps: 1}      # n-step full target (short sample times)
 """
 
 from __future__ import annotations
@@ -40,10 +45,12 @@ from ..validation import (
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 _TOP = {"aircraft", "output", "seed", "kind", "dt_s", "weights", "gamma_deg", "gamma_range_deg",
-        "flare", "network", "training"}
-_TRAIN_INT = {"cycles": (1, 1000), "points": (100, 10_000_000), "horizon_steps": (5, 1000),
-              "flare_horizon_steps": (5, 1000), "tube": (0, 1000), "critic_sweeps": (1, 100),
-              "fit_iters": (1, 100000), "init_iters": (1, 100000), "threads": (1, 64)}
+        "flare", "network", "training", "design"}
+_TRAIN_INT = {"cycles": (1, 1000), "points": (100, 10_000_000), "horizon_steps": (5, 10000),
+              "flare_horizon_steps": (5, 10000), "tube": (0, 1000), "critic_sweeps": (1, 100),
+              "fit_iters": (1, 100000), "init_iters": (1, 100000), "threads": (1, 64),
+              "target_steps": (1, 1000)}
+DESIGN_DEFAULTS = {"speed": False, "retard_time_s": 8.0, "horizon_s": 10.0}
 
 
 @dataclass
@@ -66,12 +73,14 @@ class TrainConfig:
     critic_hidden: list = field(default_factory=lambda: [2, 2])
     linear_skip: bool = True
     training: dict = field(default_factory=dict)
+    a4: float | None = None  # elevator-rate weight: the incremental design (issue 10)
+    design: dict = field(default_factory=lambda: dict(DESIGN_DEFAULTS))
 
     def t(self, key: str):
         defaults = {"cycles": 30, "points": 1_000_000, "horizon_steps": 40,
                     "flare_horizon_steps": 30, "tube": 20, "tube_sigma": 0.3, "critic_sweeps": 1,
                     "fit_iters": 50, "init_iters": 100, "threads": 2, "l2": 1e-6,
-                    "critic_target": "eq39"}
+                    "critic_target": "eq39", "target_steps": 1}
         return self.training.get(key, defaults[key])
 
 
@@ -102,11 +111,20 @@ def load_config(path: str) -> TrainConfig:
     cfg.seed = require_int(raw.get("seed", 0), file=file, key="seed", lo=0)
     cfg.dt_s = require_number(raw.get("dt_s", 1.0), file=file, key="dt_s", lo=0.01, hi=5.0)
     w = require_mapping(raw.get("weights", {}), file=file, key="weights",
-                        allowed={"a1", "a2", "a3"})
-    a = dict(zip(("a1", "a2", "a3"), cfg.weights))
+                        allowed={"a1", "a2", "a3", "a4"})
+    a = dict(zip(("a1", "a2", "a3"), cfg.weights), a4=None)
     for k, v in w.items():
-        a[k] = require_number(v, file=file, key=f"weights.{k}", lo=0.0, lo_open=(k == "a3"))
-    cfg.weights = (a["a1"], a["a2"], a["a3"])
+        a[k] = require_number(v, file=file, key=f"weights.{k}", lo=0.0,
+                              lo_open=(k in ("a3", "a4")))
+    cfg.weights, cfg.a4 = (a["a1"], a["a2"], a["a3"]), a["a4"]
+    dsn = require_mapping(raw.get("design", {}), file=file, key="design",
+                          allowed=set(DESIGN_DEFAULTS))
+    if "speed" in dsn and not isinstance(dsn["speed"], bool):
+        raise InputError(file, "design.speed", "true or false", dsn["speed"])
+    cfg.design = dict(DESIGN_DEFAULTS, speed=dsn.get("speed", False))
+    for k, lo, hi in (("retard_time_s", 0.5, 60.0), ("horizon_s", 1.0, 1000.0)):
+        if k in dsn:
+            cfg.design[k] = require_number(dsn[k], file=file, key=f"design.{k}", lo=lo, hi=hi)
     if "gamma_deg" in raw:
         if cfg.kind != "single":
             raise InputError(file, "gamma_deg", "only with kind: single", raw["gamma_deg"])
@@ -158,4 +176,10 @@ def load_config(path: str) -> TrainConfig:
             lo, hi = _TRAIN_INT[k]
             out[k] = require_int(v, file=file, key=f"training.{k}", lo=lo, hi=hi)
     cfg.training = out
+    if cfg.design["speed"] and cfg.tau_x_ft is None:
+        raise InputError(file, "flare.tau_x_ft", "a fixed flare distance constant with "
+                         "design.speed: true", None)
+    if cfg.t("target_steps") > 1 and cfg.t("critic_target") != "full":
+        raise InputError(file, "training.target_steps", "1 unless critic_target: full",
+                         cfg.t("target_steps"))
     return cfg

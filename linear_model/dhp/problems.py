@@ -30,6 +30,8 @@ from ..dynamics import D2R, LongitudinalModel
 
 GS_SCALE = np.array([2.0, 2.0, 3.0, 30.0])
 FLARE_SCALE = np.array([2.0, 2.0, 5.0, 10.0, 20.0])
+SPEED_FLARE_SCALE = np.array([5.0, 2.0, 2.0, 5.0, 10.0, 20.0, 1.0, 1.0])  # lqr.SPEED_FLARE_STATES
+DE_PREV_SCALE = 10.0  # the incremental designs' held elevator (deg)
 U_SCALE = 10.0
 GAMMA_MID, GAMMA_HALF = 4.5, 2.5
 
@@ -67,10 +69,16 @@ class ScaledProblem:
     h_f_ft: float | None = 50.0
     hdot_td_fps: float = -2.5
     tau_x_ft: float | None = None  # a fixed flare distance constant (h_f then follows gamma)
+    design: "Design | None" = None  # rate weight and speed model (None: the paper's problem)
 
     @property
     def n(self) -> int:
         return len(self.scale)
+
+    @property
+    def per_sample_r(self) -> bool:
+        """The tangent flare's r column depends on gamma: added per sample (indices 3, 4)."""
+        return self.mode == "flare" and self.tau_x_ft is None
 
     def _r_column(self, gamma_deg: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """Per-sample scaled ``(As[3,4], As[4,4])`` of the flare for ``gamma_deg`` (deg)."""
@@ -88,7 +96,7 @@ class ScaledProblem:
     def step(self, zs: torch.Tensor, us: torch.Tensor, gamma_deg: torch.Tensor) -> torch.Tensor:
         """``zs(t+1)`` for a batch (``us`` shape (N, 1), ``gamma_deg`` shape (N,))."""
         z1 = zs @ self.As.T + us @ self.Bs.T
-        if self.mode == "flare":
+        if self.per_sample_r:
             a34, a44 = self._r_column(gamma_deg)
             r = zs[:, 4]
             z1 = z1.clone()
@@ -99,7 +107,7 @@ class ScaledProblem:
     def transpose_step(self, lam1: torch.Tensor, gamma_deg: torch.Tensor) -> torch.Tensor:
         """``As^T lam1`` for a batch."""
         out = lam1 @ self.As
-        if self.mode == "flare":
+        if self.per_sample_r:
             a34, a44 = self._r_column(gamma_deg)
             out = out.clone()
             out[:, 4] = out[:, 4] + a34 * lam1[:, 3] + a44 * lam1[:, 4]
@@ -113,25 +121,56 @@ class ScaledProblem:
 
     def lq(self, gamma_deg: float) -> lqr.LQProblem:
         """The same problem in physical units, solved by :func:`lqr.dare_hamiltonian`."""
-        if self.mode == "glideslope":
-            return lqr.glideslope_problem(self.model, self.dt_s, self.weights)
-        tau = (self.tau_x_ft if self.tau_x_ft is not None else
-               lqr.flare_tau_ft(self.model, gamma_deg, self.h_f_ft, self.hdot_td_fps))
-        return lqr.flare_problem(self.model, self.dt_s, tau, self.weights)
+        return _lq(self.mode, self.model, self.dt_s, self.weights, self.h_f_ft,
+                   self.hdot_td_fps, self.tau_x_ft, self.design, gamma_deg)
+
+
+@dataclass(frozen=True)
+class Design:
+    """What an issue-10 design adds to the paper's problem (see :mod:`linear_model.lqr`).
+
+    ``rate_weight``: the incremental form (:func:`lqr.rate_augment`, weight ``a4``);
+    ``speed``: the flare on the 6-state model with the throttle retard
+    (:func:`lqr.speed_flare_problem`; ``model6``, ``retard``, ``horizon_s``).
+    """
+
+    rate_weight: float | None = None
+    speed: bool = False
+    model6: LongitudinalModel | None = None
+    retard: lqr.Retard | None = None
+    horizon_s: float = 10.0
+
+
+def _lq(mode, model, dt_s, weights, h_f_ft, hdot_td_fps, tau_x_ft, design, gamma_deg):
+    a4 = design.rate_weight if design else None
+    if mode == "glideslope":
+        return lqr.glideslope_problem(model, dt_s, weights, a4)
+    tau = (tau_x_ft if tau_x_ft is not None else
+           lqr.flare_tau_ft(model, gamma_deg, h_f_ft, hdot_td_fps))
+    if design and design.speed:
+        return lqr.speed_flare_problem(design.model6, dt_s, tau, weights, a4,
+                                       retard=design.retard, horizon_s=design.horizon_s)
+    return lqr.flare_problem(model, dt_s, tau, weights, a4)
+
+
+def state_scale(mode: str, design: "Design | None" = None) -> np.ndarray:
+    """``s`` of a mode's network input (``z / s``)."""
+    s = GS_SCALE if mode == "glideslope" else (
+        SPEED_FLARE_SCALE if design and design.speed else FLARE_SCALE)
+    return np.append(s, DE_PREV_SCALE) if design and design.rate_weight is not None else s
 
 
 def make_problem(mode: str, model: LongitudinalModel, dt_s: float,
                  weights: tuple[float, float, float], h_f_ft: float | None = 50.0,
-                 hdot_td_fps: float = -2.5, tau_x_ft: float | None = None) -> ScaledProblem:
+                 hdot_td_fps: float = -2.5, tau_x_ft: float | None = None,
+                 design: Design | None = None) -> ScaledProblem:
     """Scale the error-coordinate problem of ``mode`` (see module docstring)."""
-    if mode == "glideslope":
-        p, s = lqr.glideslope_problem(model, dt_s, weights), GS_SCALE
-        A = p.A
-    else:
-        tau = tau_x_ft if tau_x_ft is not None else lqr.flare_tau_ft(model, 3.0, h_f_ft,
-                                                                      hdot_td_fps)
-        p, s = lqr.flare_problem(model, dt_s, tau, weights), FLARE_SCALE
-        A = p.A.copy()
+    if design is not None and design.speed and mode == "flare" and tau_x_ft is None:
+        raise ValueError("the speed flare is trained for a fixed tau_x_ft")
+    p = _lq(mode, model, dt_s, weights, h_f_ft, hdot_td_fps, tau_x_ft, design, 3.0)
+    s = state_scale(mode, design)
+    A = p.A.copy()
+    if mode == "flare" and tau_x_ft is None:
         A[:, 4] = 0.0  # gamma-dependent column, added per sample in step()
     S = np.diag(s)
     As = np.linalg.solve(S, A @ S)
@@ -139,7 +178,7 @@ def make_problem(mode: str, model: LongitudinalModel, dt_s: float,
     Qs = S @ p.Q @ S
     t = lambda M: torch.tensor(M, dtype=torch.float32)  # noqa: E731
     return ScaledProblem(mode, model, dt_s, tuple(weights), s, t(As), t(Bs), t(Qs),
-                         float(p.R[0, 0]) * U_SCALE ** 2, h_f_ft, hdot_td_fps, tau_x_ft)
+                         float(p.R[0, 0]) * U_SCALE ** 2, h_f_ft, hdot_td_fps, tau_x_ft, design)
 
 
 def fixed_point(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray
@@ -161,6 +200,16 @@ def fixed_point(prob: ScaledProblem, zs: np.ndarray, gamma_deg: np.ndarray
         lam[idx] = 2.0 * zs[idx] @ Ps
         us[idx] = -zs[idx] @ Ks.T
     return lam, us
+
+
+def design_initial_state(mode: str, z: np.ndarray, design: Design | None) -> np.ndarray:
+    """A paper-problem state ``z`` in a design's coordinates (speed flare: u = 0, s = c = 1;
+    incremental: the held elevator 0)."""
+    if mode == "flare" and design and design.speed:
+        z = np.concatenate([[0.0], z, [1.0, 1.0]])
+    if design and design.rate_weight is not None:
+        z = np.append(z, 0.0)
+    return z
 
 
 def paper_initial_state(model: LongitudinalModel, gamma_deg: float = 2.75) -> np.ndarray:

@@ -66,6 +66,7 @@ class TrainSettings:
     init_steps: int = 300
     optimizer: str = "adam"  # or "lbfgs" (full batch)
     l2: float = 0.0  # penalty on the tanh branch's output weights
+    target_steps: int = 1  # n-step critic target (full target only; see critic_targets)
 
 
 @dataclass
@@ -88,6 +89,7 @@ class Distribution:
     gamma_range: tuple[float, float] = (2.0, 7.0)
     points: int = 1_000_000
     flare_r: bool = False
+    r_index: int = 4  # where r sits in the flare state (5 in the speed flare)
     eval_points: int = 20000
     tube: int = 20
     tube_sigma: float = 0.3
@@ -173,7 +175,8 @@ class DHPTrainer:
             n, generator=self.gen)
         if d.flare_r:
             sink = self.p.model.v_fps * torch.tan(g * math.pi / 180.0)
-            zs[:, 4] = -sink * torch.rand(n, generator=self.gen) / self.p.scale[4]
+            ri = d.r_index
+            zs[:, ri] = -sink * torch.rand(n, generator=self.gen) / self.p.scale[ri]
         return zs, g
 
     def data(self):
@@ -190,6 +193,8 @@ class DHPTrainer:
         fixed, not yet greedy action; without the term those sweeps converge to a biased
         costate and the next action update diverges (measured on 10^6 points).
         """
+        if self.s.target_steps > 1:
+            return self._n_step_targets(zs, g, critic_frozen)
         if not self.s.full_target:
             with torch.no_grad():
                 z1 = self.p.step(zs, self.act(zs, g), g)
@@ -206,6 +211,27 @@ class DHPTrainer:
             (du_term,) = torch.autograd.grad((us[:, 0] * resid).sum(), zg)
         with torch.no_grad():
             return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs) + du_term
+
+    def _n_step_targets(self, zs, g, critic_frozen):
+        """``d/dz [sum_{k<n} U(z_k, a(z_k)) + lambda(z_n) . z_n]`` along the model's rollout
+        under the current action (``lambda`` from the frozen critic, held constant).
+
+        For ``n = 1`` this is the full target. At short sample times one sweep of the
+        one-step target is one sample of value iteration (contraction ``rho(A_cl)^2`` per
+        sweep, about 0.97 at 0.05 s); ``n`` steps make a sweep cover ``n`` samples.
+        """
+        with torch.enable_grad():
+            z0 = zs.detach().clone().requires_grad_(True)
+            z, total = z0, 0.0
+            for _ in range(self.s.target_steps):  # n model steps of the whole batch
+                u = self.act(z, g)
+                total = total + self.p.utility(z, u).sum()
+                z = self.p.step(z, u, g)
+            with torch.no_grad():
+                lam_n = self.lam(critic_frozen, z, g)
+            total = total + (lam_n * z).sum()
+            (grad,) = torch.autograd.grad(total, z0)
+        return grad.detach()
 
     def action_targets(self, zs, g):
         """Solve ``2 Rs u + Bs^T lambda(As zs + Bs u) = 0`` by Newton (scaled units)."""

@@ -1,0 +1,150 @@
+"""Choose the design parameters of ``dhp_best`` on a tuning seed set (issue 10).
+
+Flies candidate designs (as LQR, the DHP's fixed point, or as trained DHP checkpoints) on the
+dispersions of ``campaigns/designs_jsbsim_1000.yaml`` but with a different campaign seed
+(``TUNING_SEED``), so nothing chosen here has seen the evaluation draws, and prints one line
+per candidate: window misses, hdot_TD mean and std, the largest elevator step between two
+controller periods after the first second, on each plant asked for.
+
+    python scripts/tune_designs.py [--runs 100] [--plants jsbsim] [--only NAME ...]
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import json
+import math
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+REPO = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(REPO))
+
+from harness.campaign.execute import run_campaign  # noqa: E402
+from harness.campaign.spec import parse_campaign  # noqa: E402
+
+TUNING_SEED = 31337  # the evaluation campaign uses another seed (see its file)
+EVAL = REPO / "campaigns" / "designs_jsbsim_1000.yaml"
+
+PAPER = {"a1": 0.01, "a2": 1.0, "a3": 0.009}
+CANDIDATES = {
+    # the paper's weights at three design rates (item 1)
+    "lqr_1s": {"type": "lqr", "params": {"dt_s": 1.0}},
+    "lqr_0p1": {"type": "lqr", "params": {"dt_s": 0.1}},
+    "lqr_0p05": {"type": "lqr", "params": {"dt_s": 0.05}},
+}
+
+
+def add(name, **kw):
+    CANDIDATES[name.replace(".", "p").replace("-", "m")] = kw
+
+
+# incremental designs at 0.05 s: elevator-rate weight a4, height weight a1, flare law and aim
+for a4 in (0.05, 0.2):
+    for a1 in (0.01, 0.1):
+        add(f"inc_a4{a4}_a1{a1}", type="lqr", params={"dt_s": 0.05, "a1": a1, "a4": a4})
+for hd in (-1.5, -2.0):
+    for aim in (0.0, -300.0, -500.0):
+        add(f"inc_hd{hd}_aim{aim:.0f}", type="lqr",
+            params={"dt_s": 0.05, "a1": 0.1, "a4": 0.05},
+            flare={"hdot_td_fps": hd}, glideslope={"aim_x_ft": aim})
+
+
+# round 2: the speed-aware flare (item 2) against the same design without it, fixed-tau flare
+# law (h_f at the tangent height), elevator-rate weight large enough for the 5 deg step rule
+BASE2 = {"dt_s": 0.05, "a1": 0.1, "a4": 0.5}
+for speed in (False, True):
+    for hd, aim in ((-1.5, -300.0), (-1.0, -300.0), (-1.5, -500.0)):
+        add(f"r2_speed{int(speed)}_hd{hd}_aim{aim:.0f}", type="lqr",
+            params=dict(BASE2, speed=speed), flare={"h_f_ft": None, "tau_x_ft": 1178.0,
+                                                    "hdot_td_fps": hd},
+            glideslope={"aim_x_ft": aim})
+
+
+def aim_for(tau_x_ft: float, hdot_td_fps: float, x_td_ft: float, gamma_deg: float = 2.75,
+            v_fps: float = 235.6) -> float:
+    """Glideslope aim point that puts the commanded touchdown of a fixed-tau flare at x_td_ft.
+
+    With the flare engaged at the tangent height ``h_f = tau (V tan g + hdot_TD)/V`` the
+    commanded path reaches h = 0 at ``aim + tau [ln(V tan g/|hdot_TD|) - 1 - hdot_TD/(V tan g)]``
+    (:class:`linear_model.commands.FlareLaw`), at the window's nominal glideslope 2.75 deg.
+    """
+    sink = v_fps * math.tan(math.radians(gamma_deg))
+    return x_td_ft - tau_x_ft * (math.log(sink / -hdot_td_fps) - 1.0 - hdot_td_fps / sink)
+
+
+# round 3: aim from the commanded touchdown point (x_cmd), flare time constant, speed design
+# with a shorter discount horizon
+for tau, hd, xc, speed, hz in ((1178.0, -1.5, 350.0, False, 10.0), (800.0, -1.5, 350.0, False, 10.0),
+                               (1178.0, -2.0, 350.0, False, 10.0), (1178.0, -1.5, 500.0, False, 10.0),
+                               (1178.0, -1.5, 350.0, True, 3.0), (800.0, -1.5, 350.0, True, 3.0)):
+    add(f"r3_tau{tau:.0f}_hd{hd}_x{xc:.0f}_speed{int(speed)}", type="lqr",
+        params=dict(BASE2, speed=speed, horizon_s=hz) if speed else dict(BASE2),
+        flare={"h_f_ft": None, "tau_x_ft": tau, "hdot_td_fps": hd},
+        glideslope={"aim_x_ft": round(aim_for(tau, hd, xc), 1)})
+
+
+# round 4 (after round 3: the 800 ft flare lands best on JSBSim; the speed flare floats long):
+# elevator-rate weight for the 5 deg rule, sink-rate target, flare constant, h and hdot weights
+for tau, hd, xc, a4, a1, a2 in ((800.0, -1.5, 350.0, 1.0, 0.1, 1.0), (800.0, -1.2, 350.0, 1.0, 0.1, 1.0),
+                                (600.0, -1.5, 350.0, 1.0, 0.1, 1.0), (800.0, -1.5, 350.0, 1.0, 0.1, 3.0),
+                                (800.0, -1.5, 450.0, 2.0, 0.1, 1.0), (700.0, -1.2, 400.0, 1.0, 0.3, 1.0)):
+    add(f"r4_tau{tau:.0f}_hd{hd}_x{xc:.0f}_a4{a4}_a1{a1}_a2{a2}", type="lqr",
+        params={"dt_s": 0.05, "a1": a1, "a2": a2, "a4": a4},
+        flare={"h_f_ft": None, "tau_x_ft": tau, "hdot_td_fps": hd},
+        glideslope={"aim_x_ft": round(aim_for(tau, hd, xc), 1)})
+
+
+def campaign(cands: dict, runs: int, plants: list[str]):
+    raw = yaml.safe_load(EVAL.read_text())
+    raw = copy.deepcopy(raw)
+    raw["name"] = "designs_tuning"
+    raw["seed"] = TUNING_SEED
+    raw["runs"] = runs
+    raw["plants"] = plants
+    raw["outputs"] = {"plots": False, "report": False}
+    raw["controllers"] = [dict(name=n, **c) for n, c in cands.items()]
+    if "jsbsim" not in plants:
+        for k in ("weight_delta_lbs", "cg_delta_in"):
+            raw["dispersions"].pop(k, None)
+    return parse_campaign(raw, file=str(EVAL), base_dir=EVAL.parent)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=100)
+    ap.add_argument("--plants", nargs="+", default=["jsbsim"])
+    ap.add_argument("--only", nargs="*")
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--out")
+    a = ap.parse_args(argv)
+    cands = {k: v for k, v in CANDIDATES.items() if not a.only or k in a.only}
+    camp = campaign(cands, a.runs, a.plants)
+    out = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="tune_designs_"))
+    run_campaign(camp, out, workers=a.workers, quiet=True)
+    recs = [json.loads(p.read_text()) for p in sorted((out / "runs").glob("*.json"))]
+    print(f"tuning seed {TUNING_SEED}, {a.runs} draws, records in {out}")
+    print(f"{'candidate':28s} {'plant':7s} {'miss':>6s} {'hdot mean':>9s} {'std':>5s} "
+          f"{'min':>6s} {'x mean':>7s} {'max step':>8s}")
+    for name in cands:
+        for pl in a.plants:
+            rs = [r for r in recs if r["controller"] == name and r["plant"] == pl]
+            miss = np.mean([r["outcome"] != "landed" for r in rs])
+            hd = np.array([r["touchdown"]["hdot_td_fps"] for r in rs if r["touchdown"]])
+            x = np.array([r["touchdown"]["x_td_ft"] for r in rs if r["touchdown"]])
+            st = max((r.get("max_de_step_deg") or 0.0) for r in rs)
+            if not len(hd):
+                print(f"{name:28s} {pl:7s} {miss:6.1%}  (no touchdown)")
+                continue
+            print(f"{name:28s} {pl:7s} {miss:6.1%} {hd.mean():9.2f} {hd.std():5.2f} "
+                  f"{hd.min():6.2f} {x.mean():7.0f} {st:8.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
