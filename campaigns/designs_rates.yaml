@@ -1,12 +1,12 @@
 # Issue 10, item 1: what the design sample time does to gust rejection. The LQR optimum of the
 # paper's problem (the DHP's fixed point; the paper's weights and flare law) designed and held
 # at 1, 0.1 and 0.05 s, and the incremental 0.05 s design of dhp_best as LQR, on the same
-# 200 dispersed draws (as designs_jsbsim_1000, seed 2027), both plants.
+# 100 dispersed draws (as designs_jsbsim_1000, seed 2027), both plants.
 # nice -n 10 autoland campaign campaigns/designs_rates.yaml --workers 2
 name: designs_rates
 description: LQR at 1, 0.1 and 0.05 s design rates, gusty dispersed draws, linear and JSBSim.
 base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
-runs: 200
+runs: 100
 seed: 2027
 plants: [linear, jsbsim]
 controllers:

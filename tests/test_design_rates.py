@@ -58,3 +58,16 @@ def test_dhp_checkpoint_flies_at_its_sample_time(ckpt):
         REPO / "aircraft/b737_approach.yaml"), scenario_file="s.yaml")
     assert ctrl.period_s == meta["dt_s"]
     assert hold_steps(ctrl, 0.05, "s.yaml") == round(meta["dt_s"] / 0.05)
+
+
+def test_elevator_step_metric_in_summary_and_rate_limit():
+    """``max_de_step_deg``: the largest command change between two controller periods after
+    the first second (the campaign records it per run). The 1 s design steps by far more than
+    5 deg; the incremental 0.05 s design with the 60 deg/s limit by at most 3 deg."""
+    paper = run(_scenario({"dt_s": 1.0}, t_max=8.0), "linear").summary["max_de_step_deg"]
+    assert paper > 5.0
+    inc = run(_scenario({"dt_s": 0.05, "a1": 0.1, "a4": 1.0, "max_rate_dps": 60.0},
+                        t_max=8.0), "linear")
+    de = inc.column("de_cmd_deg")[:-1]
+    assert inc.summary["max_de_step_deg"] <= 3.0 + 1e-9
+    assert np.max(np.abs(np.diff(de))) <= 3.0 + 1e-9  # the first second too

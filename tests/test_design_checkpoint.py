@@ -1,0 +1,21 @@
+"""The committed dhp_best checkpoint matches its config and aircraft file (issue 10)."""
+
+import json
+from pathlib import Path
+
+from linear_model.dhp.checkpoint import sha256_file
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def test_dhp_best_metadata_matches_files():
+    meta = json.loads((REPO / "checkpoints/dhp_best/metadata.json").read_text())
+    assert meta["config_file"] == "configs/dhp_best.yaml"
+    assert meta["config_sha256"] == sha256_file(REPO / meta["config_file"])
+    assert meta["aircraft_sha256"] == sha256_file(REPO / meta["aircraft_file"])
+    assert meta["regenerate"] == ".venv/bin/autoland train configs/dhp_best.yaml"
+    assert meta["dt_s"] == 0.05 and meta["design"]["incremental"]
+    assert meta["flare"] == {"h_f_ft": None, "hdot_td_fps": -1.5, "tau_x_ft": 800.0}
+    for mode in ("glideslope", "flare"):
+        assert meta["final_errors"][mode]["costate_error"] <= 0.01
+        assert meta["final_errors"][mode]["gain_error"] <= 0.01
