@@ -1,17 +1,18 @@
 # dhp_best (issue 10): the incremental DHP at the implementation rate 0.05 s. Multi-trajectory
 # (random states, glideslope 2.5..3 deg as the constant extra input), elevator-rate weight a4,
-# height weight a1 ten times the paper's, and its own flare law: a fixed 800 ft (3.4 s) flare
+# height weight a1 five times the paper's, and its own flare law: a fixed 800 ft (3.4 s) flare
 # engaged at the tangent height, aiming at a 1.5 ft/s touchdown; flown with the aim point
 # glideslope.aim_x_ft = -572.2 ft, which puts the commanded touchdown at x = 350 ft (the
 # window's centre) at 2.75 deg. Chosen by scripts/tune_designs.py on seed 31337 (round 4,
-# r4_tau800_hdm1p5_x350_a41p0_a10p1_a21p0), never on the evaluation campaign's seed.
+# r4_tau800_hdm1p5_x350_a41p0_a10p1_a21p0; round 5, r5_a1_0p05: a1 0.1 -> 0.05, which removed
+# the stalls of the push-over that the first evaluation showed), never on the evaluation seed.
 # Regenerate: .venv/bin/autoland train configs/dhp_best.yaml
 aircraft: aircraft/b737_approach.yaml
 output: checkpoints/dhp_best
 seed: 0
 kind: multi
 dt_s: 0.05
-weights: {a1: 0.1, a2: 1.0, a3: 0.009, a4: 1.0}
+weights: {a1: 0.05, a2: 1.0, a3: 0.009, a4: 1.0}
 gamma_range_deg: [2.5, 3.0]
 flare: {tau_x_ft: 800.0, hdot_td_fps: -1.5}
 network: {action_hidden: [2, 2], critic_hidden: [2, 2], linear_skip: true}

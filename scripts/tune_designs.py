@@ -100,6 +100,18 @@ for tau, hd, xc, a4, a1, a2 in ((800.0, -1.5, 350.0, 1.0, 0.1, 1.0), (800.0, -1.
         glideslope={"aim_x_ft": round(aim_for(tau, hd, xc), 1)})
 
 
+# round 5 (after the first evaluation: 49 of 1000 JSBSim draws stalled at t = 5-6 s, in the
+# pull-up after the push-over from the level trim; tuning round 4 had 2 of 50): command rate
+# limit, softer height weight or rate weight, less aim shift, a longer flare; 100 draws
+for tag, prm, tau, xc in (("base", {}, 800.0, 350.0), ("rate30", {"max_rate_dps": 30.0}, 800.0, 350.0),
+                          ("a1_0p05", {"a1": 0.05}, 800.0, 350.0), ("a4_3", {"a4": 3.0}, 800.0, 350.0),
+                          ("x450", {}, 800.0, 450.0), ("tau900", {}, 900.0, 350.0)):
+    add(f"r5_{tag}", type="lqr",
+        params=dict({"dt_s": 0.05, "a1": 0.1, "a4": 1.0, "max_rate_dps": 60.0}, **prm),
+        flare={"h_f_ft": None, "tau_x_ft": tau, "hdot_td_fps": -1.5},
+        glideslope={"aim_x_ft": round(aim_for(tau, -1.5, xc), 1)})
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)
