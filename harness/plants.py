@@ -37,6 +37,7 @@ class PlantState:
     hdot_fps: float = 0.0
     xdot_fps: float = 0.0
     de_deg: float = 0.0  # elevator perturbation actually applied (after limits)
+    airspeed_fps: float | None = None  # true airspeed (JSBSim); None: held at V (linear)
 
 
 @dataclass(frozen=True, slots=True)
@@ -78,9 +79,11 @@ class BatchState:
     hdot_fps: np.ndarray
     xdot_fps: np.ndarray
     de_deg: np.ndarray
+    airspeed_fps: np.ndarray | None = None  # true airspeed (JSBSim); None: held at V (linear)
 
     def one(self, i: int) -> PlantState:
-        return PlantState(*(float(getattr(self, f)[i]) for f in PlantState.__slots__))
+        return PlantState(*(None if getattr(self, f) is None else float(getattr(self, f)[i])
+                            for f in PlantState.__slots__))
 
 
 @dataclass

@@ -137,7 +137,8 @@ class OneAircraft:
     @property
     def state(self) -> BatchState:
         s = self.plant.state
-        return BatchState(*(np.array([getattr(s, f)]) for f in BatchState.__slots__))
+        return BatchState(*(None if getattr(s, f) is None else np.array([getattr(s, f)])
+                            for f in BatchState.__slots__))
 
     def rollout_complete(self, i: int) -> bool:
         return bool(self.plant.rollout_complete())
@@ -273,9 +274,10 @@ class _PerAircraft:
         for i, ctl in enumerate(self.controllers):
             cmd = Command(float(c.h_cmd_ft[i]), float(c.hdot_cmd_fps[i]), str(c.mode[i]),
                           float(c.gamma_gs_deg[i]), float(c.tau_x_ft[i]))
+            v = None if obs.airspeed_fps is None else float(obs.airspeed_fps[i])
             out[i] = float(ctl(Observation(obs.t_s, *(float(getattr(obs, f)[i]) for f in (
                 "dalpha_deg", "q_dps", "dtheta_deg", "x_ft", "h_ft", "hdot_fps", "xdot_fps")),
-                cmd), dt_s))
+                cmd, v), dt_s))
         return out
 
 
@@ -299,6 +301,10 @@ def run(scenario: Scenario, plant_name: str) -> RunResult:
     (:class:`InputError`).
     """
     return run_batch([scenario], plant_name)[0]
+
+
+#: ``max_de_step_deg`` counts elevator-command steps from this time on (s).
+STEP_AFTER_S = 1.0
 
 
 def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
@@ -336,13 +342,14 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     rolling = np.zeros(N, dtype=bool)  # touched down, rollout continues (JSBSim)
     de_cmd = np.zeros(N)
     max_de = np.zeros(N)
+    max_step, last_de = np.zeros(N), np.zeros(N)  # max_de_step_deg
     mode = np.full(N, None, dtype=object)
     # Without a log, aircraft that are done are dropped from the arrays once they are half of
     # them (a batch runs until its last aircraft is down); ids maps positions to scenarios.
     ids = np.arange(N)
     compact = (not log and hasattr(plant, "select") and hasattr(controller, "select")
                and hasattr(gusts, "select"))
-    final_max_de = np.zeros(N)
+    final_max_de, final_max_step = np.zeros(N), np.zeros(N)
     events_of: list = [None] * N
     # A diverging aircraft's inf/NaN is a result (it fails with its reason), not a warning.
     errstate = np.errstate(all="ignore")
@@ -376,13 +383,20 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                     mode = np.where(air, cmd.mode, mode)
                 if k % hold == 0:
                     obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
-                                      s.hdot_fps, s.xdot_fps, cmd)
+                                      s.hdot_fps, s.xdot_fps, cmd, s.airspeed_fps)
                     de_cmd = np.where(air, np.asarray(law(obs, hold * period), dtype=float),
                                       de_cmd)
                 bad = air & ~np.isfinite(de_cmd)
                 for i in np.flatnonzero(bad):
                     reason[ids[i]] = "controller output NaN/inf"
                 live &= ~bad
+                # max_de_step_deg: the largest command change between two airborne periods
+                # after the first STEP_AFTER_S (the push-over onto the path is left out).
+                airborne = air & live
+                if k >= 1 and (k - 1) * period >= STEP_AFTER_S - 1e-9:
+                    max_step = np.where(airborne, np.maximum(max_step, np.abs(de_cmd - last_de)),
+                                        max_step)
+                last_de = np.where(airborne, de_cmd, last_de)
             # After touchdown (rollout) the elevator is held and the air is calm.
             ug_k, wg_k = gusts.row(min(k, n_max))
             ug_k = np.where(rolling, 0.0, ug_k)
@@ -410,17 +424,19 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                 reason[ids[i]] = _diverged(s.one(i), stop)
                 live[i] = False
             if compact and live.size >= 64 and 2 * np.count_nonzero(live) <= live.size:
-                _keep_done(~live, ids, max_de, s, commands, final_max_de, events_of)
+                _keep_done(~live, ids, max_de, max_step, s, commands, final_max_de,
+                           final_max_step, events_of)
                 keep = np.flatnonzero(live)
                 for part in (plant, commands, gusts, controller):
                     part.select(keep)
-                ids, live, rolling, de_cmd, max_de, mode = (
-                    a[keep] for a in (ids, live, rolling, de_cmd, max_de, mode))
+                ids, live, rolling, de_cmd, max_de, max_step, last_de, mode = (
+                    a[keep] for a in (ids, live, rolling, de_cmd, max_de, max_step, last_de,
+                                      mode))
                 cmd_h, cmd_hd, cmd_mode, cmd_g = (a[keep] for a in (cmd_h, cmd_hd, cmd_mode,
                                                                     cmd_g))
                 s = plant.state
-        _keep_done(np.ones(ids.size, dtype=bool), ids, max_de, s, commands, final_max_de,
-                   events_of)
+        _keep_done(np.ones(ids.size, dtype=bool), ids, max_de, max_step, s, commands,
+                   final_max_de, final_max_step, events_of)
         if log:
             for i in range(N):
                 rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g, 0.0, 0.0,
@@ -450,6 +466,7 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             "controller": controller.name,
             **(controller.info_of(i) if hasattr(controller, "info_of") else {}),
             "max_abs_de_deg": float(final_max_de[i]),
+            "max_de_step_deg": float(final_max_step[i]),
         }
         result = RunResult(sc, plant_name, columns, rows[i], summary, info)
         summary["nonlinear_findings"] = nonlinear_findings(result) if log else {}
@@ -457,11 +474,13 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     return results
 
 
-def _keep_done(done, ids, max_de, s, commands, final_max_de, events_of) -> None:
+def _keep_done(done, ids, max_de, max_step, s, commands, final_max_de, final_max_step,
+               events_of) -> None:
     """Store what the summaries need of the aircraft at positions ``done``."""
     peak = np.maximum(max_de, np.abs(s.de_deg))  # with the state it ended in
     for j in np.flatnonzero(done):
         final_max_de[ids[j]] = peak[j]
+        final_max_step[ids[j]] = max_step[j]
         events_of[ids[j]] = commands.events[j]
 
 

@@ -74,6 +74,7 @@ def execute_job(job: dict) -> dict:
 def _fill_record(rec: dict, s: dict) -> dict:
     rec.update(outcome=s["outcome"], reason=s["reason"], touchdown=s["touchdown"],
                criteria=s["criteria"], events=s["events"], max_abs_de_deg=s["max_abs_de_deg"],
+               max_de_step_deg=s["max_de_step_deg"],
                touchdown_details=s.get("touchdown_details") or {},
                nonlinear_findings=s.get("nonlinear_findings") or {}, error=None)
     return rec
