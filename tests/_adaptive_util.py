@@ -43,5 +43,6 @@ def optimal_checkpoint(out: Path, dt_s: float = 1.0) -> Path:
             "aircraft_sha256": sha256_file(ac.path), "derivatives": dict(ac.derivatives),
             "trim": {"vt_fps": ac.condition.vt_fps}, "dt_s": dt_s, "kind": "single",
             "weights": dict(zip(("a1", "a2", "a3"), WEIGHTS)),
-            "flare": {"h_f_ft": 50.0, "hdot_td_fps": -2.5, "tau_x_ft": None}}
+            "flare": {"h_f_ft": 50.0, "hdot_td_fps": -2.5, "tau_x_ft": None},
+            "state_scaling": {"glideslope": list(GS_SCALE), "flare": list(FLARE_SCALE)}}
     return save(out, nets, meta)

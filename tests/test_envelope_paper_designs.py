@@ -1,6 +1,7 @@
 """The committed envelope envelopes/paper_designs.yaml (issue 9) parses and plans what the
 README says: 8 x 5 cells, the single-trajectory DHP at 2.75 deg only, both plants, and every
-run on its own glideslope with the commanded touchdown at x = 700 ft, under each controller's
+run on its own glideslope with the commanded touchdown at x = 700 ft (dhp_best: its own
+350 ft), under each controller's
 own flare law (the single-trajectory DHP keeps the 50 ft tangent flare it was trained with)."""
 
 import math
@@ -18,7 +19,7 @@ def test_paper_designs_plan():
     assert len(camp.cells) == 40
     jobs = camp.jobs()
     per = Counter(j.controller for j in jobs)
-    assert per == {"pid": 160, "lqr": 160, "dhp_multi": 160, "dhp_single": 20}
+    assert per == {"pid": 160, "lqr": 160, "dhp_multi": 160, "dhp_single": 20, "dhp_best": 160}
     assert {j.axes["gamma_deg"] for j in jobs if j.controller == "dhp_single"} == {2.75}
     for j in jobs:
         s = j.scenario
@@ -36,6 +37,6 @@ def test_paper_designs_plan():
             h_f = tau * (V * tan_g + f["hdot_td_fps"]) / V
         x_td = (s["glideslope"]["aim_x_ft"] - h_f / tan_g
                 + tau * math.log(V * tan_g / -f["hdot_td_fps"]))
-        assert abs(x_td - 700.0) < 1e-6
+        assert abs(x_td - (350.0 if j.controller == "dhp_best" else 700.0)) < 1e-6
     assert camp.resolved["envelope"]["tolerances"] == {"hdot_td_fps": 0.5, "x_td_ft": 200.0,
                                                        "theta_td_deg": 1.0}

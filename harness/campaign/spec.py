@@ -14,6 +14,8 @@ A campaign YAML::
                                                # sim: per-controller overrides of the base's sim
       - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
                                                # flare, glideslope.aim_x_ft: the design's own
+                                               # (with on_path: a controller may carry its own
+                                               # on_path: {x_td_cmd_ft} instead)
     gust_model: dryden2                        # optional: override the base's gusts.model
     dispersions:                               # every key optional
       w20_fps:      {dist: uniform, lo: 0, hi: 30}
@@ -259,9 +261,9 @@ class Campaign:
             raw["wind"]["tailwind_fps"] = vals["tailwind_fps"]
         if "gamma_deg" in vals:
             raw["glideslope"]["gamma_deg"] = vals["gamma_deg"]
-        if self.resolved.get("on_path") is not None:
-            place_on_path(raw, self.base.aircraft.condition.vt_fps,
-                          self.resolved["on_path"]["x_td_cmd_ft"])
+        on_path = controller.get("on_path") or self.resolved.get("on_path")
+        if on_path is not None:
+            place_on_path(raw, self.base.aircraft.condition.vt_fps, on_path["x_td_cmd_ft"])
         for key, ic in (("dh0_ft", "h_ft"), ("dx0_ft", "x_ft"), ("dw0_fps", "w_fps")):
             if key in vals:
                 raw["initial"][ic] = raw["initial"][ic] + vals[key]
@@ -288,6 +290,13 @@ class Campaign:
                                            n if self.axes else None, dict(cell)))
             self._jobs = out
         return self._jobs
+
+
+def parse_on_path(op: Any, *, file: str, key: str) -> dict:
+    """``{x_td_cmd_ft}``: the commanded touchdown point of :func:`place_on_path` (ft)."""
+    require_mapping(op, file=file, key=key, allowed={"x_td_cmd_ft"}, required={"x_td_cmd_ft"})
+    return {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
+                                          key=f"{key}.x_td_cmd_ft", lo=-5000, hi=5000)}
 
 
 def place_on_path(raw: dict, v_fps: float, x_td_cmd_ft: float) -> None:
@@ -376,7 +385,7 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     for n, c in enumerate(ctrls):
         k = f"controllers[{n}]"
         require_mapping(c, file=file, key=k,
-                        allowed={"name", "type", "params", "sim", "flare", "glideslope"}
+                        allowed={"name", "type", "params", "sim", "flare", "glideslope", "on_path"}
                         | ({"only"} if axes is not None else set()), required={"type"})
         if c["type"] not in CONTROLLERS:
             raise InputError(file, f"{k}.type", f"one of {list(CONTROLLERS)}", c["type"])
@@ -400,6 +409,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         entry.update({k: v for k, v in (("flare", flare), ("glideslope", gs)) if v})
         if "only" in c:
             entry["only"] = parse_only(c["only"], axis_list, file=file, key=f"{k}.only")
+        if "on_path" in c:  # the design's own commanded touchdown point
+            entry["on_path"] = parse_on_path(c["on_path"], file=file, key=f"{k}.on_path")
         controllers.append(entry)
     r["controllers"] = controllers
     gm = raw.get("gust_model")
@@ -414,14 +425,9 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
                 raise InputError(file, f"dispersions.{k}", "plants to include jsbsim",
                                  r["plants"])
     r["dispersions"] = disp
-    op = raw.get("on_path")
-    if op is not None:
-        require_mapping(op, file=file, key="on_path", allowed={"x_td_cmd_ft"},
-                        required={"x_td_cmd_ft"})
+    if raw.get("on_path") is not None:
         # only when given, so the hash of a campaign without it is what it was before
-        r["on_path"] = {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
-                                                      key="on_path.x_td_cmd_ft", lo=-5000,
-                                                      hi=5000)}
+        r["on_path"] = parse_on_path(raw["on_path"], file=file, key="on_path")
     o = raw.get("outputs", {}) or {}
     require_mapping(o, file=file, key="outputs", allowed={"plots", "report"})
     for k in ("plots", "report"):
