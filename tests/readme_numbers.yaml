@@ -352,3 +352,6 @@ entries:
   - text: "| `autoland run scenarios/jsbsim_fig4_pid_gust.yaml --plant jsbsim --no-plots`"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
+  - text: "| `autoland envelope envelopes/paper_designs.yaml --workers 2` (9660 landings"
+    command: autoland envelope envelopes/paper_designs.yaml --workers 2
+    slow: true
