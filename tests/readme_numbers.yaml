@@ -355,3 +355,105 @@ entries:
   - text: "| `autoland envelope envelopes/paper_designs.yaml --workers 2` (9660 landings"
     command: autoland envelope envelopes/paper_designs.yaml --workers 2
     slow: true
+  - text: "| pid | JSBSim | 56.4 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| pid | linear | 25.0 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| dhp_paper | JSBSim | 88.8 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| dhp_paper | linear | 57.8 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| dhp_best | JSBSim | **16.6 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| dhp_best | linear | 8.2 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| LQR 1 s | 90 %"
+    command: autoland campaign campaigns/designs_rates.yaml
+    slow: true
+  - text: "| LQR 0.1 s | 78 %"
+    command: autoland campaign campaigns/designs_rates.yaml
+    slow: true
+  - text: "| LQR 0.05 s | 78 %"
+    command: autoland campaign campaigns/designs_rates.yaml
+    slow: true
+  - text: "| round-4 design (a1 0.1) as LQR, 0.05 s |"
+    command: autoland campaign campaigns/designs_rates.yaml
+    slow: true
+  - text: "| JSBSim window misses | 452 / 500"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| JSBSim misses on hdot_TD / x_TD |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| mean hdot_TD JSBSim - linear (paired, 500 draws) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| JSBSim hdot_TD mean +- std | -3.79"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| linear misses | 284 / 500"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| linear means x_TD, hdot_TD, theta_TD |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| linear, per draw, mean of abs. relative change"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| time per landing (`python benchmarks/bench_adaptive.py`, two runs)"
+    command: python benchmarks/bench_adaptive.py
+    slow: true
+  - text: "| glideslope | 2.0 / 4.0 / 6.0 |"
+    command: python benchmarks/family_compare.py --models-only
+    slow: true
+  - text: "| glideslope | 6.5 / 7.0 (speedbrake) |"
+    command: python benchmarks/family_compare.py --models-only
+    slow: true
+  - text: "| flare | 2.0 / 4.0 / 6.0 |"
+    command: python benchmarks/family_compare.py --models-only
+    slow: true
+  - text: "| flare | 6.5 / 7.0 (speedbrake) |"
+    command: python benchmarks/family_compare.py --models-only
+    slow: true
+  - text: "| 2.5 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| 3 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| 4 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| 5 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| 6 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| 7 | linear / JSBSim |"
+    command: python benchmarks/family_compare.py --seeds 3
+    slow: true
+  - text: "| `dhp_adaptive` (`adaptive_fig5_gust`) |"
+    command: autoland run scenarios/adaptive_fig5_gust.yaml --plant both
+    run: scenarios/adaptive_fig5_gust.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "697"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-1.48"}
+      - {plant: jsbsim, metric: outcome, printed: "landed"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "677"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-2.76"}
+  - text: "| `dhp` (frozen, `paper_fig5_dhp_single_gust`) |"
+    command: autoland run scenarios/paper_fig5_dhp_single_gust.yaml --plant both
+    run: scenarios/paper_fig5_dhp_single_gust.yaml
+    numbers:
+      - {plant: linear, metric: x_td_ft, printed: "766"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.59"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "842"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.40"}
