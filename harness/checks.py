@@ -42,9 +42,9 @@ import numpy as np
 
 from linear_model.validation import InputError
 
-from .compare import (DERIVED, KNOWN_SIGNALS, TOUCHDOWN_METRICS, log_events,
-                      split_signal_segment, validate_tolerances)
-from .criteria import resolve_criteria
+from .compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
+                      validate_tolerances)
+from .criteria import TOUCHDOWN_METRICS, resolve_criteria
 from .log import RunLog
 
 PLANTS = ("linear", "jsbsim")

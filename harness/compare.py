@@ -52,6 +52,7 @@ import numpy as np
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
 
+from .criteria import TOUCHDOWN_METRICS
 from .log import CORE_COLUMNS, TEXT_COLUMNS, RunLog
 
 #: Keys of a resolved scenario that do not change the flight (ignored by :func:`flight_hash`).
@@ -59,8 +60,6 @@ NON_FLIGHT_KEYS = ("plant", "description", "outputs", "checks", "compare", "gold
 #: Derived signals: name -> (signal, minus this signal)
 DERIVED = {"h_err_ft": ("h_ft", "h_cmd_ft"), "hdot_err_fps": ("hdot_fps", "hdot_cmd_fps")}
 SEGMENTS = ("glideslope", "flare")
-TOUCHDOWN_METRICS = ("x_td_ft", "xdot_td_fps", "hdot_td_fps", "theta_td_deg", "t_td_s",
-                     "theta_abs_td_deg", "airspeed_td_fps")
 EVENTS = ("flare", "glideslope_change")
 EVENT_TOLERANCES = {f"t_{e}_s": e for e in EVENTS}
 #: Nonlinear-only columns of the JSBSim plant (``JSBSimPlant.extra_columns``), accepted in

@@ -15,7 +15,10 @@ from linear_model.validation import InputError
 
 from .plants import Contact
 
+#: The benchmark's touchdown metrics, and with them everything a touchdown reports
+#: (:func:`touchdown_metrics`): the one list the comparison, checks and envelopes use.
 METRICS = ("x_td_ft", "xdot_td_fps", "hdot_td_fps", "theta_td_deg", "t_td_s")
+TOUCHDOWN_METRICS = METRICS + ("theta_abs_td_deg", "airspeed_td_fps")
 
 CRITERIA_SETS: dict[str, dict[str, tuple[float, float]]] = {
     "benchmark": {

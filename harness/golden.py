@@ -21,7 +21,8 @@ import numpy as np
 from linear_model.validation import InputError
 
 from .checks import GoldenSpec, parse_golden
-from .compare import DERIVED, TOUCHDOWN_METRICS, increasing_mask
+from .compare import DERIVED, increasing_mask
+from .criteria import TOUCHDOWN_METRICS
 from .log import csv_text, load_log, sidecar_path, write_atomic, RunLog
 
 MIN_COVERAGE = 0.95

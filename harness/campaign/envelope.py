@@ -50,7 +50,7 @@ from scipy.stats import t as student_t
 
 from linear_model.validation import InputError, read_yaml, require_int, require_mapping
 
-from ..criteria import METRICS
+from ..criteria import TOUCHDOWN_METRICS
 from ..log import write_atomic
 from .spec import TOP_KEYS, Campaign, parse_campaign
 from .stats import OUTCOMES, clopper_pearson
@@ -58,7 +58,7 @@ from .stats import OUTCOMES, clopper_pearson
 ENVELOPE_KEYS = (TOP_KEYS - {"runs"}) | {"seeds", "axes", "tolerances", "maps"}
 #: Default agreement tolerances on the paired JSBSim - linear touchdown differences.
 DEFAULT_TOLERANCES = {"hdot_td_fps": 0.5, "x_td_ft": 200.0, "theta_td_deg": 1.0}
-TOLERANCE_KEYS = METRICS + ("theta_abs_td_deg", "airspeed_td_fps")
+TOLERANCE_KEYS = TOUCHDOWN_METRICS
 MAX_SEEDS = 100_000
 
 #: Causes of a JSBSim run's departure from the linear model, in the order a run is assigned
