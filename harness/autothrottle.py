@@ -34,6 +34,10 @@ Design
 
 from __future__ import annotations
 
+#: The flare retard's ramp to idle (s): the JSBSim plant's default and the retard the
+#: speed-flare design assumes (chosen by scripts/sweep_retard_time.py; see README).
+RETARD_TIME_S = 8.0
+
 
 class Autothrottle:
     """PI airspeed hold with conditional integration and a linear retard to idle.
@@ -52,7 +56,7 @@ class Autothrottle:
         Command limits (0..1).
     retard_time_s : float
         Duration of the linear ramp to idle after :meth:`retard` (s); the plant's default is
-        ``JSBSIM_OPTION_DEFAULTS['retard_time_s']`` (the one place it is set).
+        :data:`RETARD_TIME_S`.
     """
 
     __slots__ = ("v_ref", "trim", "kp", "ki", "idle", "max", "retard_time_s",

@@ -50,6 +50,8 @@ from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
+from .autothrottle import RETARD_TIME_S
+
 _LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
              "max_rate_dps", "schedule", "allow_model_mismatch"}
 
@@ -99,7 +101,7 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, key("speed"), "true or false", speed)
     spec = None
     if speed:
-        rt = require_number(params.get("retard_time_s", 8.0), file=scenario_file,
+        rt = require_number(params.get("retard_time_s", RETARD_TIME_S), file=scenario_file,
                             key=key("retard_time_s"), lo=0.5, hi=60.0)
         hz = require_number(params.get("horizon_s", 10.0), file=scenario_file,
                             key=key("horizon_s"), lo=1.0, hi=1000.0)

@@ -62,7 +62,7 @@ from linear_model.validation import (InputError, require_choice, require_int,
                                      require_mapping, require_number)
 
 from . import fdm as fdm_mod
-from .autothrottle import Autothrottle, Speedbrake
+from .autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
 from .jsbsim_touchdown import GearLayout, TouchdownRecord, classify_gear
 from .plants import Contact, InitialState, PlantEvent, PlantState
 
@@ -80,7 +80,7 @@ JSBSIM_OPTION_DEFAULTS: dict[str, Any] = {
     "at_ki_per_fps_s": 0.005,      # throttle per (ft/s * s)
     "at_period_s": 0.05,           # autothrottle / speedbrake update period (s)
     "flare_retard": True,          # ramp the throttle to idle when the flare starts
-    "retard_time_s": 8.0,          # ramp duration (s): reaches idle near contact, see README
+    "retard_time_s": RETARD_TIME_S,  # ramp duration (s): reaches idle near contact, see README
     "speedbrake": "auto",          # "auto" | "on" | "off"
     "speedbrake_margin_fps": 5.0,  # overspeed at idle that deploys it in "auto" (ft/s)
     "ground_spoilers": False,      # deploy the ground spoilers at main-gear contact
