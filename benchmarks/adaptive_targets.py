@@ -1,13 +1,19 @@
 """Issue 11 targets from a finished frozen-vs-adaptive campaign folder (run records).
 
-    python benchmarks/adaptive_targets.py campaigns_out/adaptive_vs_frozen_jsbsim [--json]
+    python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_jsbsim [--adaptive NAME] [--json]
 
 Per controller (``dhp_frozen``, ``dhp_adaptive``): window misses on JSBSim (a run that is not
 ``landed``), the paired JSBSim-minus-linear touchdown sink rate ``hdot_TD`` (mean over the
 draws where both plants touched down), and on the linear plant the relative change of the
 adaptive controller's touchdown metrics against the frozen one's (mean over draws of
-``|m_ad - m_fr| / |m_fr|`` and the largest) and of their means over the draws. Then the
-ratios of the targets.
+``|m_ad - m_fr| / |m_fr|`` and the largest) and of their means over the draws. A relative
+change of a mean near zero (``theta_TD``, about -0.35 deg) says little, so the shift of the
+means is also given in units of the frozen metric's spread over the draws and against the
+standard error of the paired mean difference (``t = mean(d) / (std(d) / sqrt(n))``: beyond
+about 2 the shift is not the draws' noise). Then the ratios of the targets, and the *floor*
+of the miss ratio: the frozen design's misses on the linear plant over its misses on JSBSim,
+the ratio an adaptation reaches that removes the whole JSBSim-vs-linear difference and
+leaves the design's optimum where it is.
 """
 
 from __future__ import annotations
@@ -38,7 +44,15 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
         miss_lin = sum(r["outcome"] != "landed" for r in li.values())
         d = [js[i]["touchdown"]["hdot_td_fps"] - li[i]["touchdown"]["hdot_td_fps"]
              for i in sorted(js) if i in li and js[i]["touchdown"] and li[i]["touchdown"]]
+        failed = {p: {k: sum(1 for r in runs.values() if r["outcome"] != "landed"
+                             and not (r.get("criteria") or {}).get(k, {}).get("pass", True))
+                      for k in ("hdot_td_fps", "x_td_ft")} for p, runs in (("jsbsim", js),
+                                                                        ("linear", li))}
+        hd = [r["touchdown"]["hdot_td_fps"] for r in js.values() if r["touchdown"]]
         res[c] = {"jsbsim_runs": len(js), "jsbsim_misses": miss, "linear_runs": len(li),
+                  "misses_by_criterion": failed,
+                  "jsbsim_hdot_td_mean_std_fps": [float(np.mean(hd)), float(np.std(hd))]
+                  if hd else None,
                   "linear_misses": miss_lin, "paired_draws": len(d),
                   "mean_dhdot_jsbsim_minus_linear_fps": float(np.mean(d)) if d else None}
     fr, ad = recs.get((frozen, "linear"), {}), recs.get((adaptive, "linear"), {})
@@ -57,9 +71,16 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
         ma = np.mean([ad[i]["touchdown"][m] for i in both]) if both else float("nan")
         res["linear_mean_rel_change"][m] = {"frozen_mean": float(mf), "adaptive_mean": float(ma),
                                             "rel": float(abs(ma - mf) / abs(mf))}
+        d = np.array([ad[i]["touchdown"][m] - fr[i]["touchdown"][m] for i in both])
+        sd_fr = float(np.std([fr[i]["touchdown"][m] for i in both], ddof=1))
+        se = float(np.std(d, ddof=1) / np.sqrt(len(d))) if len(d) > 1 else float("nan")
+        res["linear_mean_rel_change"][m].update(
+            shift=float(np.mean(d)), frozen_std=sd_fr, shift_over_std=float(np.mean(d)) / sd_fr,
+            t=float(np.mean(d)) / se if se > 0 else float("nan"))
     f, a = res[frozen], res[adaptive]
     res["ratios"] = {
         "misses_adaptive_over_frozen": a["jsbsim_misses"] / max(f["jsbsim_misses"], 1),
+        "miss_floor_linear_over_jsbsim_frozen": f["linear_misses"] / max(f["jsbsim_misses"], 1),
         "dhdot_adaptive_over_frozen": (a["mean_dhdot_jsbsim_minus_linear_fps"]
                                        / f["mean_dhdot_jsbsim_minus_linear_fps"]
                                        if f["mean_dhdot_jsbsim_minus_linear_fps"] else None),
@@ -78,14 +99,23 @@ def print_targets(res: dict, file=sys.stdout) -> None:
               f"{v['linear_misses']:>6d} / {v['linear_runs']:<5d} "
               f"{dh if dh is None else round(dh, 3)!s:>36s}  ({v['paired_draws']} pairs)",
               file=file)
+        mb, hs = v["misses_by_criterion"], v["jsbsim_hdot_td_mean_std_fps"]
+        print(f"{'':14s} misses on hdot_TD / x_TD: JSBSim {mb['jsbsim']['hdot_td_fps']} / "
+              f"{mb['jsbsim']['x_td_ft']}, linear {mb['linear']['hdot_td_fps']} / "
+              f"{mb['linear']['x_td_ft']}; JSBSim hdot_TD {hs[0]:.2f} +- {hs[1]:.2f} ft/s",
+              file=file)
     print("linear plant, adaptive vs frozen |relative change| of touchdown metrics:", file=file)
     for m, v in res["linear_rel_change"].items():
         print(f"  {m:14s} mean {100 * v['mean']:.3f} %  max {100 * v['max']:.3f} %", file=file)
     print("linear plant, mean over the draws, adaptive vs frozen:", file=file)
     for m, v in res["linear_mean_rel_change"].items():
         print(f"  {m:14s} frozen {v['frozen_mean']:9.3f}  adaptive {v['adaptive_mean']:9.3f}  "
-              f"|change| {100 * v['rel']:.2f} % (target <= 1 %)", file=file)
+              f"|change| {100 * v['rel']:.2f} % (target <= 1 %); shift {v['shift']:+.4f} = "
+              f"{v['shift_over_std']:+.3f} x frozen std {v['frozen_std']:.3f}, t {v['t']:+.2f}",
+              file=file)
     r = res["ratios"]
+    print(f"miss floor (frozen linear / frozen JSBSim misses) "
+          f"{r['miss_floor_linear_over_jsbsim_frozen']:.3f}", file=file)
     print(f"misses adaptive/frozen {r['misses_adaptive_over_frozen']:.3f} (target <= 0.5); "
           f"dhdot adaptive/frozen {r['dhdot_adaptive_over_frozen']:.3f} (target <= 0.5)",
           file=file)
@@ -94,9 +124,10 @@ def print_targets(res: dict, file=sys.stdout) -> None:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder")
+    ap.add_argument("--adaptive", default="dhp_adaptive", help="the adaptive controller's name")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
-    res = targets(load_records(Path(a.folder)))
+    res = targets(load_records(Path(a.folder)), adaptive=a.adaptive)
     print(json.dumps(res, indent=1)) if a.json else print_targets(res)
     return 0
 

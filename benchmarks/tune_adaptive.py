@@ -41,6 +41,15 @@ CANDIDATES = {
     "flare_only": {"adapt_modes": ["flare"]},
     "glideslope_only": {"adapt_modes": ["glideslope"]},
     "flare_only_lr_0p05": {"adapt_modes": ["flare"], "lr_critic": 0.05, "lr_action": 0.05},
+    # Round 2: DHP targets at the identified model's next state (no gust in the targets).
+    "model": {"next_state": "model"},
+    "model_p0_0p01": {"next_state": "model", "rls_p0": 0.01},
+    "model_lr_0p05": {"next_state": "model", "lr_critic": 0.05, "lr_action": 0.05},
+    "model_forget_0p9": {"next_state": "model", "forgetting": 0.9},
+    "p0_0p01": {"rls_p0": 0.01},
+    "p0_0p01_lr_0p02": {"rls_p0": 0.01, "lr_critic": 0.02, "lr_action": 0.02},
+    "lr_0p02": {"lr_critic": 0.02, "lr_action": 0.02},
+    "p0_0p1_lr_0p02": {"rls_p0": 0.1, "lr_critic": 0.02, "lr_action": 0.02},
 }
 
 

@@ -2,8 +2,8 @@
 # (type dhp_adaptive, README "Online adaptation") on the same 500 dispersed draws, both plants.
 # The dispersion of pid_jsbsim_small with Dryden gusts. Tuning used campaign seed 2026
 # (benchmarks/tune_adaptive.py), never this file's seed.
-# autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml --workers 2
-# python benchmarks/adaptive_targets.py campaigns_out/adaptive_vs_frozen_jsbsim
+# nice -n 10 autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml --workers 1 --out runs/adaptive_vs_frozen_jsbsim
+# python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_jsbsim [--adaptive dhp_adaptive_model]
 name: adaptive_vs_frozen_jsbsim
 description: DHP frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
 base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
@@ -13,6 +13,12 @@ plants: [linear, jsbsim]
 controllers:
   - {name: dhp_frozen, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
   - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  # The variant whose DHP targets use the identified model's next state (no gust in the
+  # targets) with a stiff RLS prior: it keeps the linear-plant optimum, it does not adapt
+  # to JSBSim (README "Online adaptation", benchmarks/tune_adaptive.py round 2).
+  - name: dhp_adaptive_model
+    type: dhp_adaptive
+    params: {checkpoint: checkpoints/dhp_single_2p75, next_state: model, rls_p0: 0.01}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

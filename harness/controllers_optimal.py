@@ -234,6 +234,10 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
             raise InputError(scenario_file, key(k), f"a list of distinct names from {list(names)}",
                              v)
         opts[k] = list(v)
+    v = params.get("next_state", ADAPTIVE_DEFAULTS["next_state"])
+    if v not in ("measured", "model"):
+        raise InputError(scenario_file, key("next_state"), "measured or model", v)
+    opts["next_state"] = v
     meta, nets = load(resolve(params["checkpoint"]))
     w, e = meta["weights"], aircraft.elevator
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,

@@ -38,3 +38,32 @@ def test_optimum_stays_put_on_linear_plant(tmp_path):
     for k in ("x_td_ft", "hdot_td_fps", "theta_td_deg"):
         a, b = ad.summary["touchdown"][k], fr.summary["touchdown"][k]
         assert abs(a - b) <= 1e-3 * max(1.0, abs(b)), (k, a, b)
+
+
+def _gust_scenario(kind, ckpt, seed, **params):
+    raw = {"name": "adaptive_optimum_gust", "controller": {"type": kind, "params": {
+        "checkpoint": str(ckpt), **params}}, "outputs": {"plots": False},
+        "gusts": {"model": "dryden2", "seed": seed, "w20_fps": 25.0}}
+    return parse_scenario(raw, file="<test>", base_dir=REPO / "scenarios")
+
+
+def _rel(a, b):
+    return {k: abs(a[k] - b[k]) / max(1.0, abs(b[k]))
+            for k in ("x_td_ft", "hdot_td_fps", "theta_td_deg")}
+
+
+def test_model_targets_keep_the_optimum_in_gusts(tmp_path):
+    """Gusts, not the DHP step, move the optimum: with the targets at the identified model's
+    next state and a stiff RLS prior (``next_state: model``, ``rls_p0: 0.01``) the touchdown
+    stays within 1 % of the frozen design's in light turbulence; the default (measured next
+    state, which carries the gust into the targets) moves it by several per cent on the same
+    seeds (README "Online adaptation": the gust seeds 1, 2, 3, 6 move 7-65 % in hdot_TD)."""
+    ck = optimal_checkpoint(tmp_path / "opt")
+    for seed in (1, 6):
+        fr = run(_gust_scenario("dhp", ck, seed), "linear").summary["touchdown"]
+        mod = run(_gust_scenario("dhp_adaptive", ck, seed, next_state="model", rls_p0=0.01),
+                  "linear").summary
+        assert mod["adapt_state"] == "on", mod["adapt_events"]
+        assert max(_rel(mod["touchdown"], fr).values()) <= 0.01, (seed, _rel(mod["touchdown"], fr))
+        mea = run(_gust_scenario("dhp_adaptive", ck, seed), "linear").summary["touchdown"]
+        assert _rel(mea, fr)["hdot_td_fps"] > 0.05, (seed, _rel(mea, fr))

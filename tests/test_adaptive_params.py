@@ -31,6 +31,8 @@ def _fly(repo_root, **params):
     ({"checkpoint": CK, "adapt_critic": "skip"}, "controller.params.adapt_critic", "skip"),
     ({"checkpoint": CK, "adapt_modes": ["approach"]}, "controller.params.adapt_modes",
      ["approach"]),
+    ({"checkpoint": CK, "next_state": "predicted"}, "controller.params.next_state", "predicted"),
+    ({"checkpoint": CK, "next_state": 1}, "controller.params.next_state", 1),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):

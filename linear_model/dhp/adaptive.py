@@ -27,6 +27,15 @@ Starting from a DHP checkpoint, every design sample ``k`` (scaled error coordina
    ``z'_k = z_k + G (a(z_{k-1}) - u_{k-1})`` (the model's next state for the current action),
    one gradient step ``w -= lr_action (dJ/du) da/dw``.
 
+``next_state`` chooses the ``z_k`` of both targets: ``measured`` (default) the state the plant
+reached, which carries every disturbance of the step (gusts on either plant, the JSBSim
+airframe's airspeed bleed) into the targets; ``model`` the identified model's transition
+``F z_{k-1} + G u_{k-1}`` (in the error coordinates, where ``F, G = A, B`` on the linear
+design), so that the networks move only as far as the identified model leaves the design.
+Measured on the linear plant (``benchmarks/diagnose_adaptive.py``): at the design condition
+in calm air both leave the touchdown where it is; in gusts only ``model`` with a stiff RLS
+prior does.
+
 A sample whose command the elevator limits clipped updates the model (with the clipped
 increment) but not the networks: the action that flew was not the network's.
 
@@ -82,6 +91,7 @@ ADAPTIVE_DEFAULTS = {
     "adapt_action": ["output", "skip"],   # layers of the action that adapt
     "adapt_critic": ["output", "skip"],   # layers of the critic that adapt
     "adapt_modes": ["glideslope", "flare"],  # modes whose networks adapt
+    "next_state": "measured",  # DHP targets at the measured z_k or the model's F z + G u
 }
 MODES = ("glideslope", "flare")
 
@@ -390,8 +400,13 @@ class AdaptiveDHPController:
             return
         F, G = m.rls.F, m.rls.G
         # critic step at z_{k-1}: full DHP target with the identified Jacobians
-        xa, xp = p["x"], x
+        xa = p["x"]
         ua, hsa = m.action.forward(xa)
+        if o["next_state"] == "model":  # the identified model's transition, no disturbance
+            zn = F @ p["zs"] + G[:, 0] * p["us"]
+            xp = self._inp(zn, p["gamma"])
+        else:
+            zn, xp = zs, x
         a_z = m.action.jacobian(hsa)[:, :n]
         lam1 = m.critic.forward(xp)[0] * m.out_scale
         target = (2.0 * m.Q @ p["zs"] + a_z[0] * (2.0 * m.R * ua[0])
@@ -400,7 +415,7 @@ class AdaptiveDHPController:
         err = (lam0 * m.out_scale - target) / m.out_scale
         step_c = -o["lr_critic"] * m.mask_c * m.critic.grad(hsc, err)
         # action step at z_{k-1}: dJ/du with the model's next state for the current action
-        z1 = zs + G[:, 0] * (min(max(ua[0], self.us_lo), self.us_hi) - p["us"])
+        z1 = zn + G[:, 0] * (min(max(ua[0], self.us_lo), self.us_hi) - p["us"])
         lam1p = m.critic.forward(self._inp(z1, p["gamma"]))[0] * m.out_scale
         dJdu = 2.0 * m.R * ua[0] + G[:, 0] @ lam1p
         step_a = -o["lr_action"] * m.mask_a * m.action.grad(hsa, np.array([dJdu]))
