@@ -294,7 +294,7 @@ class AdaptiveDHPController:
     extra_columns = ("adapt_state", "adapt_g_dalpha_deg_per_deg", "adapt_g_q_dps_per_deg",
                      "adapt_f_e_theta_ft_per_deg", "adapt_k_dalpha_deg_per_deg",
                      "adapt_k_q_deg_per_dps", "adapt_k_theta_deg_per_deg",
-                     "adapt_k_e_deg_per_ft")
+                     "adapt_k_e_deg_per_ft", "adapt_de_change_deg")
 
     def __init__(self, model: LongitudinalModel, nets: dict, *, period_s: float,
                  weights: tuple[float, float, float], with_gamma: bool, options: dict,
@@ -449,15 +449,16 @@ class AdaptiveDHPController:
         if "zs" in p:
             m.prev = {"dz": zs - p["zs"], "du": np.array([applied - p["us"]])}
         m.prev.update(zs=zs, us=applied, x=x, gamma=gamma, saturated=applied != us)
-        self._log(m, net, hs, s)
+        self._log(m, net, hs, s, us - float(m.action0.forward(x)[0][0]))
         return us * U_SCALE
 
-    def _log(self, m: _Mode, net: NumpyMLP, hs, s: np.ndarray) -> None:
-        """Identified model entries and the action gain in physical units (design sample)."""
+    def _log(self, m: _Mode, net: NumpyMLP, hs, s: np.ndarray, dus: float) -> None:
+        """Identified model entries, the action gain in physical units (design sample) and
+        what the adaptation adds to the command at this state (``dus``, scaled)."""
         G, F = m.rls.G, m.rls.F
         k = -net.jacobian(hs)[0, :len(s)] * U_SCALE / s  # dE = -k z (deg per state unit)
         self._extras = (float(self.state), G[0, 0] * s[0] / U_SCALE, G[1, 0] * s[1] / U_SCALE,
-                        F[3, 2] * s[3] / s[2], k[0], k[1], k[2], k[3])
+                        F[3, 2] * s[3] / s[2], k[0], k[1], k[2], k[3], dus * U_SCALE)
 
     def extras(self) -> tuple:
         """Values of :attr:`extra_columns` after the latest call (``adapt_state``: 0 on,
