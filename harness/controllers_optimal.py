@@ -239,6 +239,12 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
         raise InputError(scenario_file, key("next_state"), "measured or model", v)
     opts["next_state"] = v
     meta, nets = load(resolve(params["checkpoint"]))
+    design = meta.get("design") or {}
+    extra = [k for k in ("incremental", "speed") if design.get(k)]
+    if extra:  # the online DHP adapts the eq. 3.7 problem; these add states it does not build
+        raise InputError(scenario_file, key("checkpoint"),
+                         "a checkpoint of the plain eq. 3.7 design (dhp_adaptive does not adapt "
+                         "incremental or speed designs)", f"{params['checkpoint']} ({extra[0]})")
     w, e = meta["weights"], aircraft.elevator
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,
                                  weights=(w["a1"], w["a2"], w["a3"]),

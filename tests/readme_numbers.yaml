@@ -391,6 +391,9 @@ entries:
   - text: "| JSBSim misses on hdot_TD / x_TD |"
     command: python benchmarks/adaptive_targets.py
     slow: true
+  - text: "| miss floor: frozen linear / frozen JSBSim misses |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
   - text: "| mean hdot_TD JSBSim - linear (paired, 500 draws) |"
     command: python benchmarks/adaptive_targets.py
     slow: true
@@ -400,14 +403,50 @@ entries:
   - text: "| linear misses | 284 / 500"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| linear means x_TD, hdot_TD, theta_TD |"
+  - text: "| linear mean x_TD: value, change |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| linear, per draw, mean of abs. relative change"
+  - text: "| linear mean hdot_TD: value, change |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| time per landing (`python benchmarks/bench_adaptive.py`, two runs)"
+  - text: "| linear mean theta_TD: value, change, shift / frozen std |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| time per landing (`python benchmarks/bench_adaptive.py`, medians of 7)"
     command: python benchmarks/bench_adaptive.py
+    slow: true
+  - text: "| `dhp_single_2p75`, measured (default) |"
+    command: python benchmarks/diagnose_adaptive.py
+    slow: true
+  - text: "| `dhp_single_2p75`, model, `rls_p0 0.01` |"
+    command: python benchmarks/diagnose_adaptive.py
+    slow: true
+  - text: "| exact LQ, measured |"
+    command: python benchmarks/diagnose_adaptive.py
+    slow: true
+  - text: "| exact LQ, model, `rls_p0 0.01` |"
+    command: python benchmarks/diagnose_adaptive.py
+    slow: true
+  - text: "| round 2: `next_state: model` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `next_state: model`, `rls_p0 0.01` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `next_state: model`, `lr_* 0.05` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `next_state: model`, `forgetting 0.9` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `rls_p0 0.01` | 27"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `rls_p0 0.01`, `lr_* 0.02` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| 60 draws: defaults /"
+    command: python benchmarks/tune_adaptive.py
     slow: true
   - text: "| glideslope | 2.0 / 4.0 / 6.0 |"
     command: python benchmarks/family_compare.py --models-only

@@ -33,6 +33,7 @@ def _fly(repo_root, **params):
      ["approach"]),
     ({"checkpoint": CK, "next_state": "predicted"}, "controller.params.next_state", "predicted"),
     ({"checkpoint": CK, "next_state": 1}, "controller.params.next_state", 1),
+    ({"checkpoint": "checkpoints/dhp_best"}, "controller.params.checkpoint", None),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):
