@@ -197,6 +197,10 @@ class JSBSimPlant:
         "elevator_rate_sat", "wow_main", "wow_nose", "gear_force_lbs", "main_gear_agl_ft",
         "wind_north_fps", "wind_down_fps", "rollout_time_s",
     )
+    #: Columns of the interval that starts at a row (read after it is flown, see
+    #: :attr:`harness.plants.Plant.interval_columns`): JSBSim's total wind in its first step,
+    #: the steady wind plus the gust of the row (plus JSBSim's turbulence with ``milspec``).
+    interval_columns: tuple[str, ...] = ("wind_north_fps", "wind_down_fps")
 
     def __init__(self, aircraft: Aircraft, options: dict, *, wind_fps: float = 0.0):
         self.aircraft = aircraft
@@ -320,6 +324,7 @@ class JSBSimPlant:
         self._wind_n.set_double_value(W)
         self._wind_e.set_double_value(0.0)
         self._wind_d.set_double_value(0.0)
+        self._interval_wind = (W, 0.0)
         if o["turbulence"] == "milspec":
             fdm["atmosphere/randomseed"] = o["turbulence_seed"]
             fdm["atmosphere/turb-type"] = 3
@@ -420,6 +425,7 @@ class JSBSimPlant:
         rstep = self._rate_step
         cur = self._de_cur
         rate_sat = 0.0
+        first = True
         for _ in range(n):
             if cur != de:
                 d = de - cur
@@ -438,6 +444,9 @@ class JSBSimPlant:
                 self._speed_update()
             run()
             self._steps += 1
+            if first:  # JSBSim's wind model runs before it integrates: this step's wind
+                self._interval_wind = (self._tot_wind_n(), self._tot_wind_d())
+                first = False
             if wow_any():
                 ev = self._on_ground()
                 if ev is not None:
@@ -596,6 +605,10 @@ class JSBSimPlant:
             self._tot_wind_n(), self._tot_wind_d(),
             (self._state.t_s - self._t_td) if self._touched else 0.0,
         )
+
+    def interval_extras(self) -> tuple[float, ...]:
+        """Values of :attr:`interval_columns` over the interval :meth:`advance` last flew."""
+        return self._interval_wind
 
     def touchdown_details(self) -> dict:
         """Gear-side touchdown record for the run summary (see :class:`TouchdownRecord`)."""

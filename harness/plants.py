@@ -151,7 +151,12 @@ class Plant(Protocol):
         """The current state (the same object each call may be reused: copy to keep)."""
 
     def extras(self) -> tuple[float, ...]:
-        """Current values of ``extra_columns``."""
+        """Current values of ``extra_columns``.
+
+        A plant may name some of them ``interval_columns``: values of the interval a row
+        starts (as the row's command and gust are), which the runner takes from
+        ``interval_extras()`` after :meth:`advance` has flown it (the JSBSim total wind).
+        """
 
     def info(self) -> dict:
         """Run metadata for the log sidecar (trim point, versions, settings)."""

@@ -3,8 +3,9 @@
 The loop runs at ``sim.controller_period_s`` (commands, log, plant advance); a controller with
 its own design sample time (``period_s``: LQR and DHP at 1 s) is called every k-th period and
 its output held. Each row of the log is the state at ``t_k`` together with the command, the
-elevator and the gust applied over ``[t_k, t_k + period)``; the last row is the state at the
-end (touchdown, failure or time limit). The plant sub-steps internally.
+elevator and the gust applied over ``[t_k, t_k + period)``, and a plant's
+``interval_columns`` of that interval (JSBSim's total wind: issue 13); the last row is the
+state at the end (touchdown, failure or time limit). The plant sub-steps internally.
 
 The loop flies a *batch*: N scenarios that differ only in their per-run values
 (:data:`PER_RUN`: initial state, glideslope angle and aim point, wind, gust seed and W20) go
@@ -116,6 +117,7 @@ class OneAircraft:
     def __init__(self, plant: Plant):
         self.plant, self.name = plant, plant.name
         self.extra_columns = tuple(plant.extra_columns)
+        self.interval_columns = tuple(getattr(plant, "interval_columns", ()))
         self.set_mode = getattr(plant, "set_mode", None)
         self.has_rollout = hasattr(plant, "rollout_complete")
 
@@ -145,6 +147,9 @@ class OneAircraft:
 
     def extras(self, i: int) -> tuple[float, ...]:
         return tuple(self.plant.extras())
+
+    def interval_extras(self, i: int) -> tuple[float, ...]:
+        return tuple(self.plant.interval_extras())
 
     def touchdown_details(self, i: int) -> dict:
         return getattr(self.plant, "touchdown_details", dict)()
@@ -334,6 +339,8 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     ctrl_columns = tuple(getattr(controller, "extra_columns", ()))
     columns = CORE_COLUMNS + tuple(plant.extra_columns) + ctrl_columns
     rows: list[list[tuple]] = [[] for _ in range(N)]
+    # The plant's columns of the interval a row starts (Plant.extras), filled in once flown.
+    interval_at = [columns.index(c) for c in getattr(plant, "interval_columns", ())]
     reason = [""] * N
     set_mode = getattr(plant, "set_mode", None)
     has_rollout = getattr(plant, "has_rollout", False)
@@ -403,10 +410,17 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             wg_k = np.where(rolling, 0.0, wg_k)
             max_de = np.where(live, np.maximum(max_de, np.abs(s.de_deg)), max_de)
             if log:
-                for i in np.flatnonzero(live):
+                logged = np.flatnonzero(live)
+                for i in logged:
                     rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g,
                                         ug_k[i], wg_k[i], plant, controller))
             ev = plant.advance(de_cmd, ug_k, wg_k, period, live)
+            if log and interval_at:
+                for i in logged:
+                    row = list(rows[i][-1])
+                    for j, v in zip(interval_at, plant.interval_extras(i)):
+                        row[j] = float(v)
+                    rows[i][-1] = tuple(row)
             s = plant.state
             k += 1
             for i, why in ev.failures.items():
