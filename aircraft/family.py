@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from linear_model.validation import InputError, read_yaml, require_mapping, require_number
+from linear_model.paths import resolve_path
 
 from .model import Aircraft, load_aircraft
 
@@ -93,7 +94,8 @@ def load_family(path: str | Path) -> Family:
         sb = m.get("speedbrake", False)
         if not isinstance(sb, bool):
             raise InputError(file, f"{key}.speedbrake", "true or false", sb)
-        members.append(Member(g, p.parent / m["file"], sb))
+        members.append(Member(g, resolve_path(m["file"], kind="aircraft", file=file,
+                                              key=f"{key}.file"), sb))
         last = g
     return Family(raw["name"], p, raw, tuple(members))
 

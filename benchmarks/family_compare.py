@@ -35,9 +35,9 @@ FAMILY = "aircraft/b737_gs_family.yaml"
 ANGLES = (2.5, 3.0, 4.0, 5.0, 6.0, 7.0)
 TAU_X, HDOT_TD, V = 1178.0, -2.0, 235.6
 CONTROLLERS = {
-    "dhp_family": {"type": "dhp", "params": {"checkpoint": "checkpoints/dhp_family_2to7"}},
-    "lqr_schedule": {"type": "lqr", "params": {"schedule": FAMILY}},
-    "dhp_multi_2to7": {"type": "dhp", "params": {"checkpoint": "checkpoints/dhp_multi_2to7",
+    "dhp_family": {"type": "dhp", "params": {"checkpoint": "dhp_family_2to7"}},  # packaged
+    "lqr_schedule": {"type": "lqr", "params": {"schedule": "b737_gs_family"}},
+    "dhp_multi_2to7": {"type": "dhp", "params": {"checkpoint": "dhp_multi_2to7",
                                                  "design_trim": True}},
 }
 

@@ -6,13 +6,13 @@
 # python benchmarks/adaptive_targets.py campaigns_out/adaptive_vs_frozen_jsbsim
 name: adaptive_vs_frozen_jsbsim
 description: DHP frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 500
 seed: 1997
 plants: [linear, jsbsim]
 controllers:
-  - {name: dhp_frozen, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
-  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp_frozen, type: dhp, params: {checkpoint: dhp_single_2p75}}
+  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: dhp_single_2p75}}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

@@ -2,14 +2,14 @@
 # autoland campaign campaigns/compare_controllers_linear.yaml [--json]
 name: compare_controllers_linear
 description: PID vs LQR vs DHP, linear plant, Dryden gusts, dispersed W20, wind, glideslope, IC.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 200
 seed: 1997
 plants: [linear]
 controllers:
   - {name: pid, type: pid}
   - {name: lqr, type: lqr}            # the paper's 1 s design, held between samples
-  - {name: dhp, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp, type: dhp, params: {checkpoint: dhp_single_2p75}}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

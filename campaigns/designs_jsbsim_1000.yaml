@@ -5,19 +5,19 @@
 # nice -n 10 autoland campaign campaigns/designs_jsbsim_1000.yaml --workers 2 [--json]
 name: designs_jsbsim_1000
 description: PID vs the paper's 1 s DHP vs dhp_best, 1000 dispersed draws, JSBSim and linear.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 1000
 seed: 2026
 plants: [linear, jsbsim]
 controllers:
   - {name: pid, type: pid}
   # the paper's 1 s single-trajectory DHP (2.75 deg, 50 ft tangent flare to -2.5 ft/s), held 1 s
-  - {name: dhp_paper, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp_paper, type: dhp, params: {checkpoint: dhp_single_2p75}}
   # the incremental 0.05 s DHP with its own flare law and aim point (configs/dhp_best.yaml);
   # commands limited to the surface's 60 deg/s (3 deg per 0.05 s period)
   - name: dhp_best
     type: dhp
-    params: {checkpoint: checkpoints/dhp_best, max_rate_dps: 60.0}
+    params: {checkpoint: dhp_best, max_rate_dps: 60.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.5}
     glideslope: {aim_x_ft: -572.2}
 gust_model: dryden2

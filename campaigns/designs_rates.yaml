@@ -5,7 +5,7 @@
 # nice -n 10 autoland campaign campaigns/designs_rates.yaml --workers 2
 name: designs_rates
 description: LQR at 1, 0.1 and 0.05 s design rates, gusty dispersed draws, linear and JSBSim.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 100
 seed: 2027
 plants: [linear, jsbsim]

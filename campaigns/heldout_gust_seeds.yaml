@@ -13,13 +13,13 @@
 # The claims over this set are asserted by tests/test_heldout_seed_claims.py.
 name: heldout_gust_seeds
 description: PID, LQR, DHP single on 20 held-out gust seeds, Fig. 4/5 conditions, both plants.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 20
 seed: 20261214
 plants: [linear, jsbsim]
 controllers:
   - {name: pid, type: pid}
   - {name: lqr, type: lqr}
-  - {name: dhp, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp, type: dhp, params: {checkpoint: dhp_single_2p75}}
 gust_model: dryden2
 outputs: {plots: false, report: false}

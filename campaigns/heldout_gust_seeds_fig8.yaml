@@ -5,11 +5,11 @@
 # The claims over this set are asserted by tests/test_heldout_seed_claims.py.
 name: heldout_gust_seeds_fig8
 description: Multi-trajectory DHP, Fig. 8 glideslope change, 20 held-out gust seeds, both plants.
-base_scenario: ../scenarios/paper_fig8_dhp_gs_change.yaml
+base_scenario: paper_fig8_dhp_gs_change
 runs: 20
 seed: 20261214
 plants: [linear, jsbsim]
 controllers:
-  - {name: dhp_multi, type: dhp, params: {checkpoint: checkpoints/dhp_multi_2to7}}
+  - {name: dhp_multi, type: dhp, params: {checkpoint: dhp_multi_2to7}}
 gust_model: dryden2
 outputs: {plots: false, report: false}

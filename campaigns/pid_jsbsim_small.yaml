@@ -2,7 +2,7 @@
 # autoland campaign campaigns/pid_jsbsim_small.yaml [--json]
 name: pid_jsbsim_small
 description: PID, JSBSim plant, Dryden gusts, dispersed W20, wind, glideslope and initial state.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 50
 seed: 1997
 plants: [jsbsim]

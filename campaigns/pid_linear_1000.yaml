@@ -2,7 +2,7 @@
 # autoland campaign campaigns/pid_linear_1000.yaml [--batch] [--json]
 name: pid_linear_1000
 description: PID, linear plant, Dryden gusts, dispersed W20, wind, glideslope and initial state.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 1000
 seed: 1997
 plants: [linear]

@@ -7,8 +7,8 @@
 # r4_tau800_hdm1p5_x350_a41p0_a10p1_a21p0; round 5, r5_a1_0p05: a1 0.1 -> 0.05, which removed
 # the stalls of the push-over that the first evaluation showed), never on the evaluation seed.
 # Regenerate: .venv/bin/autoland train configs/dhp_best.yaml
-aircraft: aircraft/b737_approach.yaml
-output: checkpoints/dhp_best
+aircraft: b737_approach
+output: dhp_best
 seed: 0
 kind: multi
 dt_s: 0.05

@@ -2,8 +2,8 @@
 # 2..7 deg (aircraft/b737_gs_family.yaml; speedbrake out from 6.5 deg), one action and one
 # critic with the angle as an input, the model blended between members at each sample's angle
 # (linear_model/dhp/family.py). Regenerate: .venv/bin/autoland train configs/dhp_family_2to7.yaml
-aircraft: aircraft/b737_gs_family.yaml
-output: checkpoints/dhp_family_2to7
+aircraft: b737_gs_family
+output: dhp_family_2to7
 seed: 0
 kind: family
 dt_s: 1.0

@@ -1,7 +1,7 @@
 # DHP multiple trajectories (paper 3.2): random states, glideslope 2..7 deg as a constant extra
 # input, 10^6 points per cycle. Regenerate: .venv/bin/autoland train configs/dhp_multi_2to7.yaml
-aircraft: aircraft/b737_approach.yaml
-output: checkpoints/dhp_multi_2to7
+aircraft: b737_approach
+output: dhp_multi_2to7
 seed: 0
 kind: multi
 dt_s: 1.0

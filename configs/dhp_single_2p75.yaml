@@ -1,7 +1,7 @@
 # DHP single trajectory (paper 3.1): 2.75 deg glideslope from the paper's initial conditions,
 # then the flare. Regenerate: .venv/bin/autoland train configs/dhp_single_2p75.yaml
-aircraft: aircraft/b737_approach.yaml
-output: checkpoints/dhp_single_2p75
+aircraft: b737_approach
+output: dhp_single_2p75
 seed: 0
 kind: single
 dt_s: 1.0

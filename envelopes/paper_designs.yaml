@@ -19,14 +19,14 @@ axes:
 controllers:
   - {name: pid, type: pid}
   - {name: lqr, type: lqr}                      # the 1 s LQR optimum, held between samples
-  - {name: dhp_single, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75},
+  - {name: dhp_single, type: dhp, params: {checkpoint: dhp_single_2p75},
      flare: {h_f_ft: 50.0, tau_x_ft: null, hdot_td_fps: -2.5},   # the law it was trained with
      only: {gamma_deg: [2.75]}}
-  - {name: dhp_multi, type: dhp, params: {checkpoint: checkpoints/dhp_multi_2to7}}
+  - {name: dhp_multi, type: dhp, params: {checkpoint: dhp_multi_2to7}}
   # The issue-10 design (README "Designs beyond the paper"): 0.05 s incremental multi-trajectory
   # DHP with its own flare law and its own commanded touchdown point (x = 350 ft, the window's
   # centre), both part of the design.
-  - {name: dhp_best, type: dhp, params: {checkpoint: checkpoints/dhp_best, max_rate_dps: 60.0},
+  - {name: dhp_best, type: dhp, params: {checkpoint: dhp_best, max_rate_dps: 60.0},
      flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.5}, on_path: {x_td_cmd_ft: 350.0}}
 # Within every cell: a small spread of the initial state, so the calm column is not 30 copies
 # of one run (the same draws in every cell and on both plants).

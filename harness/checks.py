@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError
 
 from .compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
@@ -186,7 +187,6 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
                              f"{default_plant!r})", spec)
         spec = {default_plant: spec}
     out = {}
-    base = Path(file).parent
     for plant, entry in spec.items():
         k = f"golden.{plant}"
         if plant not in PLANTS:
@@ -212,8 +212,8 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
                     or v < 0:
                 raise InputError(file, f"{k}.tolerances.{sig}", "a finite number >= 0", v)
             clean[sig] = float(v)
-        p = Path(entry["file"])
-        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p, clean)
+        out[plant] = GoldenSpec(plant, resolve_path(entry["file"], kind=None, file=file,
+                                                    key=f"{k}.file"), clean)
     return out
 
 

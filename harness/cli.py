@@ -12,8 +12,6 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")  # before any jsbsim import: silences
 
 from linear_model.validation import InputError  # noqa: E402
 
-REPO = Path(__file__).resolve().parent.parent
-
 
 def _plants(scenario, override: str | None) -> list[str]:
     choice = override or scenario.resolved["plant"]
@@ -124,23 +122,14 @@ def cmd_envelope(args) -> int:
     return run_it(args)
 
 
-#: The main job: the Fig. 8 scenario (online glideslope change, DHP) on both plants, with
-#: the DHP checkpoint it flies trained first when it is missing.
-DEMO_SCENARIO = REPO / "scenarios" / "paper_fig8_dhp_gs_change.yaml"
+#: The main job: the packaged Fig. 8 scenario (online glideslope change, DHP, flying the
+#: packaged checkpoint dhp_multi_2to7) on both plants.
+DEMO_SCENARIO = "paper_fig8_dhp_gs_change"
 DEMO_PLANT = "both"
-DEMO_CHECKPOINT = REPO / "checkpoints" / "dhp_multi_2to7"
-DEMO_CONFIG = REPO / "configs" / "dhp_multi_2to7.yaml"
 
 
 def cmd_demo(args) -> int:
-    from .train import run_train
-
-    if not (DEMO_CHECKPOINT / "metadata.json").is_file():
-        print(f"{DEMO_CHECKPOINT} is missing: training it from {DEMO_CONFIG} (minutes)")
-        rc = run_train(str(DEMO_CONFIG), str(DEMO_CHECKPOINT), quiet=False)
-        if rc != 0:
-            return rc
-    args.scenario = str(DEMO_SCENARIO)
+    args.scenario = DEMO_SCENARIO
     args.plant = DEMO_PLANT
     args.json = False
     args.update_golden = False

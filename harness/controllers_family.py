@@ -1,12 +1,13 @@
 """Controllers over the glideslope family: ``lqr`` with ``schedule:``, ``dhp`` family checkpoints.
 
-``lqr`` params ``{schedule: aircraft/b737_gs_family.yaml, dt_s, a1, a2, a3}``: the LQR gain
-schedule of :mod:`linear_model.lqr_schedule` (the family index path is resolved against the
-repository root, like a checkpoint). A ``dhp`` checkpoint whose metadata has
-``kind: family`` builds :class:`linear_model.dhp.family.FamilyDHPController`.
+``lqr`` params ``{schedule: b737_gs_family, dt_s, a1, a2, a3}``: the LQR gain schedule of
+:mod:`linear_model.lqr_schedule` over a family index (a packaged name or a path relative to
+the scenario file, :mod:`linear_model.paths`). A ``dhp`` checkpoint whose metadata has
+``kind: family`` builds :class:`linear_model.dhp.family.FamilyDHPController`; the files its
+``metadata.json`` names are resolved from the checkpoint directory.
 
 ``design_trim: true`` flies a single-model ``dhp`` checkpoint on an aircraft file trimmed
-elsewhere (e.g. ``checkpoints/dhp_multi_2to7``, designed on the level trim, on a glideslope
+elsewhere (e.g. ``dhp_multi_2to7``, designed on the level trim, on a glideslope
 member): the states are converted to perturbations from the checkpoint's own aircraft trim
 and the elevator back (:class:`linear_model.family.TrimFrame` with that one model), which
 is what flying a perturbation design away from its trim needs.
@@ -21,10 +22,10 @@ from __future__ import annotations
 
 from aircraft import Aircraft
 from linear_model.dhp.checkpoint import sha256_file
-from linear_model.dhp.config import REPO_ROOT, resolve
 from linear_model.dhp.family import FamilyDHPController
 from linear_model.family import FamilyModel, frame_for
 from linear_model.lqr_schedule import LQRScheduleController
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError
 
 
@@ -42,8 +43,10 @@ def _check_airframe(family: FamilyModel, aircraft: Aircraft, *, file: str, key: 
                          f"at {aircraft.condition.vt_fps:g} ft/s)")
 
 
-def load_family_model(path: str, *, file: str, key: str) -> FamilyModel:
-    p = resolve(path)
+def load_family_model(path: str, *, file: str, key: str, base_dir=None) -> FamilyModel:
+    """The family index ``path`` named under ``key`` in ``file`` (relative paths from
+    ``base_dir``, default ``file``'s directory)."""
+    p = resolve_path(path, kind="aircraft", file=file, key=key, base_dir=base_dir)
     if not p.is_file():
         raise InputError(file, key, "an aircraft family index file", path)
     return FamilyModel.load(p)
@@ -60,26 +63,29 @@ def build_lqr_schedule(schedule: str, dt_s: float, weights, *, aircraft: Aircraf
 
 
 def build_family_dhp(meta: dict, nets: dict, *, aircraft: Aircraft, scenario_file: str,
-                     allow: bool):
+                     allow: bool, ckpt_dir):
     key = "controller.params.checkpoint"
     for m in meta["members"]:
-        p = REPO_ROOT / m["aircraft_file"]
+        p = resolve_path(m["aircraft_file"], kind="aircraft", file=scenario_file, key=key,
+                         base_dir=ckpt_dir)
         if not p.is_file() or sha256_file(p) != m["aircraft_sha256"]:
             raise InputError(scenario_file, key, "a family checkpoint whose member files are "
                              f"unchanged since training (retrain: {meta['regenerate']})",
                              f"{m['aircraft_file']} changed or missing")
-    fam = load_family_model(meta["family_file"], file=scenario_file, key=key)
+    fam = load_family_model(meta["family_file"], file=scenario_file, key=key, base_dir=ckpt_dir)
     _check_airframe(fam, aircraft, file=scenario_file, key=key, allow=allow)
     return FamilyDHPController(frame_for(fam, aircraft),
                                {m: e["action"] for m, e in nets.items()}, period_s=meta["dt_s"])
 
 
-def build_design_trim_dhp(meta: dict, nets: dict, *, aircraft: Aircraft, scenario_file: str):
+def build_design_trim_dhp(meta: dict, nets: dict, *, aircraft: Aircraft, scenario_file: str,
+                          ckpt_dir):
     """A single-model checkpoint flown in the frame of its own design trim (module docstring)."""
     from aircraft.model import load_aircraft
 
     key = "controller.params.design_trim"
-    p = REPO_ROOT / meta["aircraft_file"]
+    p = resolve_path(meta["aircraft_file"], kind="aircraft", file=scenario_file, key=key,
+                     base_dir=ckpt_dir)
     if not p.is_file() or sha256_file(p) != meta["aircraft_sha256"]:
         raise InputError(scenario_file, key, "a checkpoint whose design aircraft file is "
                          "unchanged since training", f"{meta['aircraft_file']} changed or missing")

@@ -11,14 +11,15 @@
     retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
-    schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
+    schedule: b737_gs_family       # optional: gains scheduled over a model family (an index)
                                    # (harness.controllers_family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
 
 ``dhp`` params::
 
-    checkpoint: checkpoints/dhp_single_2p75   # a checkpoint directory; relative paths are
-                                              # resolved against the repository root
+    checkpoint: dhp_single_2p75               # a packaged checkpoint's name, or a checkpoint
+                                              # directory relative to the scenario file
+                                              # (linear_model.paths)
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
     design_trim: false                        # fly it on another trim, states converted to its
@@ -43,7 +44,7 @@ from pathlib import Path
 from aircraft import Aircraft
 from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
 from linear_model.commands import FLARE_LAW_KEYS
-from linear_model.dhp.config import resolve
+from linear_model.paths import resolve_path
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
 from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
@@ -152,7 +153,7 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
     for k, v in (("allow_model_mismatch", allow), ("allow_flare_mismatch", allow_flare)):
         if not isinstance(v, bool):
             raise InputError(scenario_file, f"controller.params.{k}", "true or false", v)
-    d = resolve(ck)
+    d = resolve_path(ck, kind="checkpoint", file=scenario_file, key="controller.params.checkpoint")
     if not ((d / TENSORS).is_file() and (d / META).is_file()):
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a directory with {TENSORS} and {META}", str(Path(ck)))
@@ -181,11 +182,12 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         from .controllers_family import build_family_dhp
 
         ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
-                                allow=allow)
+                                allow=allow, ckpt_dir=d)
     elif design_trim:  # a single-model design flown away from its trim (issue 10)
         from .controllers_family import build_design_trim_dhp
 
-        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
+        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
+                                     ckpt_dir=d)
     else:
         dsn = meta.get("design") or {}
         retard = Retard(**dsn["retard"]) if dsn.get("retard") else None
@@ -234,7 +236,8 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
             raise InputError(scenario_file, key(k), f"a list of distinct names from {list(names)}",
                              v)
         opts[k] = list(v)
-    meta, nets = load(resolve(params["checkpoint"]))
+    meta, nets = load(resolve_path(params["checkpoint"], kind="checkpoint", file=scenario_file,
+                                   key="controller.params.checkpoint"))
     w, e = meta["weights"], aircraft.elevator
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,
                                  weights=(w["a1"], w["a2"], w["a3"]),

@@ -23,9 +23,7 @@ from .pipeline import write_log  # noqa: E402
 from .runner import run  # noqa: E402
 from .scenario import load_scenario  # noqa: E402
 
-REPO = Path(__file__).resolve().parent.parent
-FIG7_SCENARIOS = tuple(REPO / "scenarios" / f"paper_fig7_dhp_multi_{a}.yaml"
-                       for a in ("2p75", "5", "7"))
+FIG7_SCENARIOS = tuple(f"paper_fig7_dhp_multi_{a}" for a in ("2p75", "5", "7"))  # packaged
 
 
 def fig7(out_dir: Path, scenarios=FIG7_SCENARIOS) -> dict:

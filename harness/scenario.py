@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from aircraft import AIRCRAFT_DIR, Aircraft, load_aircraft
+from aircraft import Aircraft, load_aircraft
 from linear_model.commands import CommandGenerator, GlideslopeChange
 from linear_model.validation import (
     InputError,
@@ -26,6 +26,7 @@ from linear_model.validation import (
     require_mapping,
     require_number,
 )
+from linear_model.paths import resolve_path
 
 from .checks import parse_checks
 from .criteria import resolve_criteria
@@ -106,9 +107,10 @@ def scenario_hash(resolved: dict) -> str:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Read and validate a scenario file."""
-    file = str(path)
-    p = Path(path)
+    """Read and validate a scenario file: a path, or the name of a packaged scenario
+    (:mod:`linear_model.paths`)."""
+    p = resolve_path(path, kind="scenario", file=None, key="<scenario>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="scenario")
     raw = require_mapping(raw, file=file, key="", allowed=set(DEFAULTS))
     raw.setdefault("name", p.stem)
@@ -126,13 +128,9 @@ def _merge(defaults: dict, given: Any, *, file: str, key: str, open_keys: bool =
 
 
 def resolve_aircraft_path(value: Any, *, file: str, base_dir: Path) -> Path:
-    """A bare name means a packaged aircraft; anything else is relative to the scenario file."""
-    if not isinstance(value, str) or not value:
-        raise InputError(file, "aircraft", "an aircraft name or a path to an aircraft file", value)
-    if "/" not in value and not value.endswith((".yaml", ".yml")):
-        return AIRCRAFT_DIR / f"{value}.yaml"
-    p = Path(value)
-    return p if p.is_absolute() else (base_dir / p)
+    """A bare name means a packaged aircraft; anything else is relative to the scenario file
+    (``base_dir``), by the one rule of :func:`linear_model.paths.resolve_path`."""
+    return resolve_path(value, kind="aircraft", file=file, key="aircraft", base_dir=base_dir)
 
 
 _AIRCRAFT_CACHE: dict[tuple, Aircraft] = {}

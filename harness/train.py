@@ -17,19 +17,18 @@ import torch
 
 from aircraft.model import load_aircraft
 from linear_model.dhp import checkpoint, problems
-from linear_model.dhp.config import load_config, resolve
+from linear_model.dhp.config import load_config
+from linear_model.paths import name_for
 from linear_model.dhp.run import MODES, train_mode
 from linear_model.dynamics import model_for_aircraft
 from linear_model.validation import InputError
 
 
-def _rel(path: str) -> str:
-    from linear_model.dhp.config import REPO_ROOT
-    p = resolve(path).resolve()
-    try:
-        return str(p.relative_to(REPO_ROOT))
-    except ValueError:
-        return str(p)
+def regenerate_command(cfg, out_dir: str | None) -> str:
+    """The command that trains the checkpoint again: a packaged config by name, another by
+    the path it was given (from the working directory it was trained in)."""
+    name = name_for(cfg.file, kind="config", base_dir=Path.cwd())
+    return f"autoland train {name}" + (f" --out {out_dir}" if out_dir else "")
 
 
 def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
@@ -49,7 +48,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
         from .train_family import run_train_family
 
         return run_train_family(cfg, config_path, out_dir, quiet=quiet)
-    ac_path = resolve(cfg.aircraft)
+    ac_path = cfg.aircraft_path()
     if not ac_path.is_file():
         raise InputError(cfg.file, "aircraft", "an existing aircraft file", cfg.aircraft)
     ac = load_aircraft(ac_path)
@@ -58,7 +57,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
 
     dsn = design(cfg, model_for_aircraft(ac, keep_speed=True), ac.trim.throttle_norm)
     torch.set_num_threads(cfg.t("threads"))
-    out = Path(out_dir) if out_dir else resolve(cfg.output)  # --out: relative to the cwd
+    out = cfg.output_path(out_dir)
     from tqdm import tqdm
 
     if progress is None:
@@ -90,14 +89,15 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
                          [float(v) for v in res.critic_out_scale]}
     bar.close()
     seconds = time.perf_counter() - t0
-    regen = f".venv/bin/autoland train {_rel(config_path)}" + (f" --out {out_dir}" if out_dir else "")
-    meta = {
-        "aircraft_file": _rel(cfg.aircraft), "aircraft_sha256": checkpoint.sha256_file(ac_path),
+    meta = {  # files named as linear_model.paths reads them back: from the checkpoint directory
+        "aircraft_file": name_for(ac_path, kind="aircraft", base_dir=out),
+        "aircraft_sha256": checkpoint.sha256_file(ac_path),
         "aircraft_name": ac.name, "derivatives": ac.derivatives,
         "trim": {"alpha_deg": ac.trim.alpha_deg, "theta_deg": ac.trim.theta_deg,
                  "gamma_deg": ac.trim.gamma_deg, "vt_fps": ac.condition.vt_fps,
                  "h_agl_ft": ac.condition.h_agl_ft},
-        "config_file": _rel(config_path), "config_sha256": checkpoint.sha256_file(config_path),
+        "config_file": name_for(cfg.file, kind="config", base_dir=out),
+        "config_sha256": checkpoint.sha256_file(cfg.file),
         "kind": cfg.kind, "dt_s": cfg.dt_s,
         "weights": dict(zip(("a1", "a2", "a3"), cfg.weights),
                         **({"a4": cfg.a4} if cfg.a4 is not None else {})),
@@ -122,7 +122,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
                            retard=(vars(dsn.retard) if dsn and dsn.retard else None))}
            if dsn is not None else {}),
         "torch_version": torch.__version__, "python": platform.python_version(),
-        "regenerate": regen,
+        "regenerate": regenerate_command(cfg, out_dir),
     }
     checkpoint.save(out, nets, meta)
     for m in MODES:

@@ -10,13 +10,12 @@ from __future__ import annotations
 
 import platform
 import time
-from pathlib import Path
 
 import torch
 
 from aircraft.family import load_family
 from linear_model.dhp import checkpoint, problems
-from linear_model.dhp.config import resolve
+from linear_model.paths import name_for
 from linear_model.dhp.family import train_family_mode
 from linear_model.dhp.run import MODES
 from linear_model.family import FamilyModel
@@ -24,9 +23,9 @@ from linear_model.validation import InputError
 
 
 def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool = False) -> int:
-    from .train import _rel
+    from .train import regenerate_command
 
-    idx = resolve(cfg.aircraft)
+    idx = cfg.aircraft_path()
     if not idx.is_file():
         raise InputError(cfg.file, "aircraft", "an existing aircraft family index", cfg.aircraft)
     if cfg.tau_x_ft is None:
@@ -35,7 +34,7 @@ def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool 
     fam_file = load_family(idx)
     family = FamilyModel(fam_file.gammas_deg, fam_file.aircraft())
     torch.set_num_threads(cfg.t("threads"))
-    out = Path(out_dir) if out_dir else resolve(cfg.output)
+    out = cfg.output_path(out_dir)
     say = (lambda *a: None) if quiet else (lambda *a: print(*a, flush=True))
     t0 = time.perf_counter()
     nets, results = {}, {}
@@ -57,11 +56,12 @@ def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool 
             say(f"[{mode}] gamma {m['gamma_deg']:4.1f}  costate err {m['costate_error']:.4f}  "
                 f"gain err {m['gain_error']:.4f}")
     seconds = time.perf_counter() - t0
-    regen = f".venv/bin/autoland train {_rel(config_path)}" + (f" --out {out_dir}" if out_dir else "")
-    meta = {
+    meta = {  # files named as linear_model.paths reads them back: from the checkpoint directory
         "kind": "family",
-        "family_file": _rel(cfg.aircraft), "family_sha256": checkpoint.sha256_file(idx),
-        "members": [{"gamma_deg": m.gamma_deg, "aircraft_file": _rel(str(m.path)),
+        "family_file": name_for(idx, kind="aircraft", base_dir=out),
+        "family_sha256": checkpoint.sha256_file(idx),
+        "members": [{"gamma_deg": m.gamma_deg,
+                     "aircraft_file": name_for(m.path, kind="aircraft", base_dir=out),
                      "aircraft_sha256": checkpoint.sha256_file(m.path),
                      "trim": {"alpha_deg": ac.trim.alpha_deg, "theta_deg": ac.trim.theta_deg,
                               "elevator_deg": ac.trim.elevator_deg,
@@ -69,7 +69,8 @@ def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool 
                      "speedbrake": m.speedbrake}
                     for m, ac in zip(fam_file.members, family.aircraft)],
         "vt_fps": family.v_fps,
-        "config_file": _rel(config_path), "config_sha256": checkpoint.sha256_file(config_path),
+        "config_file": name_for(cfg.file, kind="config", base_dir=out),
+        "config_sha256": checkpoint.sha256_file(cfg.file),
         "dt_s": cfg.dt_s, "weights": dict(zip(("a1", "a2", "a3"), cfg.weights)),
         "gamma_range_deg": list(cfg.gamma_range_deg),
         "flare": {"h_f_ft": cfg.h_f_ft, "hdot_td_fps": cfg.hdot_td_fps, "tau_x_ft": cfg.tau_x_ft},
@@ -86,7 +87,7 @@ def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool 
                              ("costate_error", "gain_error", "gain_fit_error")} for m in MODES},
         "member_errors": {m: results[m]["members"] for m in MODES},
         "torch_version": torch.__version__, "python": platform.python_version(),
-        "regenerate": regen,
+        "regenerate": regenerate_command(cfg, out_dir),
     }
     checkpoint.save(out, nets, meta)
     say(f"wrote {out} in {seconds:.1f} s")

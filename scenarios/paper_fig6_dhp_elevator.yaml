@@ -8,7 +8,7 @@ aircraft: b737_approach
 plant: linear
 controller:
   type: dhp
-  params: {checkpoint: checkpoints/dhp_single_2p75}
+  params: {checkpoint: dhp_single_2p75}
 glideslope: {gamma_deg: 2.75}
 flare: {h_f_ft: 50.0, hdot_td_fps: -2.5}
 gusts: {model: none}

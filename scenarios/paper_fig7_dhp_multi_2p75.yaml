@@ -21,7 +21,7 @@ aircraft: b737_approach
 plant: linear
 controller:
   type: dhp
-  params: {checkpoint: checkpoints/dhp_multi_2to7}
+  params: {checkpoint: dhp_multi_2to7}
 initial: {x_ft: -6617.5, h_ft: 300.0}
 glideslope: {gamma_deg: 2.75, aim_x_ft: -371.8}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}

@@ -21,7 +21,7 @@ aircraft: b737_approach
 plant: linear
 controller:
   type: dhp
-  params: {checkpoint: checkpoints/dhp_multi_2to7}
+  params: {checkpoint: dhp_multi_2to7}
 initial: {x_ft: -4413.3, h_ft: 300.0}
 glideslope: {gamma_deg: 5.0, aim_x_ft: -984.3}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -2.0}

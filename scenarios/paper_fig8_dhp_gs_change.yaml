@@ -17,7 +17,7 @@ aircraft: b737_approach
 plant: linear
 controller:
   type: dhp
-  params: {checkpoint: checkpoints/dhp_multi_2to7}
+  params: {checkpoint: dhp_multi_2to7}
 initial: {x_ft: -5695.1, h_ft: 300.0}
 glideslope:
   gamma_deg: 2.75

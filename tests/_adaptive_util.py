@@ -39,7 +39,7 @@ def optimal_checkpoint(out: Path, dt_s: float = 1.0) -> Path:
             action.skip.weight.copy_(torch.tensor(-Ks))
             critic.skip.weight.copy_(torch.tensor(2.0 * Ps / scale[:, None]))
         nets[mode] = (action, critic, torch.tensor(scale, dtype=torch.float32))
-    meta = {"aircraft_file": "aircraft/b737_approach.yaml",
+    meta = {"aircraft_file": "b737_approach",
             "aircraft_sha256": sha256_file(ac.path), "derivatives": dict(ac.derivatives),
             "trim": {"vt_fps": ac.condition.vt_fps}, "dt_s": dt_s, "kind": "single",
             "weights": dict(zip(("a1", "a2", "a3"), WEIGHTS)),

@@ -9,7 +9,7 @@ from harness.runner import run
 from harness.scenario import parse_scenario
 from linear_model.validation import InputError
 
-CK = "checkpoints/dhp_single_2p75"
+CK = "dhp_single_2p75"
 
 
 def _fly(repo_root, **params):
@@ -48,7 +48,7 @@ def test_defaults_fly(repo_root):
 
 def test_cli_one_line_exit_2(repo_root, tmp_path):
     f = tmp_path / "bad.yaml"
-    f.write_text(f"controller:\n  type: dhp_adaptive\n  params:\n    checkpoint: {repo_root / CK}\n"
+    f.write_text(f"controller:\n  type: dhp_adaptive\n  params:\n    checkpoint: {CK}\n"
                  "    max_step: -1\n")
     p = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(f), "--out",
                         str(tmp_path / "out")], capture_output=True, text=True, cwd=repo_root)

@@ -18,7 +18,7 @@ RUNS = 100
 CONTROLLERS = [{"name": "pid", "type": "pid"},
                {"name": "lqr", "type": "lqr"},
                {"name": "dhp", "type": "dhp",
-                "params": {"checkpoint": "checkpoints/dhp_multi_2to7",
+                "params": {"checkpoint": "dhp_multi_2to7",
                            "allow_flare_mismatch": True}}]
 
 

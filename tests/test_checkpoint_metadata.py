@@ -25,6 +25,7 @@ from linear_model.dhp.config import load_config
 from linear_model.dhp.run import MODES, distribution, settings
 from linear_model.dhp.trainer import DHPTrainer
 from linear_model.dynamics import model_for_aircraft
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError
 
 CKPTS = {"checkpoints/dhp_single_2p75": "configs/dhp_single_2p75.yaml",
@@ -44,7 +45,7 @@ def recomputed_errors(ckpt, config: str) -> dict[str, dict[str, float]]:
     """Costate and gain errors of the checkpoint's weights, per mode (see module docstring)."""
     meta, nets = checkpoint.load(ckpt)
     cfg = load_config(config)
-    model = model_for_aircraft(load_aircraft(meta["aircraft_file"]))
+    model = model_for_aircraft(load_aircraft(_named(meta["aircraft_file"], ckpt)))
     torch.set_num_threads(1)
     out = {}
     for mode in MODES:
@@ -59,12 +60,17 @@ def recomputed_errors(ckpt, config: str) -> dict[str, dict[str, float]]:
     return out
 
 
+def _named(value: str, ckpt: str) -> Path:
+    """A file the metadata names: from the checkpoint directory (linear_model.paths)."""
+    return resolve_path(value, kind="aircraft", file=None, key="aircraft_file", base_dir=ckpt)
+
+
 @pytest.mark.parametrize("ckpt", sorted(CKPTS))
 def test_metadata_matches_files(ckpt):
     _present(ckpt)
     meta = json.loads(Path(ckpt, "metadata.json").read_text())
-    assert meta["aircraft_sha256"] == sha256_file(meta["aircraft_file"])
-    assert meta["config_file"] == CKPTS[ckpt]
+    assert meta["aircraft_sha256"] == sha256_file(_named(meta["aircraft_file"], ckpt))
+    assert meta["config_file"] == Path(CKPTS[ckpt]).stem  # a packaged config, by name
     assert meta["config_sha256"] == sha256_file(CKPTS[ckpt])
 
 
@@ -113,7 +119,7 @@ def test_mismatch_refused_unless_allowed(tmp_path):
     shutil.copy(src, other)
     other.write_text(other.read_text().replace("Mq: -0.6877948243", "Mq: -0.7"))
     ac = load_aircraft(other)
-    params = {"checkpoint": "checkpoints/dhp_single_2p75"}
+    params = {"checkpoint": "dhp_single_2p75"}
     with pytest.raises(InputError) as ei:
         build_dhp(params, aircraft=ac, scenario_file="s.yaml")
     assert ei.value.key == "controller.params.checkpoint"

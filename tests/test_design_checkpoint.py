@@ -10,10 +10,12 @@ REPO = Path(__file__).resolve().parents[1]
 
 def test_dhp_best_metadata_matches_files():
     meta = json.loads((REPO / "checkpoints/dhp_best/metadata.json").read_text())
-    assert meta["config_file"] == "configs/dhp_best.yaml"
-    assert meta["config_sha256"] == sha256_file(REPO / meta["config_file"])
-    assert meta["aircraft_sha256"] == sha256_file(REPO / meta["aircraft_file"])
-    assert meta["regenerate"] == ".venv/bin/autoland train configs/dhp_best.yaml"
+    # files named as linear_model.paths reads them: packaged names (issue 13)
+    assert meta["config_file"] == "dhp_best"
+    assert meta["config_sha256"] == sha256_file(REPO / "configs/dhp_best.yaml")
+    assert meta["aircraft_file"] == "b737_approach"
+    assert meta["aircraft_sha256"] == sha256_file(REPO / "aircraft/b737_approach.yaml")
+    assert meta["regenerate"] == "autoland train dhp_best"
     assert meta["dt_s"] == 0.05 and meta["design"]["incremental"]
     assert meta["flare"] == {"h_f_ft": None, "hdot_td_fps": -1.5, "tau_x_ft": 800.0}
     for mode in ("glideslope", "flare"):

@@ -21,12 +21,12 @@ from linear_model.commands import FLARE_LAW_KEYS
 from linear_model.validation import InputError
 
 REPO = Path(__file__).resolve().parents[1]
-SINGLE = "checkpoints/dhp_single_2p75"
+SINGLE = "dhp_single_2p75"  # packaged, by name
 
 
-@pytest.mark.parametrize("ckpt", ["checkpoints/dhp_single_2p75", "checkpoints/dhp_multi_2to7"])
+@pytest.mark.parametrize("ckpt", ["dhp_single_2p75", "dhp_multi_2to7"])
 def test_checkpoints_state_their_flare_law(ckpt):
-    meta = json.loads((REPO / ckpt / "metadata.json").read_text())
+    meta = json.loads((REPO / "checkpoints" / ckpt / "metadata.json").read_text())
     assert set(FLARE_LAW_KEYS) <= set(meta["flare"])
     assert meta["flare"]["hdot_td_fps"] is not None
 

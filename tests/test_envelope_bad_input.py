@@ -63,7 +63,7 @@ def test_checkpoint_of_another_model_is_refused(tmp_path, capsys):
     base.write_text((REPO / "envelopes" / "base_fixed_tau.yaml").read_text()
                     .replace("aircraft: b737_approach", f"aircraft: {GS_TRIM}"))
     f = write_envelope(tmp_path / "e.yaml", base_scenario=str(base), controllers=[
-        {"name": "dhp", "type": "dhp", "params": {"checkpoint": "checkpoints/dhp_multi_2to7"}}])
+        {"name": "dhp", "type": "dhp", "params": {"checkpoint": "dhp_multi_2to7"}}])
     assert main(["envelope", str(f), "--out", str(tmp_path / "out")]) == 2
     err = capsys.readouterr().err
     assert len(err.strip().splitlines()) == 1, err

@@ -52,7 +52,7 @@ def test_schedule_flies_through_the_runner():
     from harness.scenario import parse_scenario
 
     raw = {"name": "sched3", "aircraft": str(INDEX.parent / "b737_gs_3p0.yaml"),
-           "controller": {"type": "lqr", "params": {"schedule": "aircraft/b737_gs_family.yaml"}},
+           "controller": {"type": "lqr", "params": {"schedule": "b737_gs_family"}},
            "initial": {"x_ft": -6181.5, "h_ft": 300.0},
            "glideslope": {"gamma_deg": 3.0, "aim_x_ft": -457.2},
            "flare": {"h_f_ft": None, "tau_x_ft": 1178.0, "hdot_td_fps": -2.0},

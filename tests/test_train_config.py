@@ -5,7 +5,7 @@ import pytest
 from linear_model.dhp.config import load_config
 from linear_model.validation import InputError
 
-GOOD = """aircraft: aircraft/b737_approach.yaml
+GOOD = """aircraft: b737_approach
 output: /tmp/x
 kind: single
 """

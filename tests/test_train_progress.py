@@ -5,7 +5,7 @@ import re
 
 from harness.train import run_train
 
-CONFIG = """aircraft: aircraft/b737_approach.yaml
+CONFIG = """aircraft: b737_approach
 output: {out}
 kind: single
 training: {{cycles: 2, tube: 2, fit_iters: 5, init_iters: 5, horizon_steps: 10,

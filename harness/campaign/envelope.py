@@ -48,6 +48,7 @@ from typing import Any
 import numpy as np
 from scipy.stats import t as student_t
 
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError, read_yaml, require_int, require_mapping
 
 from ..criteria import TOUCHDOWN_METRICS
@@ -92,8 +93,8 @@ def load_envelope(path: str | Path, *, seeds: int | None = None) -> Campaign:
     Returns the :class:`~harness.campaign.spec.Campaign` that flies it, with the envelope's own
     settings in ``camp.resolved["envelope"]``.
     """
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="envelope", file=None, key="<envelope>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="envelope")
     raw = require_mapping(raw if raw is not None else {}, file=file, key="",
                           allowed=ENVELOPE_KEYS,

@@ -69,6 +69,8 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import CONTROLLER_PATH_PARAMS as PATH_PARAMS
+from linear_model.paths import anchored, resolve_path
 from linear_model.validation import (InputError, read_yaml, require_int, require_mapping,
                                      require_number)
 
@@ -242,10 +244,9 @@ class Campaign:
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
-        if "/" in raw["aircraft"] or raw["aircraft"].endswith((".yaml", ".yml")):
-            p = Path(raw["aircraft"])
-            raw["aircraft"] = str(p if p.is_absolute() else
-                                  (Path(self.base.file).parent / p).resolve())
+        # the base scenario's own paths, anchored at its file (linear_model.paths)
+        raw["aircraft"] = anchored(raw["aircraft"], kind="aircraft",
+                                   base_dir=Path(self.base.file).parent)
         for key, v in cell.items():
             if "." in key:
                 section, sub = key.split(".", 1)
@@ -337,8 +338,8 @@ def envelope_run_id(cell: int, index: int, controller: str, plant: str) -> str:
 
 def load_campaign(path: str | Path) -> Campaign:
     """Read and validate a campaign file (InputError naming the file and key)."""
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="campaign", file=None, key="<campaign>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="campaign")
     return parse_campaign(raw, file=file, base_dir=p.parent, stem=p.stem)
 
@@ -359,7 +360,7 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     bs = raw["base_scenario"]
     if not isinstance(bs, str) or not bs:
         raise InputError(file, "base_scenario", "a path to a scenario YAML file", bs)
-    bpath = Path(bs) if Path(bs).is_absolute() else base_dir / bs
+    bpath = resolve_path(bs, kind="scenario", file=file, key="base_scenario", base_dir=base_dir)
     if not bpath.is_file():
         raise InputError(file, "base_scenario", "an existing scenario file", str(bpath))
     r["base_scenario"] = str(bpath.resolve())
@@ -398,6 +399,10 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         params = c.get("params", {}) or {}
         if not isinstance(params, dict):
             raise InputError(file, f"{k}.params", "a mapping", params)
+        # paths in the campaign file are relative to it, not to the base scenario each run's
+        # scenario is anchored at (linear_model.paths)
+        params = {p: anchored(v, kind=PATH_PARAMS.get(p), base_dir=base_dir) if p in PATH_PARAMS
+                  else v for p, v in params.items()}
         sim = c.get("sim", {}) or {}
         require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
         # The flare law (and the aim point) belong to a design: per-controller overrides.

@@ -1,9 +1,10 @@
 """DHP training configuration: strict YAML (``yaml.safe_load``), every error an InputError.
 
-Keys (paths relative to the repository root unless absolute)::
+Keys (a bare name is packaged data, a path is relative to this file: linear_model.paths)::
 
-    aircraft: aircraft/b737_approach.yaml   # the linear model the networks are trained on
-    output: checkpoints/dhp_single_2p75     # default checkpoint directory
+    aircraft: b737_approach                 # the linear model the networks are trained on
+    output: dhp_single_2p75                 # default checkpoint directory (a name: the
+                                            # packaged checkpoints, only in a checkout)
     seed: 0
     kind: single | multi                    # paper 3.1 (one trajectory) or 3.2 (random states)
           | family                          # 3.2 across a model family: aircraft names the
@@ -36,6 +37,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..paths import in_checkout, packaged_dir, resolve_path
 from ..validation import (
     InputError,
     read_yaml,
@@ -45,7 +47,6 @@ from ..validation import (
     require_number,
 )
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
 _TOP = {"aircraft", "output", "seed", "kind", "dt_s", "weights", "gamma_deg", "gamma_range_deg",
         "flare", "network", "training", "design"}
 _TRAIN_INT = {"cycles": (1, 1000), "points": (100, 10_000_000), "horizon_steps": (5, 10000),
@@ -85,11 +86,22 @@ class TrainConfig:
                     "critic_target": "eq39", "target_steps": 1}
         return self.training.get(key, defaults[key])
 
+    def aircraft_path(self) -> Path:
+        """The aircraft file (or family index) ``aircraft`` names."""
+        return resolve_path(self.aircraft, kind="aircraft", file=self.file, key="aircraft")
 
-def resolve(path: str) -> Path:
-    """A config/scenario path: absolute as given, else relative to the repository root."""
-    p = Path(path)
-    return p if p.is_absolute() else REPO_ROOT / p
+    def output_path(self, out_dir: str | None = None) -> Path:
+        """Where the checkpoint goes: ``out_dir`` (the command line's ``--out``, relative to
+        the working directory) or ``output``. Refused when ``output`` is inside an installed
+        package (a packaged config trained without ``--out``)."""
+        if out_dir:
+            return Path(out_dir)
+        p = resolve_path(self.output, kind="checkpoint", file=self.file, key="output", new=True)
+        if not in_checkout():
+            if p.resolve().is_relative_to(packaged_dir("checkpoint").resolve().parent):
+                raise InputError(self.file, "output", "--out DIR (this output is inside the "
+                                 "installed package)", self.output)
+        return p
 
 
 def _hidden(v, file, key):
@@ -101,8 +113,8 @@ def _hidden(v, file, key):
 
 def load_config(path: str) -> TrainConfig:
     """Load and validate a training config; raises :class:`InputError` naming file and key."""
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="config", file=None, key="<config>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="training config")
     require_mapping(raw, file=file, key="", allowed=_TOP, required={"aircraft", "output", "kind"})
     for k in ("aircraft", "output"):

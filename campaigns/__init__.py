@@ -1,0 +1,1 @@
+"""Packaged data (see autoland_data)."""
