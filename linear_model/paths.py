@@ -115,9 +115,9 @@ def resolve_path(value, *, kind: str | None, file: str | None, key: str,
     if kind is not None and is_name(value):
         p = packaged(kind, value)
         if not (new or p.exists()):
+            anchor = "the naming file" if file is not None else "the working directory"
             raise InputError(where, key, f"a packaged {kind} ({', '.join(packaged_names(kind))})"
-                             " or a path (with a '/' or a suffix, relative to the naming file)",
-                             value)
+                             f" or a path (with a '/' or a suffix, relative to {anchor})", value)
         return p
     p = Path(value)
     if p.is_absolute():
