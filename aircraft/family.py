@@ -13,7 +13,7 @@ The index file (``aircraft/b737_gs_family.yaml``) is plain YAML::
 Each member is an ordinary aircraft file (it flies alone in any scenario); its user part
 (``name``, ``description``, ``jsbsim``, ``condition``) is what :func:`member_header` makes
 from the index, the rest is written by ``autoland linearize``
-(:mod:`harness.linearize_family` regenerates and checks them all). ``gamma_deg`` is the
+(:mod:`harness.jsbsim.linearize_family` regenerates and checks them all). ``gamma_deg`` is the
 glideslope angle (positive descending); the member's trim flight-path angle is ``-gamma_deg``.
 """
 

@@ -16,7 +16,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
-from harness.train import run_train  # noqa: E402
+from harness.training.dhp import run_train  # noqa: E402
 from linear_model.dhp.checkpoint import load  # noqa: E402
 
 

@@ -25,7 +25,7 @@ import time
 from pathlib import Path
 
 from aircraft import B737, load_aircraft
-from harness.fdm import make_fdm, trim
+from harness.jsbsim.fdm import make_fdm, trim
 from harness.runner import run
 from harness.scenario import load_scenario
 

@@ -23,9 +23,9 @@ def _plants(scenario, override: str | None) -> list[str]:
 def cmd_run(args) -> int:
     """Fly a scenario. Exit 0 when every criterion, check and tolerance passes, 1 when any
     fails (listed under ``verdict``), 2 for bad input; ``--no-fail``: 0 whatever the verdict."""
-    from .checks import run_verdict
-    from .outputs import summary_table
-    from .scenario import load_scenario
+    from harness.verify.checks import run_verdict
+    from harness.outputs.files import summary_table
+    from harness.scenario import load_scenario
 
     scenario = load_scenario(args.scenario)
     if getattr(args, "no_plots", False):
@@ -33,13 +33,13 @@ def cmd_run(args) -> int:
                                                     "plots": False})
     plants = _plants(scenario, args.plant)
     if getattr(args, "update_golden", False):
-        from .golden import update_golden
+        from harness.verify.golden import update_golden
 
         done = update_golden(scenario, None if args.plant is None else plants)
         for plant, path, summary in done:
             print(f"golden {plant}: {path} ({summary['outcome']})")
         return 0
-    from .pipeline import run_scenario
+    from harness.pipeline import run_scenario
 
     out = Path(args.out) if args.out else Path("runs") / scenario.name
     rs = run_scenario(scenario, plants, out)
@@ -56,7 +56,7 @@ def cmd_run(args) -> int:
     else:
         print(summary_table(rs.results))
         if rs.comparison is not None:
-            from .compare import comparison_text
+            from harness.verify.compare import comparison_text
 
             print(comparison_text(rs.comparison))
         if rs.comparison_error:
@@ -74,9 +74,9 @@ def cmd_run(args) -> int:
 
 
 def cmd_compare(args) -> int:
-    from .compare import (comparison_text, compare_logs, parse_tol_options,
+    from harness.verify.compare import (comparison_text, compare_logs, parse_tol_options,
                           write_comparison_plot)
-    from .log import load_log
+    from harness.outputs.log import load_log
 
     tols = parse_tol_options(args.tol)
     a, b = load_log(args.log_a), load_log(args.log_b)
@@ -84,7 +84,7 @@ def cmd_compare(args) -> int:
     if args.plot:
         write_comparison_plot(a, b, args.plot, a.meta.get("scenario_name", "comparison"))
     if args.report:
-        from .report import write_report
+        from harness.outputs.report import write_report
 
         write_report(args.report, [a, b], c)
     if args.json:
@@ -95,31 +95,31 @@ def cmd_compare(args) -> int:
 
 
 def cmd_linearize(args) -> int:
-    from .linearize import run_linearize
+    from harness.jsbsim.linearize import run_linearize
 
     return run_linearize(args.aircraft, check=args.check)
 
 
 def cmd_train(args) -> int:
-    from .train import run_train
+    from harness.training.dhp import run_train
 
     return run_train(args.config, args.out, quiet=args.quiet)
 
 
 def cmd_campaign(args) -> int:
-    from .campaign.cli import cmd_campaign as run_it
+    from harness.campaign.cli import cmd_campaign as run_it
 
     return run_it(args)
 
 
 def cmd_rerun(args) -> int:
-    from .campaign.cli import cmd_rerun as run_it
+    from harness.campaign.cli import cmd_rerun as run_it
 
     return run_it(args)
 
 
 def cmd_envelope(args) -> int:
-    from .campaign.cli import cmd_envelope as run_it
+    from harness.campaign.cli import cmd_envelope as run_it
 
     return run_it(args)
 
@@ -133,7 +133,7 @@ DEMO_CONFIG = REPO / "configs" / "dhp_multi_2to7.yaml"
 
 
 def cmd_demo(args) -> int:
-    from .train import run_train
+    from harness.training.dhp import run_train
 
     if not (DEMO_CHECKPOINT / "metadata.json").is_file():
         print(f"{DEMO_CHECKPOINT} is missing: training it from {DEMO_CONFIG} (minutes)")
@@ -149,7 +149,7 @@ def cmd_demo(args) -> int:
 
 
 def cmd_figure(args) -> int:
-    from .figures import fig7, fig7_table
+    from harness.outputs.figures import fig7, fig7_table
 
     out = Path(args.out) if args.out else Path("runs") / args.name
     payload = fig7(out)
@@ -200,10 +200,10 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--quiet", action="store_true")
     t.set_defaults(func=cmd_train)
 
-    from .campaign.cli import add_campaign_parsers
+    from harness.campaign.cli import add_campaign_parsers
 
     add_campaign_parsers(sub, cmd_campaign, cmd_rerun)
-    from .campaign.cli import add_envelope_parser
+    from harness.campaign.cli import add_envelope_parser
 
     add_envelope_parser(sub, cmd_envelope)
 

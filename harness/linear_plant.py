@@ -11,7 +11,7 @@ import numpy as np
 from aircraft import Aircraft
 from linear_model.dynamics import model_for_aircraft
 
-from .plants import BatchEvents, BatchState, Contact, InitialState, PlantEvent, PlantState
+from harness.plants import BatchEvents, BatchState, Contact, InitialState, PlantEvent, PlantState
 
 
 def _matvec(M: np.ndarray, X: np.ndarray) -> np.ndarray:

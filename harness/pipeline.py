@@ -9,9 +9,9 @@ from pathlib import Path
 
 from linear_model.validation import InputError
 
-from .compare import Comparison, comparison_text, compare_logs, write_overlay_plots
-from .log import csv_text, load_log, write_atomic, RunLog
-from .report import write_report
+from harness.verify.compare import Comparison, comparison_text, compare_logs, write_overlay_plots
+from harness.outputs.log import csv_text, load_log, write_atomic, RunLog
+from harness.outputs.report import write_report
 
 
 @dataclass
@@ -27,7 +27,7 @@ class RunSet:
 
 def write_log(result, out_dir: Path) -> str:
     """CSV + JSON sidecar only (no plots); returns the CSV path."""
-    from .outputs import sidecar
+    from harness.outputs.files import sidecar
 
     out_dir.mkdir(parents=True, exist_ok=True)
     stem = f"{result.scenario.name}_{result.plant}"
@@ -40,8 +40,8 @@ def write_log(result, out_dir: Path) -> str:
 def run_scenario(scenario, plants: list[str], out_dir: Path, *, report: bool = True) -> RunSet:
     """Fly ``plants``, write each log (``outputs.write_run``); for two plants also
     ``<name>_compare.json`` and the overlay PNGs; then ``report.html``."""
-    from .outputs import write_run
-    from .runner import run
+    from harness.outputs.files import write_run
+    from harness.runner import run
 
     results = [run(scenario, p) for p in plants]
     files = {r.plant: write_run(r, out_dir) for r in results}

@@ -5,7 +5,7 @@ mapping has a ``checks:`` key (other YAML files, e.g. training configs or aircra
 ignored) as::
 
     <file>::<plant>::criteria          the criteria set, all criteria must pass
-    <file>::<plant>::<metric>          one per limit of checks.limits (see harness.checks)
+    <file>::<plant>::<metric>          one per limit of checks.limits (see harness.verify.checks)
     <file>::<plant>::golden            when the scenario has a golden: entry for the plant
     <file>::compare::<tolerance>       one per compare tolerance (two plants)
 
@@ -94,9 +94,9 @@ def _out_dir(config, scenario_file: str) -> Path:
 
 def get_log(config, scenario, plant: str):
     """The loaded log of ``scenario`` on ``plant``, flown once per session."""
-    from .log import load_log
-    from .pipeline import write_log
-    from .runner import run
+    from harness.outputs.log import load_log
+    from harness.pipeline import write_log
+    from harness.runner import run
 
     runs = config.stash[_STATE]["runs"]
     key = (str(Path(scenario.file).resolve()), plant)
@@ -114,7 +114,7 @@ def get_log(config, scenario, plant: str):
 
 
 def get_comparison(config, scenario, plants: list[str]):
-    from .compare import compare_logs
+    from harness.verify.compare import compare_logs
 
     cache = config.stash[_STATE]["compare"]
     key = str(Path(scenario.file).resolve())
@@ -127,8 +127,8 @@ def get_comparison(config, scenario, plants: list[str]):
 # ----------------------------------------------------------------------------- collectors
 class ScenarioFile(pytest.File):
     def collect(self):
-        from .checks import parse_checks
-        from .scenario import load_scenario
+        from harness.verify.checks import parse_checks
+        from harness.scenario import load_scenario
 
         try:
             scenario = load_scenario(self.path)
@@ -195,12 +195,12 @@ class CheckItem(pytest.Item):
         return node
 
     def runtest(self):
-        from .checks import check_criteria, check_limit
+        from harness.verify.checks import check_criteria, check_limit
 
         sf = self.scenario_file
         sc = sf.scenario
         if self.kind == "compare":
-            from .compare import judge_tolerance
+            from harness.verify.compare import judge_tolerance
 
             c = get_comparison(self.config, sc, sf.checks.plants)
             v = judge_tolerance(c, self.name, self.arg)
@@ -216,7 +216,7 @@ class CheckItem(pytest.Item):
         elif self.kind == "limit":
             out = check_limit(log, self.arg)
         else:
-            from .golden import check_golden
+            from harness.verify.golden import check_golden
 
             try:
                 res = check_golden(log, self.arg)

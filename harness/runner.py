@@ -33,12 +33,12 @@ from linear_model.gusts import dryden_batch
 from linear_model.signals import Command, Observation
 from linear_model.validation import InputError
 
-from .controllers import build_controller
-from .criteria import judge, touchdown_metrics
-from .diagnostics import nonlinear_findings
-from .log import CORE_COLUMNS
-from .plants import BatchEvents, BatchState, InitialState, Plant
-from .scenario import Scenario
+from harness.controllers import build_controller
+from harness.verify.criteria import judge, touchdown_metrics
+from harness.verify.diagnostics import nonlinear_findings
+from harness.outputs.log import CORE_COLUMNS
+from harness.plants import BatchEvents, BatchState, InitialState, Plant
+from harness.scenario import Scenario
 
 #: Scenario values that may differ between the runs of one batch (dotted paths).
 PER_RUN = ("initial", "glideslope.gamma_deg", "glideslope.aim_x_ft", "wind", "gusts.seed",
@@ -86,11 +86,11 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
     """Instantiate the one-aircraft plant ``name`` for ``scenario``."""
     wind = scenario.resolved["wind"]["tailwind_fps"]
     if name == "linear":
-        from .linear_plant import LinearPlant
+        from harness.linear_plant import LinearPlant
 
         return LinearPlant(scenario.aircraft, dt_s=scenario.resolved["sim"]["dt_s"],
                            wind_fps=wind)
-    from .jsbsim_plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
+    from harness.jsbsim.plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
 
     return build_jsbsim_plant(scenario.aircraft, scenario.resolved["jsbsim"], wind_fps=wind,
                               scenario_file=scenario.file)
@@ -99,7 +99,7 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
 def make_batch_plant(name: str, scenarios: list[Scenario]):
     """The :class:`harness.plants.BatchPlant` flying ``scenarios`` (JSBSim: one only)."""
     if name == "linear":
-        from .linear_plant import LinearBatchPlant
+        from harness.linear_plant import LinearBatchPlant
 
         return LinearBatchPlant(scenarios[0].aircraft,
                                 dt_s=scenarios[0].resolved["sim"]["dt_s"],

@@ -27,9 +27,9 @@ from linear_model.validation import (
     require_number,
 )
 
-from .checks import parse_checks
-from .criteria import resolve_criteria
-from .plants import InitialState
+from harness.verify.checks import parse_checks
+from harness.verify.criteria import resolve_criteria
+from harness.plants import InitialState
 
 PLANTS = ("linear", "jsbsim")
 CONTROLLERS = ("pid", "lqr", "dhp", "dhp_adaptive")

@@ -271,7 +271,7 @@ class Retard:
     """The flare throttle retard as a design model sees it (normalised throttle, both engines).
 
     The plant's autothrottle ramps the throttle linearly from its glideslope value to idle in
-    ``time_s`` from the flare engagement (:mod:`harness.autothrottle`). The design model
+    ``time_s`` from the flare engagement (:mod:`harness.jsbsim.autothrottle`). The design model
     replaces the ramp by the first-order ``dT(t) = idle_delta + (start_delta - idle_delta) s``,
     ``s = exp(-t/tau_r)``, ``tau_r = time_s / 2`` (the ramp's mean delay), so the retard is the
     output of two exogenous states, ``s`` (stable) and the constant ``c = 1``.

@@ -3,7 +3,7 @@
 # reference; on the nonlinear airframe a 7 deg descent at 235.6 ft/s needs less than idle
 # thrust (FACTS 5: -7 deg only trims with the speedbrake out), so the airspeed grows, the
 # autothrottle sits at idle, the speedbrake deploys (15 % lift loss) and the elevator hits its
-# surface and rate limits. `summary["nonlinear_findings"]` (harness/diagnostics.py) shows it.
+# surface and rate limits. `summary["nonlinear_findings"]` (harness/verify/diagnostics.py) shows it.
 # Start ON the 7 deg path at 600 ft: x = -600 / tan(7 deg) = -4886.6 ft (about 20 s of
 # glideslope). The flare starts at 100 ft: from 50 ft neither plant can arrest the
 # V tan(7 deg) = 28.9 ft/s sink (linear -23.7, JSBSim -26.3 ft/s at touchdown).

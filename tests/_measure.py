@@ -21,7 +21,7 @@ atexit.register(shutil.rmtree, _TMP, ignore_errors=True)
 @functools.lru_cache(maxsize=None)
 def log(scenario: str, plant: str):
     """The loaded log of ``scenario`` (path relative to the repository) on ``plant``."""
-    from harness.log import load_log
+    from harness.outputs.log import load_log
     from harness.pipeline import write_log
     from harness.runner import run
     from harness.scenario import load_scenario
@@ -32,7 +32,7 @@ def log(scenario: str, plant: str):
 
 @functools.lru_cache(maxsize=None)
 def comparison(scenario: str):
-    from harness.compare import compare_logs
+    from harness.verify.compare import compare_logs
 
     return compare_logs(log(scenario, "linear"), log(scenario, "jsbsim"),
                         use_scenario_tolerances=False)
@@ -78,7 +78,7 @@ def dig(obj, path: str):
 # ----------------------------------------------------------------------------- README rows
 def fig7() -> dict:
     """Largest |h_DHP - h_LQR| (ft) per Fig. 7 angle, as ``autoland figure fig7`` prints."""
-    from harness.figures import fig7 as run_fig7
+    from harness.outputs.figures import fig7 as run_fig7
 
     payload = run_fig7(_TMP / "fig7")
     return {str(float(a["gamma_deg"])): a["max_abs_dh_ft"] for a in payload["angles"]}

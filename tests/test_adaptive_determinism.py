@@ -2,7 +2,7 @@
 
 import pytest
 
-from harness.log import csv_text
+from harness.outputs.log import csv_text
 from harness.runner import run
 from harness.scenario import load_scenario
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from harness.autothrottle import Autothrottle, Speedbrake
+from harness.jsbsim.autothrottle import Autothrottle, Speedbrake
 
 
 def test_pi_pushes_throttle_against_the_speed_error_and_does_not_wind_up():

@@ -17,7 +17,7 @@ import pytest
 import torch
 
 from aircraft.model import load_aircraft
-from harness.controllers_optimal import build_dhp
+from harness.controllers.optimal import build_dhp
 from linear_model.dhp import checkpoint
 from linear_model.dhp import problems as P
 from linear_model.dhp.checkpoint import sha256_file

@@ -4,8 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from harness.compare import compare_logs, flight_hash
-from harness.log import RunLog, load_log
+from harness.verify.compare import compare_logs, flight_hash
+from harness.outputs.log import RunLog, load_log
 from harness.pipeline import write_log
 from harness.runner import run
 from harness.scenario import load_scenario

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from harness.jsbsim_plant import JSBSIM_OPTION_DEFAULTS
+from harness.jsbsim.plant import JSBSIM_OPTION_DEFAULTS
 from harness.scenario import load_scenario
 
 REPO = Path(__file__).resolve().parent.parent

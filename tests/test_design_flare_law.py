@@ -14,7 +14,7 @@ import pytest
 import yaml
 
 from aircraft.model import load_aircraft
-from harness.controllers_optimal import build_dhp
+from harness.controllers.optimal import build_dhp
 from harness.runner import check_flare_law
 from harness.scenario import load_scenario
 from linear_model.commands import FLARE_LAW_KEYS

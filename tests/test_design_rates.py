@@ -51,7 +51,7 @@ def test_dhp_checkpoint_flies_at_its_sample_time(ckpt):
     if not meta_path.is_file():
         pytest.skip(f"{ckpt} not committed")
     from aircraft.model import load_aircraft
-    from harness.controllers_optimal import build_dhp
+    from harness.controllers.optimal import build_dhp
 
     meta = json.loads(meta_path.read_text())
     ctrl = build_dhp({"checkpoint": ckpt}, aircraft=load_aircraft(

@@ -1,12 +1,12 @@
-"""harness.diagnostics.nonlinear_findings on synthetic logs with known answers, and on the
+"""harness.verify.diagnostics.nonlinear_findings on synthetic logs with known answers, and on the
 linear plant (no nonlinear columns: empty)."""
 
 from types import SimpleNamespace
 
 import pytest
 
-from harness.diagnostics import nonlinear_findings
-from harness.log import CORE_COLUMNS
+from harness.verify.diagnostics import nonlinear_findings
+from harness.outputs.log import CORE_COLUMNS
 
 EXTRA = ("airspeed_fps", "throttle_norm", "thrust_lbs", "speedbrake_norm", "elevator_pos_deg",
          "elevator_sat", "elevator_rate_sat", "wow_main")

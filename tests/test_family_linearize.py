@@ -5,8 +5,8 @@ import yaml
 
 from aircraft import AIRCRAFT_DIR
 from aircraft.family import load_family, member_header
-from harness import linearize_family as LF
-from harness.linearize import diff
+from harness.jsbsim import linearize_family as LF
+from harness.jsbsim.linearize import diff
 
 INDEX = AIRCRAFT_DIR / "b737_gs_family.yaml"
 

@@ -1,4 +1,4 @@
-"""Loading the 737 through harness.fdm opens no network socket (the stock model would)."""
+"""Loading the 737 through harness.jsbsim.fdm opens no network socket (the stock model would)."""
 
 import os
 import socket
@@ -6,8 +6,7 @@ from pathlib import Path
 
 import pytest
 
-from harness import fdm as fdmlib
-
+from harness.jsbsim import fdm as fdmlib
 TCP_LISTEN = "0A"
 
 

@@ -2,10 +2,10 @@
 
 from pathlib import Path
 
-from harness.checks import parse_golden
+from harness.verify.checks import parse_golden
 from harness.cli import main
-from harness.golden import check_golden
-from harness.log import load_log
+from harness.verify.golden import check_golden
+from harness.outputs.log import load_log
 from harness.pipeline import write_log
 from harness.runner import run
 from harness.scenario import load_scenario
@@ -53,7 +53,7 @@ def test_update_then_pass_then_perturbed_fails(tmp_path, monkeypatch, capsys):
 
 
 def test_golden_item_in_pytest(pytester):
-    import harness.golden  # noqa: F401  (loaded before the in-process run)
+    import harness.verify.golden  # noqa: F401  (loaded before the in-process run)
 
     f = pytester.makefile(".yaml", gold=SCEN % "1.0" + "checks: {plants: [linear]}\n")
     res = pytester.runpytest(".")

@@ -6,9 +6,9 @@ from pathlib import Path
 
 import pytest
 
-from harness.checks import parse_golden
-from harness.golden import check_golden, update_golden
-from harness.log import load_log
+from harness.verify.checks import parse_golden
+from harness.verify.golden import check_golden, update_golden
+from harness.outputs.log import load_log
 from harness.pipeline import write_log
 from harness.runner import run
 from harness.scenario import load_scenario, parse_scenario

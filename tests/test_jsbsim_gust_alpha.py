@@ -12,7 +12,7 @@ import math
 import pytest
 
 from aircraft import B737, load_aircraft
-from harness.jsbsim_plant import build_jsbsim_plant
+from harness.jsbsim.plant import build_jsbsim_plant
 from harness.linear_plant import LinearPlant
 from harness.plants import InitialState
 

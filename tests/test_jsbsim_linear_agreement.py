@@ -8,8 +8,8 @@ Bounds are those figures x 1.5."""
 
 import pytest
 
-from harness.compare import compare_logs
-from harness.log import load_log
+from harness.verify.compare import compare_logs
+from harness.outputs.log import load_log
 from harness.pipeline import write_log
 from harness.runner import run
 from harness.scenario import load_scenario

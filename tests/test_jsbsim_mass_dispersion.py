@@ -1,9 +1,9 @@
-"""Issue 6: weight and CG dispersions on JSBSim through ballast point masses (harness/fdm.py)."""
+"""Issue 6: weight and CG dispersions on JSBSim through ballast point masses (harness/jsbsim/fdm.py)."""
 
 import pytest
 
 from aircraft import B737, load_aircraft
-from harness.jsbsim_plant import build_jsbsim_plant
+from harness.jsbsim.plant import build_jsbsim_plant
 from harness.plants import InitialState
 
 pytestmark = pytest.mark.jsbsim

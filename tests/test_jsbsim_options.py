@@ -2,7 +2,7 @@
 
 import pytest
 
-from harness.jsbsim_plant import JSBSIM_OPTION_DEFAULTS, resolve_jsbsim_options
+from harness.jsbsim.plant import JSBSIM_OPTION_DEFAULTS, resolve_jsbsim_options
 from linear_model.validation import InputError
 
 

@@ -3,7 +3,7 @@
 import pytest
 
 from aircraft import B737, load_aircraft
-from harness.jsbsim_plant import build_jsbsim_plant
+from harness.jsbsim.plant import build_jsbsim_plant
 from harness.plants import InitialState
 
 pytestmark = pytest.mark.jsbsim

@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from aircraft import AIRCRAFT_DIR
-from harness.linearize import run_linearize
+from harness.jsbsim.linearize import run_linearize
 from linear_model.validation import InputError
 
 B737 = AIRCRAFT_DIR / "b737_approach.yaml"

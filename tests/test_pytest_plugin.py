@@ -6,9 +6,9 @@ import pytest
 
 # Imported before pytester's in-process runs, which restore sys.modules afterwards (numpy cannot
 # be loaded twice in one process).
-import harness.checks  # noqa: F401
-import harness.golden  # noqa: F401
-import harness.outputs  # noqa: F401
+import harness.verify.checks  # noqa: F401
+import harness.verify.golden  # noqa: F401
+import harness.outputs.files  # noqa: F401
 import harness.pipeline  # noqa: F401
 import harness.runner  # noqa: F401
 import harness.scenario  # noqa: F401
@@ -88,7 +88,7 @@ def test_markers_and_compare_items(pytester):
 
 @pytest.mark.jsbsim
 def test_compare_items_run_both_plants(pytester):
-    import harness.jsbsim_plant  # noqa: F401  (loaded before the in-process run)
+    import harness.jsbsim.plant  # noqa: F401  (loaded before the in-process run)
 
     _write(pytester, "lvn", """\
         plants: [linear, jsbsim]

@@ -49,11 +49,11 @@ def measure(entry: dict, num: dict):
             return log.meta["summary"]["nonlinear_findings"][num["finding"]]
         if num["metric"] == "outcome":
             return log.meta["summary"]["outcome"].replace("_", " ")
-        from harness.checks import log_metric
+        from harness.verify.checks import log_metric
 
         return log_metric(log, num["metric"])
     if "compare" in entry:
-        from harness.compare import judge_tolerance
+        from harness.verify.compare import judge_tolerance
 
         return judge_tolerance(_measure.comparison(entry["compare"]), num["metric"], 1e9).value
     if "campaign" in entry:

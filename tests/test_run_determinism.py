@@ -1,6 +1,6 @@
 """Same scenario and seed give a byte-identical CSV; another seed gives another log."""
 
-from harness.log import csv_text
+from harness.outputs.log import csv_text
 from harness.runner import run
 from harness.scenario import load_scenario
 

@@ -3,7 +3,7 @@
 import json
 
 from harness.cli import main
-from harness.log import CORE_COLUMNS, load_log
+from harness.outputs.log import CORE_COLUMNS, load_log
 
 
 def test_fig4_run_writes_everything(tmp_path, capsys, repo_root):

@@ -9,7 +9,7 @@ of the flight; touchdown hdot -13.0 ft/s (linear plant: -2.9)."""
 
 import pytest
 
-from harness.diagnostics import nonlinear_findings
+from harness.verify.diagnostics import nonlinear_findings
 from harness.runner import run
 from harness.scenario import load_scenario
 

@@ -3,7 +3,7 @@ stay on stdout), and nothing on stderr when it is off (quiet, or not a terminal)
 
 import re
 
-from harness.train import run_train
+from harness.training.dhp import run_train
 
 CONFIG = """aircraft: aircraft/b737_approach.yaml
 output: {out}

@@ -3,7 +3,7 @@
 import pytest
 
 from aircraft import AIRCRAFT_DIR, Condition, load_aircraft
-from harness.fdm import TrimError, make_fdm, trim
+from harness.jsbsim.fdm import TrimError, make_fdm, trim
 
 FILES = ["b737_approach.yaml", "b737_glideslope_2p75.yaml"]
 

@@ -32,9 +32,9 @@ def add_campaign_parsers(sub, cmd_campaign, cmd_rerun) -> None:
 
 
 def cmd_campaign(args) -> int:
-    from .execute import run_campaign
-    from .spec import load_campaign
-    from .stats import statistics_text
+    from harness.campaign.execute import run_campaign
+    from harness.campaign.spec import load_campaign
+    from harness.campaign.stats import statistics_text
 
     if args.workers is not None and args.workers < 0:
         raise InputError("<command line>", "--workers", "an integer >= 0", args.workers)
@@ -53,7 +53,7 @@ def cmd_campaign(args) -> int:
 
 
 def cmd_rerun(args) -> int:
-    from .execute import rerun
+    from harness.campaign.execute import rerun
 
     res = rerun(Path(args.dir), args.run_id, Path(args.out) if args.out else None)
     if args.json:
@@ -85,8 +85,8 @@ def add_envelope_parser(sub, cmd_envelope) -> None:
 
 
 def cmd_envelope(args) -> int:
-    from .envelope import finish_envelope, load_envelope, verdict_text
-    from .execute import run_campaign
+    from harness.campaign.envelope import finish_envelope, load_envelope, verdict_text
+    from harness.campaign.execute import run_campaign
 
     if args.workers is not None and args.workers < 0:
         raise InputError("<command line>", "--workers", "an integer >= 0", args.workers)

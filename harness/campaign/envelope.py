@@ -50,10 +50,10 @@ from scipy.stats import t as student_t
 
 from linear_model.validation import InputError, read_yaml, require_int, require_mapping
 
-from ..criteria import TOUCHDOWN_METRICS
-from ..log import write_atomic
-from .spec import TOP_KEYS, Campaign, parse_campaign
-from .stats import OUTCOMES, clopper_pearson
+from harness.verify.criteria import TOUCHDOWN_METRICS
+from harness.outputs.log import write_atomic
+from harness.campaign.spec import TOP_KEYS, Campaign, parse_campaign
+from harness.campaign.stats import OUTCOMES, clopper_pearson
 
 ENVELOPE_KEYS = (TOP_KEYS - {"runs"}) | {"seeds", "axes", "tolerances", "maps"}
 #: Default agreement tolerances on the paired JSBSim - linear touchdown differences.
@@ -63,7 +63,7 @@ MAX_SEEDS = 100_000
 
 #: Causes of a JSBSim run's departure from the linear model, in the order a run is assigned
 #: its one cause (the first that applies), with the rule. Thresholds are on the run's
-#: ``nonlinear_findings`` (harness/diagnostics.py) and touchdown details.
+#: ``nonlinear_findings`` (harness/verify/diagnostics.py) and touchdown details.
 CAUSES = {
     "stall_pitch_limit": "failed on stall, the pitch limits or a nose-gear-first contact",
     "idle_thrust_speedbrake": "speedbrake deployed, or throttle at idle > 1 s on the glideslope",
@@ -283,7 +283,7 @@ def wind_tolerance(camp: Campaign, cells: list[dict]) -> list[dict]:
 
 def finish_envelope(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
     """``envelope.json`` (every number), the maps and ``report.html`` from the records."""
-    from .envelope_report import write_envelope_report
+    from harness.campaign.envelope_report import write_envelope_report
 
     st = envelope_statistics(camp, records)
     env = camp.resolved["envelope"]

@@ -1,7 +1,7 @@
 """Envelope maps (PNG) and ``report.html``: landing fraction per controller and plant, and
 holds/breaks with the cause written in breaking cells, over the envelope's two map axes
 (one set of maps per value of any further axis). Reuses the HTML helpers of
-:mod:`harness.report`."""
+:mod:`harness.outputs.report`."""
 
 from __future__ import annotations
 
@@ -11,9 +11,9 @@ from pathlib import Path
 
 import numpy as np
 
-from ..log import write_atomic
-from .envelope import CAUSE_LABELS, CAUSES, verdict_rows
-from .report import _plt
+from harness.outputs.log import write_atomic
+from harness.campaign.envelope import CAUSE_LABELS, CAUSES, verdict_rows
+from harness.campaign.report import _plt
 
 
 def _slices(payload: dict) -> list[dict]:
@@ -160,7 +160,7 @@ def verdict_markdown(payload: dict) -> str:
 
 
 def write_envelope_report(camp, out_dir: Path, payload: dict, *, html: bool = True) -> dict:
-    from ..report import _CSS, _e, _n, _table
+    from harness.outputs.report import _CSS, _e, _n, _table
 
     files: dict[str, Path] = {}
     files["verdicts_md"] = out_dir / "verdicts.md"

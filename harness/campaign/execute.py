@@ -28,9 +28,9 @@ from typing import Any, Callable
 
 from linear_model.validation import InputError
 
-from ..log import write_atomic
-from ..scenario import load_scenario, parse_scenario, scenario_hash
-from .spec import Campaign, Job
+from harness.outputs.log import write_atomic
+from harness.scenario import load_scenario, parse_scenario, scenario_hash
+from harness.campaign.spec import Campaign, Job
 
 #: Test hook: comma-separated run ids whose worker raises (to test crash recording).
 CRASH_ENV = "AUTOLAND_CAMPAIGN_CRASH"
@@ -59,7 +59,7 @@ def execute_job(job: dict) -> dict:
     try:
         if job["run_id"] in os.environ.get(CRASH_ENV, "").split(","):
             raise RuntimeError(f"injected crash ({CRASH_ENV})")
-        from ..runner import run
+        from harness.runner import run
 
         sc = parse_scenario(job["scenario"], file=job["scenario_file"],
                             base_dir=Path(job["base_dir"]))
@@ -93,7 +93,7 @@ def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHU
     batch it flies in). A job that cannot be parsed, or a batch that raises, falls back to
     :func:`execute_job` per job, which records the crash.
     """
-    from ..runner import batch_key, run_batch
+    from harness.runner import batch_key, run_batch
 
     groups: dict[tuple, list] = {}
     crash = set(os.environ.get(CRASH_ENV, "").split(","))
@@ -122,7 +122,7 @@ def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHU
 
 def _no_touchdown_verdicts(job: dict) -> dict:
     try:
-        from ..criteria import judge, resolve_criteria
+        from harness.verify.criteria import judge, resolve_criteria
 
         return judge(None, resolve_criteria(job["scenario"]["criteria"], file="<run>"))
     except Exception:  # noqa: BLE001
@@ -326,12 +326,12 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
 
 def finish_campaign(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
     """Summary CSV, statistics JSON and the report from the complete set of records."""
-    from .stats import statistics, write_summary
+    from harness.campaign.stats import statistics, write_summary
 
     crit = camp.base.criteria
     rows = write_summary(out_dir / "summary.csv", records, list(crit))
-    from .parquet import write_parquet
-    from .stats import summary_columns
+    from harness.campaign.parquet import write_parquet
+    from harness.campaign.stats import summary_columns
 
     write_parquet(out_dir / "summary.parquet", rows, summary_columns(list(crit)))
     stats = statistics(rows, crit)
@@ -341,7 +341,7 @@ def finish_campaign(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
                                           "summary_parquet": str(out_dir / "summary.parquet"),
                                           "runs": str(out_dir / "runs")}}
     if camp.resolved["outputs"]["plots"]:
-        from .report import write_report
+        from harness.campaign.report import write_report
 
         payload["files"].update(write_report(camp, out_dir, rows, stats, crit,
                                              html=camp.resolved["outputs"]["report"]))
@@ -365,14 +365,14 @@ def rerun(out_dir: Path, run_id: str, dest: Path | None = None) -> dict:
     """Fly one recorded run again from its saved resolved scenario.
 
     Writes ``<dest>/<run_id>.yaml`` (the scenario exactly as the campaign flew it) and the run's
-    CSV/JSON/PNGs through :func:`harness.outputs.write_run`, i.e. what
+    CSV/JSON/PNGs through :func:`harness.outputs.files.write_run`, i.e. what
     ``autoland run <dest>/<run_id>.yaml --plant <plant>`` gives. Returns the new summary and
     whether it matches the record.
     """
     import yaml
 
-    from ..outputs import write_run
-    from ..runner import run
+    from harness.outputs.files import write_run
+    from harness.runner import run
 
     store = Store(out_dir)
     rec = store.load(run_id)

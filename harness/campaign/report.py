@@ -1,6 +1,6 @@
 """Dispersion plots (PNG) and the side-by-side report (HTML, figures beside it as files).
 
-Reuses the HTML helpers of :mod:`harness.report` (table, escaping, CSS).
+Reuses the HTML helpers of :mod:`harness.outputs.report` (table, escaping, CSS).
 """
 
 from __future__ import annotations
@@ -8,8 +8,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from ..log import write_atomic
-from .stats import PERCENTILES
+from harness.outputs.log import write_atomic
+from harness.campaign.stats import PERCENTILES
 
 HIST_METRICS = ("x_td_ft", "hdot_td_fps", "theta_td_deg", "xdot_td_fps")
 
@@ -69,7 +69,7 @@ def plot_hists(rows, crit, path: Path, title: str, plant: str) -> None:
 
 
 def write_report(camp, out_dir: Path, rows, stats, crit, *, html: bool = True) -> dict:
-    from ..report import _CSS, _e, _n, _table
+    from harness.outputs.report import _CSS, _e, _n, _table
 
     files = {}
     plants = sorted({r["plant"] for r in rows})

@@ -72,7 +72,7 @@ import numpy as np
 from linear_model.validation import (InputError, read_yaml, require_int, require_mapping,
                                      require_number)
 
-from ..scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
+from harness.scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
 
 TOP_KEYS = {"name", "description", "base_scenario", "runs", "seed", "plants", "controllers",
             "gust_model", "dispersions", "on_path", "outputs"}
@@ -449,7 +449,7 @@ def axis_key_exists(key: str, base: Scenario) -> bool:
         return False
     section, sub = key.split(".")
     if section == "jsbsim":
-        from ..jsbsim_plant import JSBSIM_OPTION_DEFAULTS
+        from harness.jsbsim.plant import JSBSIM_OPTION_DEFAULTS
 
         return sub in JSBSIM_OPTION_DEFAULTS
     if section in ("controller", "sim", "outputs", "checks", "compare", "golden"):
@@ -509,8 +509,8 @@ def validate_up_front(camp: Campaign) -> None:
     value), with an error naming the campaign file and ``controllers[n]``, ``axes.<key>`` or
     ``dispersions.<key>``.
     """
-    from ..controllers import build_controller
-    from ..runner import check_flare_law, hold_steps
+    from harness.controllers import build_controller
+    from harness.runner import check_flare_law, hold_steps
 
     file = camp.file
     base_dir = Path(camp.base.file).parent
@@ -537,7 +537,7 @@ def validate_up_front(camp: Campaign) -> None:
         try:
             parse_scenario(raw, file=file, base_dir=base_dir)
             if plant == "jsbsim":
-                from ..jsbsim_plant import resolve_jsbsim_options
+                from harness.jsbsim.plant import resolve_jsbsim_options
 
                 resolve_jsbsim_options(raw["jsbsim"], scenario_file=file)
         except InputError as exc:
@@ -551,7 +551,7 @@ def validate_up_front(camp: Campaign) -> None:
                 raw, _, _ = camp.scenario_for(0, c0, plant, {**first, k: v})
                 check(raw, plant, f"axes.{k}", v)
     if "jsbsim" in camp.resolved["plants"] and not camp.axes:
-        from ..jsbsim_plant import resolve_jsbsim_options
+        from harness.jsbsim.plant import resolve_jsbsim_options
 
         resolve_jsbsim_options(camp.base.resolved["jsbsim"], scenario_file=camp.base.file)
     if not camp.dispersions:

@@ -14,8 +14,8 @@ from typing import Any
 import numpy as np
 from scipy.stats import beta
 
-from ..log import write_atomic
-from .spec import DISPERSION_KEYS
+from harness.outputs.log import write_atomic
+from harness.campaign.spec import DISPERSION_KEYS
 
 #: Touchdown metrics summarised (xdot_td_fps is the ground speed).
 STAT_METRICS = ("x_td_ft", "hdot_td_fps", "theta_td_deg", "xdot_td_fps", "airspeed_td_fps",

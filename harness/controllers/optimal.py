@@ -12,7 +12,7 @@
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
     schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
-                                   # (harness.controllers_family), allow_model_mismatch beside it;
+                                   # (harness.controllers.family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
 
 ``dhp`` params::
@@ -22,7 +22,7 @@
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
     design_trim: false                        # fly it on another trim, states converted to its
-                                              # design trim (harness.controllers_family)
+                                              # design trim (harness.controllers.family)
     max_rate_dps: null                        # elevator command rate limit, deg/s
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
@@ -50,7 +50,7 @@ from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
-from .autothrottle import RETARD_TIME_S
+from harness.jsbsim.autothrottle import RETARD_TIME_S
 
 _LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
              "max_rate_dps", "schedule", "allow_model_mismatch"}
@@ -85,7 +85,7 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
             raise InputError(scenario_file, key(extra[0]), "no incremental, speed or rate "
                              "option beside schedule: (the schedule is the plain LQR)",
                              params[extra[0]])
-        from .controllers_family import build_lqr_schedule
+        from harness.controllers.family import build_lqr_schedule
 
         try:
             return build_lqr_schedule(params["schedule"], dt, (a1, a2, a3), aircraft=aircraft,
@@ -178,12 +178,12 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                          "no rate limit on a family or design_trim DHP (not implemented there)",
                          params["max_rate_dps"])
     if meta.get("kind") == "family":  # one network across the glideslope family
-        from .controllers_family import build_family_dhp
+        from harness.controllers.family import build_family_dhp
 
         ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
                                 allow=allow)
     elif design_trim:  # a single-model design flown away from its trim (issue 10)
-        from .controllers_family import build_design_trim_dhp
+        from harness.controllers.family import build_design_trim_dhp
 
         ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
     else:

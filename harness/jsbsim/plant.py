@@ -3,7 +3,7 @@
 Frames, references and signs (the contract is :mod:`linear_model.signals`):
 
 * **Reference point.** Every :meth:`JSBSimPlant.reset` builds a fresh ``FGFDMExec``
-  (:func:`harness.fdm.make_fdm`) and trims it (:func:`harness.fdm.trim`) at the aircraft
+  (:func:`harness.jsbsim.fdm.make_fdm`) and trims it (:func:`harness.jsbsim.fdm.trim`) at the aircraft
   file's condition (speed, flight-path angle, flaps, gear, speedbrake, **and height**), so
   the controllers' perturbation model and the airframe share one reference point; the
   trimmed aircraft is then moved to the IC height with its trimmed controls (default
@@ -38,11 +38,11 @@ Frames, references and signs (the contract is :mod:`linear_model.signals`):
   ``atmosphere/wind-down-fps = wg``, written after the final ``run_ic`` (which resets wind).
   ``turbulence: milspec`` adds JSBSim's own seeded Milspec Dryden (turb-type 3) on top;
   give the scenario no harness gusts then, or they add.
-* **Speed** is held by :class:`harness.autothrottle.Autothrottle` (PI on true airspeed, both
+* **Speed** is held by :class:`harness.jsbsim.autothrottle.Autothrottle` (PI on true airspeed, both
   engines), retarded to idle when the runner calls ``set_mode("flare")`` and at touchdown;
-  speedbrake per :class:`harness.autothrottle.Speedbrake`.
+  speedbrake per :class:`harness.jsbsim.autothrottle.Speedbrake`.
 * **Touchdown** is the first step with a main-gear unit's ``WOW`` (units classified by
-  :func:`harness.jsbsim_touchdown.classify_gear`); the runner keeps calling :meth:`advance`
+  :func:`harness.jsbsim.touchdown.classify_gear`); the runner keeps calling :meth:`advance`
   for the rollout, during which bounces and gear loads are recorded
   (:meth:`JSBSimPlant.touchdown_details`).
 * **Failures** (stall, excessive pitch, nose gear first, NaN, height out of range) are
@@ -61,10 +61,10 @@ from linear_model.signals import FLARE, GLIDESLOPE
 from linear_model.validation import (InputError, require_choice, require_int,
                                      require_mapping, require_number)
 
-from . import fdm as fdm_mod
-from .autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
-from .jsbsim_touchdown import GearLayout, TouchdownRecord, classify_gear
-from .plants import Contact, InitialState, PlantEvent, PlantState
+from harness.jsbsim import fdm as fdm_mod
+from harness.jsbsim.autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
+from harness.jsbsim.touchdown import GearLayout, TouchdownRecord, classify_gear
+from harness.plants import Contact, InitialState, PlantEvent, PlantState
 
 R2D = 180.0 / math.pi
 D2R = math.pi / 180.0
@@ -233,7 +233,7 @@ class JSBSimPlant:
 
         Raises
         ------
-        harness.fdm.TrimError
+        harness.jsbsim.fdm.TrimError
             JSBSim cannot trim at the condition (a setup error, not a flight outcome).
         """
         self.close()

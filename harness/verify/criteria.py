@@ -13,7 +13,7 @@ import math
 
 from linear_model.validation import InputError
 
-from .plants import Contact
+from harness.plants import Contact
 
 #: The benchmark's touchdown metrics, and with them everything a touchdown reports
 #: (:func:`touchdown_metrics`): the one list the comparison, checks and envelopes use.

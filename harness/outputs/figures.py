@@ -3,7 +3,7 @@
 ``autoland figure fig7 [--out DIR]`` flies each ``scenarios/paper_fig7_dhp_multi_*.yaml`` on
 the linear plant with its DHP controller and again with the LQR of section 3.3 (the same
 scenario, controller replaced), overlays all flight paths in one h-x plot and reports, per
-glideslope angle, the largest |h_DHP - h_LQR| along x (:func:`harness.compare.compare_logs`).
+glideslope angle, the largest |h_DHP - h_LQR| along x (:func:`harness.verify.compare.compare_logs`).
 """
 
 from __future__ import annotations
@@ -16,14 +16,14 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from .compare import compare_logs  # noqa: E402
-from .criteria import X_TD_WINDOW_FT  # noqa: E402
-from .log import load_log, write_atomic  # noqa: E402
-from .pipeline import write_log  # noqa: E402
-from .runner import run  # noqa: E402
-from .scenario import load_scenario  # noqa: E402
+from harness.verify.compare import compare_logs  # noqa: E402
+from harness.verify.criteria import X_TD_WINDOW_FT  # noqa: E402
+from harness.outputs.log import load_log, write_atomic  # noqa: E402
+from harness.pipeline import write_log  # noqa: E402
+from harness.runner import run  # noqa: E402
+from harness.scenario import load_scenario  # noqa: E402
 
-REPO = Path(__file__).resolve().parent.parent
+REPO = Path(__file__).resolve().parents[2]
 FIG7_SCENARIOS = tuple(REPO / "scenarios" / f"paper_fig7_dhp_multi_{a}.yaml"
                        for a in ("2p75", "5", "7"))
 

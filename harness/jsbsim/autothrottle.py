@@ -1,7 +1,7 @@
 """Speed control for the JSBSim plant: a PI autothrottle, the flare retard and the speedbrake.
 
 The paper drops the speed state because "thrust holds speed"; on the nonlinear 737 this module
-is what holds it. Pure Python, no JSBSim: :class:`harness.jsbsim_plant.JSBSimPlant` reads the
+is what holds it. Pure Python, no JSBSim: :class:`harness.jsbsim.plant.JSBSimPlant` reads the
 airspeed, calls :meth:`Autothrottle.update` every ``period_s`` and writes the command it returns
 to both engines' ``fcs/throttle-cmd-norm[i]``.
 

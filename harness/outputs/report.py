@@ -15,8 +15,8 @@ import math
 import tempfile
 from pathlib import Path
 
-from .compare import Comparison, labelled_logs, log_events, overlay_signals, plant_label
-from .log import RunLog, write_atomic
+from harness.verify.compare import Comparison, labelled_logs, log_events, overlay_signals, plant_label
+from harness.outputs.log import RunLog, write_atomic
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:1100px}
 table{border-collapse:collapse;margin:0.5em 0 1.5em}
@@ -56,7 +56,7 @@ def _png_uri(data: bytes) -> str:
 
 def figures(logs: list[RunLog], title: str) -> dict[str, bytes]:
     """PNG bytes of the h-x overlay and the signal overlays."""
-    from .plots import plot_h_x, plot_signals
+    from harness.outputs.plots import plot_h_x, plot_signals
 
     arrays, events = labelled_logs(logs)
     out = {}

@@ -52,8 +52,8 @@ import numpy as np
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
 
-from .criteria import TOUCHDOWN_METRICS
-from .log import CORE_COLUMNS, TEXT_COLUMNS, RunLog
+from harness.verify.criteria import TOUCHDOWN_METRICS
+from harness.outputs.log import CORE_COLUMNS, TEXT_COLUMNS, RunLog
 
 #: Keys of a resolved scenario that do not change the flight (ignored by :func:`flight_hash`).
 NON_FLIGHT_KEYS = ("plant", "description", "outputs", "checks", "compare", "golden")
@@ -521,7 +521,7 @@ def write_overlay_plots(logs: list[RunLog], stem_path, title: str) -> dict[str, 
     """``<stem>_h_x.png`` (h vs x with the commanded path) and ``<stem>_signals.png``."""
     from pathlib import Path
 
-    from .plots import plot_h_x, plot_signals
+    from harness.outputs.plots import plot_h_x, plot_signals
 
     stem = Path(stem_path)
     arrays, events = labelled_logs(logs)

@@ -24,11 +24,11 @@ Log metric vocabulary (:func:`log_metric`), computed from a log and its sidecar:
 
 A number as a limit means ``value <= limit``; ``[lo, hi]`` means ``lo <= value <= hi``.
 
-``compare: {tolerances: {name: value}}``: see :mod:`harness.compare`.
+``compare: {tolerances: {name: value}}``: see :mod:`harness.verify.compare`.
 
 ``golden:``: ``{<plant>: {file: PATH, tolerances: {signal: envelope}}}`` (PATH relative to the
 scenario file), or ``{file:, tolerances:}`` for the scenario's own plant. See
-:mod:`harness.golden`.
+:mod:`harness.verify.golden`.
 """
 
 from __future__ import annotations
@@ -42,10 +42,10 @@ import numpy as np
 
 from linear_model.validation import InputError
 
-from .compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
+from harness.verify.compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
                       validate_tolerances)
-from .criteria import TOUCHDOWN_METRICS, resolve_criteria
-from .log import RunLog
+from harness.verify.criteria import TOUCHDOWN_METRICS, resolve_criteria
+from harness.outputs.log import RunLog
 
 PLANTS = ("linear", "jsbsim")
 STATS = ("max_abs", "rms", "max", "min")  # max_abs before max: prefix match order
@@ -325,7 +325,7 @@ def run_verdict(scenario, logs: list[RunLog], comparison=None,
     made, ``comparison_error``, fails when the scenario has tolerances). Each outcome's ``name`` is
     ``<plant>::<item>`` or ``compare::<tolerance>``, the pytest plugin's item names.
     """
-    from .golden import check_golden
+    from harness.verify.golden import check_golden
 
     checks = parse_checks(scenario.resolved, file=scenario.file)
     out: list[CheckOutcome] = []

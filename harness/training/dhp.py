@@ -46,7 +46,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
     """
     cfg = load_config(config_path)
     if cfg.kind == "family":
-        from .train_family import run_train_family
+        from harness.training.family import run_train_family
 
         return run_train_family(cfg, config_path, out_dir, quiet=quiet)
     ac_path = resolve(cfg.aircraft)

@@ -12,8 +12,8 @@ from typing import Any
 
 import numpy as np
 
-from .log import csv_text, write_atomic
-from .runner import RunResult
+from harness.outputs.log import csv_text, write_atomic
+from harness.runner import RunResult
 
 _PACKAGES = ("autoland", "numpy", "scipy", "torch", "jsbsim", "pyyaml", "matplotlib")
 
@@ -70,7 +70,7 @@ def write_run(result: RunResult, out_dir: Path) -> dict[str, str]:
     write_atomic(paths["csv"], csv_text(result.columns, result.rows))
     write_atomic(paths["json"], json.dumps(sidecar(result), indent=2, default=float) + "\n")
     if result.scenario.resolved["outputs"]["plots"] and len(result.rows) > 1:
-        from .plots import plot_h_x, plot_signals  # matplotlib: ~0.5 s, only for plots
+        from harness.outputs.plots import plot_h_x, plot_signals  # matplotlib: ~0.5 s, only for plots
 
         arrays = {result.plant: log_arrays(result)}
         events = {result.plant: result.summary["events"]}

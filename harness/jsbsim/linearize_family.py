@@ -1,8 +1,8 @@
 """Regenerate or check every member of an aircraft family (:mod:`aircraft.family`).
 
-``python -m harness.linearize_family INDEX [--check]``: for each member, the user part of
+``python -m harness.jsbsim.linearize_family INDEX [--check]``: for each member, the user part of
 its file comes from the index (:func:`aircraft.family.member_header`) and the rest from
-:func:`harness.linearize.linearize_condition` at that condition, exactly what
+:func:`harness.jsbsim.linearize.linearize_condition` at that condition, exactly what
 ``autoland linearize MEMBER`` writes. Without ``--check`` every member file is written
 atomically; with it nothing is written, every entry that differs (index or linearization)
 is printed and the exit code is 1 (0: all up to date). Bad input: one line, exit 2.
@@ -21,8 +21,8 @@ from aircraft.family import load_family, member_header
 from aircraft.model import Condition
 from linear_model.validation import InputError
 
-from . import linearize as L
-from .fdm import TrimError
+from harness.jsbsim import linearize as L
+from harness.jsbsim.fdm import TrimError
 
 
 def expected(index: str | Path, member) -> dict:
@@ -66,7 +66,7 @@ def run(index: str | Path, *, check: bool) -> int:
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m harness.linearize_family", description=__doc__
+    ap = argparse.ArgumentParser(prog="python -m harness.jsbsim.linearize_family", description=__doc__
                                  .split("\n")[0])
     ap.add_argument("index")
     ap.add_argument("--check", action="store_true")

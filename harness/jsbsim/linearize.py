@@ -1,6 +1,6 @@
 """``autoland linearize``: the aircraft file's linear model, from the JSBSim model it names.
 
-Method. The aircraft is trimmed at the file's ``condition`` (:func:`harness.fdm.trim`,
+Method. The aircraft is trimmed at the file's ``condition`` (:func:`harness.jsbsim.fdm.trim`,
 longitudinal ``do_trim(0)``), then ``jsbsim.FGLinearization`` is taken at the trimmed
 state. Its 12-state model is reduced to the longitudinal states ``[Vt, alpha, theta, q]``
 (ft/s, rad, rad, rad/s) and the inputs ``DeCmd`` (``fcs/elevator-cmd-norm``) and
@@ -50,7 +50,7 @@ import numpy as np
 import yaml
 
 from aircraft.model import Condition, load_aircraft
-from harness import fdm as fdmlib
+from harness.jsbsim import fdm as fdmlib
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError, read_yaml
 
@@ -160,7 +160,7 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
     ------
     InputError
         The file is missing or invalid, or has no ``jsbsim:`` section.
-    harness.fdm.TrimError
+    harness.jsbsim.fdm.TrimError
         JSBSim cannot trim at the file's condition.
     """
     path = str(aircraft_path)
@@ -175,7 +175,7 @@ def linearize(aircraft_path: str | Path) -> dict[str, Any]:
 def linearize_condition(path: str, raw: dict[str, Any], c: Condition) -> dict[str, Any]:
     """:func:`linearize` for a file whose user part ``raw`` (``name``, ``description``,
     ``jsbsim``, ``condition``) is given and whose condition ``c`` is already validated; the
-    file at ``path`` need not exist (:mod:`harness.linearize_family` creates members)."""
+    file at ``path`` need not exist (:mod:`harness.jsbsim.linearize_family` creates members)."""
     jsb = raw["jsbsim"]
     model = jsb["model"]
     try:
@@ -227,7 +227,7 @@ def linearize_condition(path: str, raw: dict[str, Any], c: Condition) -> dict[st
     out["geometry"] = {"cg_height_on_gear_ft": _r(fdmlib.cg_height_on_gear_ft(model))}
     out["modes"] = _modes(A)
     out["provenance"] = {
-        "generator": "harness.linearize",
+        "generator": "harness.linearize",  # the id in every committed aircraft file (checkpoints pin their sha256)
         "regenerate": REGENERATE.format(path=Path(rel).as_posix()),
         "jsbsim_version": fdmlib.jsbsim.__version__,
         "model": model,

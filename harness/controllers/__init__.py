@@ -23,15 +23,8 @@ def build_controller(spec: dict, *, aircraft: Aircraft, scenario_file: str) -> C
     kind = spec["type"]
     if kind == "pid":
         return build_pid(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
-    from . import controllers_optimal  # torch is only imported when a learnt controller is asked
+    from harness.controllers import optimal  # torch is only imported when a learnt controller is asked
 
-    builder = {"lqr": controllers_optimal.build_lqr, "dhp": controllers_optimal.build_dhp,
-               "dhp_adaptive": controllers_optimal.build_dhp_adaptive}[kind]
+    builder = {"lqr": optimal.build_lqr, "dhp": optimal.build_dhp,
+               "dhp_adaptive": optimal.build_dhp_adaptive}[kind]
     return builder(spec["params"], aircraft=aircraft, scenario_file=scenario_file)
-
-
-def controller_defaults(kind: str) -> dict:
-    """Resolved default parameters of a controller type (for the log sidecar)."""
-    if kind == "pid":
-        return dict(PID_DEFAULTS)
-    return {}

@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 
 from linear_model.atomic import write_atomic  # noqa: E402
 
-from .criteria import X_TD_WINDOW_FT  # noqa: E402
+from harness.verify.criteria import X_TD_WINDOW_FT  # noqa: E402
 
 
 def _save(fig, path: Path) -> None:

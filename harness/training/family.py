@@ -1,6 +1,6 @@
 """``autoland train CONFIG`` for ``kind: family``: the DHP across a model family.
 
-Same cycle lines and checkpoint format as :mod:`harness.train`; the metadata names the
+Same cycle lines and checkpoint format as :mod:`harness.training.dhp`; the metadata names the
 family index and every member file with its sha256 and trim (the controller's trim
 schedule), and holds each member's final costate and gain errors against its own Riccati
 solution (:func:`linear_model.dhp.family.member_errors`).
@@ -24,7 +24,7 @@ from linear_model.validation import InputError
 
 
 def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool = False) -> int:
-    from .train import _rel
+    from harness.training.dhp import _rel
 
     idx = resolve(cfg.aircraft)
     if not idx.is_file():

@@ -1,0 +1,1 @@
+"""Verification: touchdown criteria, log comparison, scenario checks, golden logs, nonlinear diagnostics."""
