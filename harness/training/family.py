@@ -1,6 +1,6 @@
 """``autoland train CONFIG`` for ``kind: family``: the DHP across a model family.
 
-Same cycle lines and checkpoint format as :mod:`harness.train`; the metadata names the
+Same cycle lines and checkpoint format as :mod:`harness.training.dhp`; the metadata names the
 family index and every member file with its sha256 and trim (the controller's trim
 schedule), and holds each member's final costate and gain errors against its own Riccati
 solution (:func:`linear_model.dhp.family.member_errors`).
@@ -23,7 +23,7 @@ from linear_model.validation import InputError
 
 
 def run_train_family(cfg, config_path: str, out_dir: str | None, *, quiet: bool = False) -> int:
-    from .train import regenerate_command
+    from harness.training.dhp import regenerate_command
 
     idx = cfg.aircraft_path()
     if not idx.is_file():
