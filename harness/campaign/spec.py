@@ -4,13 +4,16 @@ A campaign YAML::
 
     name: pid_linear_1000                      # default: the file's stem
     description: ...
-    base_scenario: ../scenarios/paper_fig4_pid_gust.yaml   # relative to the campaign file
+    base_scenario: paper_fig4_pid_gust         # a packaged name, or a path relative to the
+                                               # campaign file (linear_model.paths)
     runs: 1000                                 # dispersion draws (run indices 0..runs-1)
     seed: 20240601                             # campaign seed, int >= 0
     plants: [linear]                           # any of linear, jsbsim
     controllers:                               # compared on the same draws
       - {name: pid, type: pid, params: {}}
       - {name: dhp, type: dhp, params: {checkpoint: ...}, sim: {controller_period_s: 1.0}}
+                                               # checkpoint/schedule paths: relative to the
+                                               # campaign file (anchored for each run)
                                                # sim: per-controller overrides of the base's sim
       - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
                                                # flare, glideslope.aim_x_ft: the design's own
