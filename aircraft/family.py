@@ -13,7 +13,7 @@ The index file (``aircraft/b737_gs_family.yaml``) is plain YAML::
 Each member is an ordinary aircraft file (it flies alone in any scenario); its user part
 (``name``, ``description``, ``jsbsim``, ``condition``) is what :func:`member_header` makes
 from the index, the rest is written by ``autoland linearize``
-(:mod:`harness.linearize_family` regenerates and checks them all). ``gamma_deg`` is the
+(:mod:`harness.jsbsim.linearize_family` regenerates and checks them all). ``gamma_deg`` is the
 glideslope angle (positive descending); the member's trim flight-path angle is ``-gamma_deg``.
 """
 
@@ -24,6 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from linear_model.validation import InputError, read_yaml, require_mapping, require_number
+from linear_model.paths import resolve_path
 
 from .model import Aircraft, load_aircraft
 
@@ -93,7 +94,8 @@ def load_family(path: str | Path) -> Family:
         sb = m.get("speedbrake", False)
         if not isinstance(sb, bool):
             raise InputError(file, f"{key}.speedbrake", "true or false", sb)
-        members.append(Member(g, p.parent / m["file"], sb))
+        members.append(Member(g, resolve_path(m["file"], kind="aircraft", file=file,
+                                              key=f"{key}.file"), sb))
         last = g
     return Family(raw["name"], p, raw, tuple(members))
 

@@ -133,7 +133,7 @@ def main(argv=None) -> int:
         return 0
     out = Path(a.out) / f"seed{TUNE_SEED}_runs{a.runs}"
     lq = optimal_checkpoint(out / "lq_checkpoint")
-    ckpts = {"dhp_single_2p75": "checkpoints/dhp_single_2p75", "exact_lq": str(lq)}
+    ckpts = {"dhp_single_2p75": "dhp_single_2p75", "exact_lq": str(lq)}
     print(f"linear plant, campaign seed {TUNE_SEED}, {a.runs} draws; change of the touchdown "
           "means adaptive vs frozen (% of the frozen mean), paired t of the hdot_TD shift")
     print(f"{'checkpoint':16s} {'targets':14s} {'condition':15s} {'x_TD %':>7s} "

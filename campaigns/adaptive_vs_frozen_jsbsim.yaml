@@ -6,19 +6,19 @@
 # python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_jsbsim [--adaptive dhp_adaptive_model]
 name: adaptive_vs_frozen_jsbsim
 description: DHP frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
-base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
+base_scenario: paper_fig4_pid_gust
 runs: 500
 seed: 1997
 plants: [linear, jsbsim]
 controllers:
-  - {name: dhp_frozen, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
-  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: checkpoints/dhp_single_2p75}}
+  - {name: dhp_frozen, type: dhp, params: {checkpoint: dhp_single_2p75}}
+  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: dhp_single_2p75}}
   # The variant whose DHP targets use the identified model's next state (no gust in the
   # targets) with a stiff RLS prior: it keeps the linear-plant optimum, it does not adapt
   # to JSBSim (README "Online adaptation", benchmarks/tune_adaptive.py round 2).
   - name: dhp_adaptive_model
     type: dhp_adaptive
-    params: {checkpoint: checkpoints/dhp_single_2p75, next_state: model, rls_p0: 0.01}
+    params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

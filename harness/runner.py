@@ -3,8 +3,9 @@
 The loop runs at ``sim.controller_period_s`` (commands, log, plant advance); a controller with
 its own design sample time (``period_s``: LQR and DHP at 1 s) is called every k-th period and
 its output held. Each row of the log is the state at ``t_k`` together with the command, the
-elevator and the gust applied over ``[t_k, t_k + period)``; the last row is the state at the
-end (touchdown, failure or time limit). The plant sub-steps internally.
+elevator and the gust applied over ``[t_k, t_k + period)``, and a plant's
+``interval_columns`` of that interval (JSBSim's total wind: issue 13); the last row is the
+state at the end (touchdown, failure or time limit). The plant sub-steps internally.
 
 The loop flies a *batch*: N scenarios that differ only in their per-run values
 (:data:`PER_RUN`: initial state, glideslope angle and aim point, wind, gust seed and W20) go
@@ -33,12 +34,12 @@ from linear_model.gusts import dryden_batch
 from linear_model.signals import Command, Observation
 from linear_model.validation import InputError
 
-from .controllers import build_controller
-from .criteria import judge, touchdown_metrics
-from .diagnostics import nonlinear_findings
-from .log import CORE_COLUMNS
-from .plants import BatchEvents, BatchState, InitialState, Plant
-from .scenario import Scenario
+from harness.controllers import build_controller
+from harness.verify.criteria import judge, touchdown_metrics
+from harness.verify.diagnostics import nonlinear_findings
+from harness.outputs.log import CORE_COLUMNS
+from harness.plants import BatchEvents, BatchState, InitialState, Plant
+from harness.scenario import Scenario
 
 #: Scenario values that may differ between the runs of one batch (dotted paths).
 PER_RUN = ("initial", "glideslope.gamma_deg", "glideslope.aim_x_ft", "wind", "gusts.seed",
@@ -86,11 +87,11 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
     """Instantiate the one-aircraft plant ``name`` for ``scenario``."""
     wind = scenario.resolved["wind"]["tailwind_fps"]
     if name == "linear":
-        from .linear_plant import LinearPlant
+        from harness.linear_plant import LinearPlant
 
         return LinearPlant(scenario.aircraft, dt_s=scenario.resolved["sim"]["dt_s"],
                            wind_fps=wind)
-    from .jsbsim_plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
+    from harness.jsbsim.plant import build_jsbsim_plant  # JSBSim is only loaded when asked for
 
     return build_jsbsim_plant(scenario.aircraft, scenario.resolved["jsbsim"], wind_fps=wind,
                               scenario_file=scenario.file)
@@ -99,7 +100,7 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
 def make_batch_plant(name: str, scenarios: list[Scenario]):
     """The :class:`harness.plants.BatchPlant` flying ``scenarios`` (JSBSim: one only)."""
     if name == "linear":
-        from .linear_plant import LinearBatchPlant
+        from harness.linear_plant import LinearBatchPlant
 
         return LinearBatchPlant(scenarios[0].aircraft,
                                 dt_s=scenarios[0].resolved["sim"]["dt_s"],
@@ -116,6 +117,7 @@ class OneAircraft:
     def __init__(self, plant: Plant):
         self.plant, self.name = plant, plant.name
         self.extra_columns = tuple(plant.extra_columns)
+        self.interval_columns = tuple(getattr(plant, "interval_columns", ()))
         self.set_mode = getattr(plant, "set_mode", None)
         self.has_rollout = hasattr(plant, "rollout_complete")
 
@@ -145,6 +147,9 @@ class OneAircraft:
 
     def extras(self, i: int) -> tuple[float, ...]:
         return tuple(self.plant.extras())
+
+    def interval_extras(self, i: int) -> tuple[float, ...]:
+        return tuple(self.plant.interval_extras())
 
     def touchdown_details(self, i: int) -> dict:
         return getattr(self.plant, "touchdown_details", dict)()
@@ -334,6 +339,8 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     ctrl_columns = tuple(getattr(controller, "extra_columns", ()))
     columns = CORE_COLUMNS + tuple(plant.extra_columns) + ctrl_columns
     rows: list[list[tuple]] = [[] for _ in range(N)]
+    # The plant's columns of the interval a row starts (Plant.extras), filled in once flown.
+    interval_at = [columns.index(c) for c in getattr(plant, "interval_columns", ())]
     reason = [""] * N
     set_mode = getattr(plant, "set_mode", None)
     has_rollout = getattr(plant, "has_rollout", False)
@@ -403,10 +410,17 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
             wg_k = np.where(rolling, 0.0, wg_k)
             max_de = np.where(live, np.maximum(max_de, np.abs(s.de_deg)), max_de)
             if log:
-                for i in np.flatnonzero(live):
+                logged = np.flatnonzero(live)
+                for i in logged:
                     rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g,
                                         ug_k[i], wg_k[i], plant, controller))
             ev = plant.advance(de_cmd, ug_k, wg_k, period, live)
+            if log and interval_at:
+                for i in logged:
+                    row = list(rows[i][-1])
+                    for j, v in zip(interval_at, plant.interval_extras(i)):
+                        row[j] = float(v)
+                    rows[i][-1] = tuple(row)
             s = plant.state
             k += 1
             for i, why in ev.failures.items():

@@ -3,9 +3,9 @@ stay on stdout), and nothing on stderr when it is off (quiet, or not a terminal)
 
 import re
 
-from harness.train import run_train
+from harness.training.dhp import run_train
 
-CONFIG = """aircraft: aircraft/b737_approach.yaml
+CONFIG = """aircraft: b737_approach
 output: {out}
 kind: single
 training: {{cycles: 2, tube: 2, fit_iters: 5, init_iters: 5, horizon_steps: 10,

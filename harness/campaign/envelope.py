@@ -48,12 +48,13 @@ from typing import Any
 import numpy as np
 from scipy.stats import t as student_t
 
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError, read_yaml, require_int, require_mapping
 
-from ..criteria import TOUCHDOWN_METRICS
-from ..log import write_atomic
-from .spec import TOP_KEYS, Campaign, parse_campaign
-from .stats import OUTCOMES, clopper_pearson
+from harness.verify.criteria import TOUCHDOWN_METRICS
+from harness.outputs.log import write_atomic
+from harness.campaign.spec import TOP_KEYS, Campaign, parse_campaign
+from harness.campaign.stats import OUTCOMES, clopper_pearson
 
 ENVELOPE_KEYS = (TOP_KEYS - {"runs"}) | {"seeds", "axes", "tolerances", "maps"}
 #: Default agreement tolerances on the paired JSBSim - linear touchdown differences.
@@ -63,7 +64,7 @@ MAX_SEEDS = 100_000
 
 #: Causes of a JSBSim run's departure from the linear model, in the order a run is assigned
 #: its one cause (the first that applies), with the rule. Thresholds are on the run's
-#: ``nonlinear_findings`` (harness/diagnostics.py) and touchdown details.
+#: ``nonlinear_findings`` (harness/verify/diagnostics.py) and touchdown details.
 CAUSES = {
     "stall_pitch_limit": "failed on stall, the pitch limits or a nose-gear-first contact",
     "idle_thrust_speedbrake": "speedbrake deployed, or throttle at idle > 1 s on the glideslope",
@@ -92,8 +93,8 @@ def load_envelope(path: str | Path, *, seeds: int | None = None) -> Campaign:
     Returns the :class:`~harness.campaign.spec.Campaign` that flies it, with the envelope's own
     settings in ``camp.resolved["envelope"]``.
     """
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="envelope", file=None, key="<envelope>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="envelope")
     raw = require_mapping(raw if raw is not None else {}, file=file, key="",
                           allowed=ENVELOPE_KEYS,
@@ -283,7 +284,7 @@ def wind_tolerance(camp: Campaign, cells: list[dict]) -> list[dict]:
 
 def finish_envelope(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
     """``envelope.json`` (every number), the maps and ``report.html`` from the records."""
-    from .envelope_report import write_envelope_report
+    from harness.campaign.envelope_report import write_envelope_report
 
     st = envelope_statistics(camp, records)
     env = camp.resolved["envelope"]

@@ -4,13 +4,16 @@ A campaign YAML::
 
     name: pid_linear_1000                      # default: the file's stem
     description: ...
-    base_scenario: ../scenarios/paper_fig4_pid_gust.yaml   # relative to the campaign file
+    base_scenario: paper_fig4_pid_gust         # a packaged name, or a path relative to the
+                                               # campaign file (linear_model.paths)
     runs: 1000                                 # dispersion draws (run indices 0..runs-1)
     seed: 20240601                             # campaign seed, int >= 0
     plants: [linear]                           # any of linear, jsbsim
     controllers:                               # compared on the same draws
       - {name: pid, type: pid, params: {}}
       - {name: dhp, type: dhp, params: {checkpoint: ...}, sim: {controller_period_s: 1.0}}
+                                               # checkpoint/schedule paths: relative to the
+                                               # campaign file (anchored for each run)
                                                # sim: per-controller overrides of the base's sim
       - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
                                                # flare, glideslope.aim_x_ft: the design's own
@@ -69,10 +72,12 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import CONTROLLER_PATH_PARAMS as PATH_PARAMS
+from linear_model.paths import anchored, resolve_path
 from linear_model.validation import (InputError, read_yaml, require_int, require_mapping,
                                      require_number)
 
-from ..scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
+from harness.scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
 
 TOP_KEYS = {"name", "description", "base_scenario", "runs", "seed", "plants", "controllers",
             "gust_model", "dispersions", "on_path", "outputs"}
@@ -242,10 +247,9 @@ class Campaign:
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
-        if "/" in raw["aircraft"] or raw["aircraft"].endswith((".yaml", ".yml")):
-            p = Path(raw["aircraft"])
-            raw["aircraft"] = str(p if p.is_absolute() else
-                                  (Path(self.base.file).parent / p).resolve())
+        # the base scenario's own paths, anchored at its file (linear_model.paths)
+        raw["aircraft"] = anchored(raw["aircraft"], kind="aircraft",
+                                   base_dir=Path(self.base.file).parent)
         for key, v in cell.items():
             if "." in key:
                 section, sub = key.split(".", 1)
@@ -337,8 +341,8 @@ def envelope_run_id(cell: int, index: int, controller: str, plant: str) -> str:
 
 def load_campaign(path: str | Path) -> Campaign:
     """Read and validate a campaign file (InputError naming the file and key)."""
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="campaign", file=None, key="<campaign>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="campaign")
     return parse_campaign(raw, file=file, base_dir=p.parent, stem=p.stem)
 
@@ -359,7 +363,7 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     bs = raw["base_scenario"]
     if not isinstance(bs, str) or not bs:
         raise InputError(file, "base_scenario", "a path to a scenario YAML file", bs)
-    bpath = Path(bs) if Path(bs).is_absolute() else base_dir / bs
+    bpath = resolve_path(bs, kind="scenario", file=file, key="base_scenario", base_dir=base_dir)
     if not bpath.is_file():
         raise InputError(file, "base_scenario", "an existing scenario file", str(bpath))
     r["base_scenario"] = str(bpath.resolve())
@@ -398,6 +402,10 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         params = c.get("params", {}) or {}
         if not isinstance(params, dict):
             raise InputError(file, f"{k}.params", "a mapping", params)
+        # paths in the campaign file are relative to it, not to the base scenario each run's
+        # scenario is anchored at (linear_model.paths)
+        params = {p: anchored(v, kind=PATH_PARAMS.get(p), base_dir=base_dir) if p in PATH_PARAMS
+                  else v for p, v in params.items()}
         sim = c.get("sim", {}) or {}
         require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
         # The flare law (and the aim point) belong to a design: per-controller overrides.
@@ -449,7 +457,7 @@ def axis_key_exists(key: str, base: Scenario) -> bool:
         return False
     section, sub = key.split(".")
     if section == "jsbsim":
-        from ..jsbsim_plant import JSBSIM_OPTION_DEFAULTS
+        from harness.jsbsim.plant import JSBSIM_OPTION_DEFAULTS
 
         return sub in JSBSIM_OPTION_DEFAULTS
     if section in ("controller", "sim", "outputs", "checks", "compare", "golden"):
@@ -509,8 +517,8 @@ def validate_up_front(camp: Campaign) -> None:
     value), with an error naming the campaign file and ``controllers[n]``, ``axes.<key>`` or
     ``dispersions.<key>``.
     """
-    from ..controllers import build_controller
-    from ..runner import check_flare_law, hold_steps
+    from harness.controllers import build_controller
+    from harness.runner import check_flare_law, hold_steps
 
     file = camp.file
     base_dir = Path(camp.base.file).parent
@@ -537,7 +545,7 @@ def validate_up_front(camp: Campaign) -> None:
         try:
             parse_scenario(raw, file=file, base_dir=base_dir)
             if plant == "jsbsim":
-                from ..jsbsim_plant import resolve_jsbsim_options
+                from harness.jsbsim.plant import resolve_jsbsim_options
 
                 resolve_jsbsim_options(raw["jsbsim"], scenario_file=file)
         except InputError as exc:
@@ -551,7 +559,7 @@ def validate_up_front(camp: Campaign) -> None:
                 raw, _, _ = camp.scenario_for(0, c0, plant, {**first, k: v})
                 check(raw, plant, f"axes.{k}", v)
     if "jsbsim" in camp.resolved["plants"] and not camp.axes:
-        from ..jsbsim_plant import resolve_jsbsim_options
+        from harness.jsbsim.plant import resolve_jsbsim_options
 
         resolve_jsbsim_options(camp.base.resolved["jsbsim"], scenario_file=camp.base.file)
     if not camp.dispersions:

@@ -24,11 +24,11 @@ Log metric vocabulary (:func:`log_metric`), computed from a log and its sidecar:
 
 A number as a limit means ``value <= limit``; ``[lo, hi]`` means ``lo <= value <= hi``.
 
-``compare: {tolerances: {name: value}}``: see :mod:`harness.compare`.
+``compare: {tolerances: {name: value}}``: see :mod:`harness.verify.compare`.
 
 ``golden:``: ``{<plant>: {file: PATH, tolerances: {signal: envelope}}}`` (PATH relative to the
 scenario file), or ``{file:, tolerances:}`` for the scenario's own plant. See
-:mod:`harness.golden`.
+:mod:`harness.verify.golden`.
 """
 
 from __future__ import annotations
@@ -40,12 +40,13 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError
 
-from .compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
+from harness.verify.compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
                       validate_tolerances)
-from .criteria import TOUCHDOWN_METRICS, resolve_criteria
-from .log import RunLog
+from harness.verify.criteria import TOUCHDOWN_METRICS, resolve_criteria
+from harness.outputs.log import RunLog
 
 PLANTS = ("linear", "jsbsim")
 STATS = ("max_abs", "rms", "max", "min")  # max_abs before max: prefix match order
@@ -186,7 +187,6 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
                              f"{default_plant!r})", spec)
         spec = {default_plant: spec}
     out = {}
-    base = Path(file).parent
     for plant, entry in spec.items():
         k = f"golden.{plant}"
         if plant not in PLANTS:
@@ -212,8 +212,8 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
                     or v < 0:
                 raise InputError(file, f"{k}.tolerances.{sig}", "a finite number >= 0", v)
             clean[sig] = float(v)
-        p = Path(entry["file"])
-        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p, clean)
+        out[plant] = GoldenSpec(plant, resolve_path(entry["file"], kind=None, file=file,
+                                                    key=f"{k}.file"), clean)
     return out
 
 
@@ -325,7 +325,7 @@ def run_verdict(scenario, logs: list[RunLog], comparison=None,
     made, ``comparison_error``, fails when the scenario has tolerances). Each outcome's ``name`` is
     ``<plant>::<item>`` or ``compare::<tolerance>``, the pytest plugin's item names.
     """
-    from .golden import check_golden
+    from harness.verify.golden import check_golden
 
     checks = parse_checks(scenario.resolved, file=scenario.file)
     out: list[CheckOutcome] = []

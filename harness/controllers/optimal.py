@@ -11,18 +11,19 @@
     retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
-    schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
-                                   # (harness.controllers_family), allow_model_mismatch beside it;
+    schedule: b737_gs_family       # optional: gains scheduled over a model family (an index)
+                                   # (harness.controllers.family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
 
 ``dhp`` params::
 
-    checkpoint: checkpoints/dhp_single_2p75   # a checkpoint directory; relative paths are
-                                              # resolved against the repository root
+    checkpoint: dhp_single_2p75               # a packaged checkpoint's name, or a checkpoint
+                                              # directory relative to the scenario file
+                                              # (linear_model.paths)
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
     design_trim: false                        # fly it on another trim, states converted to its
-                                              # design trim (harness.controllers_family)
+                                              # design trim (harness.controllers.family)
     max_rate_dps: null                        # elevator command rate limit, deg/s
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
@@ -43,14 +44,14 @@ from pathlib import Path
 from aircraft import Aircraft
 from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
 from linear_model.commands import FLARE_LAW_KEYS
-from linear_model.dhp.config import resolve
+from linear_model.paths import resolve_path
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
 from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
 from linear_model.signals import Controller
 from linear_model.validation import InputError, require_mapping, require_number
 
-from .autothrottle import RETARD_TIME_S
+from harness.jsbsim.autothrottle import RETARD_TIME_S
 
 _LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
              "max_rate_dps", "schedule", "allow_model_mismatch"}
@@ -85,7 +86,7 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
             raise InputError(scenario_file, key(extra[0]), "no incremental, speed or rate "
                              "option beside schedule: (the schedule is the plain LQR)",
                              params[extra[0]])
-        from .controllers_family import build_lqr_schedule
+        from harness.controllers.family import build_lqr_schedule
 
         try:
             return build_lqr_schedule(params["schedule"], dt, (a1, a2, a3), aircraft=aircraft,
@@ -152,7 +153,7 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
     for k, v in (("allow_model_mismatch", allow), ("allow_flare_mismatch", allow_flare)):
         if not isinstance(v, bool):
             raise InputError(scenario_file, f"controller.params.{k}", "true or false", v)
-    d = resolve(ck)
+    d = resolve_path(ck, kind="checkpoint", file=scenario_file, key="controller.params.checkpoint")
     if not ((d / TENSORS).is_file() and (d / META).is_file()):
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a directory with {TENSORS} and {META}", str(Path(ck)))
@@ -178,14 +179,15 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                          "no rate limit on a family or design_trim DHP (not implemented there)",
                          params["max_rate_dps"])
     if meta.get("kind") == "family":  # one network across the glideslope family
-        from .controllers_family import build_family_dhp
+        from harness.controllers.family import build_family_dhp
 
         ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
-                                allow=allow)
+                                allow=allow, ckpt_dir=d)
     elif design_trim:  # a single-model design flown away from its trim (issue 10)
-        from .controllers_family import build_design_trim_dhp
+        from harness.controllers.family import build_design_trim_dhp
 
-        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
+        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
+                                     ckpt_dir=d)
     else:
         dsn = meta.get("design") or {}
         retard = Retard(**dsn["retard"]) if dsn.get("retard") else None
@@ -238,7 +240,8 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
     if v not in ("measured", "model"):
         raise InputError(scenario_file, key("next_state"), "measured or model", v)
     opts["next_state"] = v
-    meta, nets = load(resolve(params["checkpoint"]))
+    meta, nets = load(resolve_path(params["checkpoint"], kind="checkpoint", file=scenario_file,
+                                   key="controller.params.checkpoint"))
     design = meta.get("design") or {}
     extra = [k for k in ("incremental", "speed") if design.get(k)]
     if extra:  # the online DHP adapts the eq. 3.7 problem; these add states it does not build
