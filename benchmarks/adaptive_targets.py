@@ -75,7 +75,8 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
         sd_fr = float(np.std([fr[i]["touchdown"][m] for i in both], ddof=1))
         se = float(np.std(d, ddof=1) / np.sqrt(len(d))) if len(d) > 1 else float("nan")
         res["linear_mean_rel_change"][m].update(
-            shift=float(np.mean(d)), frozen_std=sd_fr, shift_over_std=float(np.mean(d)) / sd_fr,
+            shift=float(np.mean(d)), frozen_std=sd_fr,
+            shift_over_std=float(np.mean(d)) / sd_fr if sd_fr > 0 else float("nan"),
             t=float(np.mean(d)) / se if se > 0 else float("nan"))
     f, a = res[frozen], res[adaptive]
     res["ratios"] = {
