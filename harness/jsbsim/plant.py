@@ -63,11 +63,11 @@ from linear_model.validation import (InputError, require_choice, require_int,
 
 from harness.jsbsim import fdm as fdm_mod
 from harness.jsbsim.autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
+from harness.jsbsim.initial import initial_conditions, place
 from harness.jsbsim.touchdown import GearLayout, TouchdownRecord, classify_gear
 from harness.plants import Contact, InitialState, PlantEvent, PlantState
 
 R2D = 180.0 / math.pi
-D2R = math.pi / 180.0
 DEFAULT_DT_S = 1.0 / 120.0
 
 #: The scenario's ``jsbsim:`` keys and their defaults (``dt_s: None`` = the aircraft file's
@@ -231,14 +231,36 @@ class JSBSimPlant:
     def reset(self, initial: InitialState) -> PlantState:
         """Fresh FDM, trim, place at ``initial`` (perturbations from the trim), t = 0.
 
+        One job per step, in this order: the model with its mass dispersion
+        (:meth:`_load`), the trim and the perturbation reference (:meth:`_trim`), the gear
+        layout (:meth:`_classify_gear`), the initial state (:meth:`_place`), the properties
+        the loop reads and writes (:meth:`_bind`), the wind and turbulence
+        (:meth:`_start_air`), the speed control (:meth:`_start_speed_control`), the elevator
+        limits (:meth:`_start_elevator`) and the touchdown bookkeeping (:meth:`_start_record`).
+
         Raises
         ------
         harness.jsbsim.fdm.TrimError
             JSBSim cannot trim at the condition (a setup error, not a flight outcome).
         """
         self.close()
-        ac, o = self.aircraft, self.options
-        cond = ac.condition
+        # Height reference: h_ft is the CG height AGL minus its resting-on-gear height.
+        h_cg_ft = initial.h_ft + self.cg_height_on_gear_ft
+        self._load()
+        self._trim(h_cg_ft)
+        self._classify_gear()
+        self._place(initial, h_cg_ft)
+        self._bind()
+        self._start_air()
+        self._start_speed_control()
+        self._start_elevator()
+        self._start_record()
+        self._update_state()
+        return self._state
+
+    def _load(self) -> None:
+        """A fresh ``FGFDMExec`` of the model, with the dispersed weight and CG if any."""
+        o = self.options
         fdm = fdm_mod.make_fdm(self.model_name, dt_s=self.dt_s)
         self.fdm = fdm
         self._pm = fdm.get_property_manager()
@@ -248,10 +270,13 @@ class JSBSimPlant:
             fdm_mod.set_mass_dispersion(
                 fdm, self.model_name, weight_delta_lbs=o["weight_delta_lbs"],
                 cg_delta_in=o["cg_delta_in"])
-        h_cg = initial.h_ft + self.cg_height_on_gear_ft
-        h_trim = h_cg if o["trim_height"] == "initial" else None
-        tr = fdm_mod.trim(fdm, cond, h_agl_ft=h_trim)
-        self.trim_result = tr
+
+    def _trim(self, h_cg_ft: float) -> None:
+        """Trim at the condition (at ``h_cg_ft`` with ``trim_height: initial``) and take the
+        perturbation reference (``alpha0``, ``theta0``, ``V``, throttle) from the trimmed state."""
+        fdm = self.fdm
+        h_trim = h_cg_ft if self.options["trim_height"] == "initial" else None
+        self.trim_result = fdm_mod.trim(fdm, self.aircraft.condition, h_agl_ft=h_trim)
         self.weight_lbs, self.cg_x_in = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
         # Reference from the trimmed state itself, so that zero perturbation maps to zero.
         self.alpha0_deg = math.atan2(fdm["velocities/w-fps"], fdm["velocities/u-fps"]) * R2D
@@ -262,29 +287,21 @@ class JSBSimPlant:
         self._thrust_nodes = [self._node(f"propulsion/engine[{i}]/thrust-lbs")
                               for i in range(n_eng)]
         self.throttle0 = sum(n.get_double_value() for n in self._thr_nodes) / max(n_eng, 1)
-        self.gear = classify_gear(fdm, self.model_name)
 
-        # Place the initial state: second run_ic, trimmed controls kept.
-        th = (self.theta0_deg + initial.dtheta_deg) * D2R
-        ai = (self.alpha0_deg + initial.dalpha_deg) * D2R
-        gi = th - ai
-        V, W = self.v_ref_fps, self.wind_fps
-        vg = W * math.cos(gi) + math.sqrt(V * V - (W * math.sin(gi)) ** 2)
-        fdm["ic/psi-true-deg"] = 0.0
-        fdm["ic/phi-deg"] = 0.0
-        fdm["ic/theta-rad"] = th
-        fdm["ic/vw-mag-fps"] = abs(W)
-        fdm["ic/vw-dir-deg"] = 0.0 if W >= 0.0 else 180.0
-        fdm["ic/u-fps"] = vg * math.cos(ai)
-        fdm["ic/v-fps"] = 0.0
-        fdm["ic/w-fps"] = vg * math.sin(ai)
-        fdm["ic/p-rad_sec"] = 0.0
-        fdm["ic/q-rad_sec"] = initial.q_dps * D2R
-        fdm["ic/r-rad_sec"] = 0.0
-        fdm["ic/h-agl-ft"] = h_cg
-        fdm.run_ic()
+    def _classify_gear(self) -> None:
+        """Main and nose units of the loaded model, for the touchdown logic."""
+        self.gear = classify_gear(self.fdm, self.model_name)
+
+    def _place(self, initial: InitialState, h_cg_ft: float) -> None:
+        """The initial state on top of the trim: a second ``run_ic``, trimmed controls kept."""
+        place(self.fdm, initial_conditions(
+            initial, alpha0_deg=self.alpha0_deg, theta0_deg=self.theta0_deg,
+            v_fps=self.v_ref_fps, wind_fps=self.wind_fps, h_cg_ft=h_cg_ft))
         self.x0_ft = float(initial.x_ft)
 
+    def _bind(self) -> None:
+        """The property nodes (and their bound getters) the loop reads and writes."""
+        fdm = self.fdm
         g = self._node
         self._run = fdm.run
         self._elev = g("fcs/elevator-cmd-norm")
@@ -316,8 +333,11 @@ class JSBSimPlant:
         self._tot_wind_n = g("atmosphere/total-wind-north-fps").get_double_value
         self._tot_wind_d = g("atmosphere/total-wind-down-fps").get_double_value
 
-        # Wind after the final run_ic (run_ic/do_trim reset it).
-        self._wind_n.set_double_value(W)
+    def _start_air(self) -> None:
+        """The constant wind (and JSBSim's Milspec turbulence if asked), after the final
+        ``run_ic`` (``run_ic`` and the trim reset the wind); the elevator at its trim."""
+        o, fdm = self.options, self.fdm
+        self._wind_n.set_double_value(self.wind_fps)
         self._wind_e.set_double_value(0.0)
         self._wind_d.set_double_value(0.0)
         if o["turbulence"] == "milspec":
@@ -327,26 +347,32 @@ class JSBSimPlant:
             fdm["atmosphere/turbulence/milspec/severity"] = o["milspec_severity"]
         self._elev.set_double_value(0.0)
 
-        # Speed control.
+    def _start_speed_control(self) -> None:
+        """Autothrottle (PI on airspeed, every ``at_period_s``) and speedbrake at the trim."""
+        o = self.options
         self._at_steps = max(1, round(o["at_period_s"] / self.dt_s))
         self._at_dt = self._at_steps * self.dt_s
         self._at_count = 0
         self.at = Autothrottle(self.v_ref_fps, self.throttle0, kp=o["at_kp_per_fps"],
                                ki=o["at_ki_per_fps_s"], retard_time_s=o["retard_time_s"])
         self._at_on = o["autothrottle"]
-        self.sb = Speedbrake(o["speedbrake"], self.v_ref_fps, cond.speedbrake_norm,
+        self.sb = Speedbrake(o["speedbrake"], self.v_ref_fps,
+                             self.aircraft.condition.speedbrake_norm,
                              margin_fps=o["speedbrake_margin_fps"])
         self._sb_last = self.sb.cmd
         self._sb_cmd.set_double_value(self.sb.cmd)
 
-        # Elevator limits on the perturbation, around the trimmed surface position.
-        e = ac.elevator
+    def _start_elevator(self) -> None:
+        """Limits on the perturbation ``de``, around the trimmed surface position."""
+        e, tr = self.aircraft.elevator, self.trim_result
         self._de_lo = e.min_deg - tr.elevator_deg
         self._de_hi = e.max_deg - tr.elevator_deg
         self._de_cur = 0.0
         self._sat = 0.0
         self._rate_sat = 0.0
 
+    def _start_record(self) -> None:
+        """Step count, mode, and the touchdown/bounce bookkeeping, cleared."""
         self._steps = 0
         self._flare = False
         self._mode = GLIDESLOPE
@@ -356,9 +382,7 @@ class JSBSimPlant:
         self._t_liftoff = 0.0
         self._bounce_counted = False
         self._failure: PlantEvent | None = None
-        self.td = TouchdownRecord(rollout_s=o["rollout_s"])
-        self._update_state()
-        return self._state
+        self.td = TouchdownRecord(rollout_s=self.options["rollout_s"])
 
     # ------------------------------------------------------------------ mode
     def set_mode(self, mode: str) -> None:
