@@ -56,7 +56,7 @@ def cmd_run(args) -> int:
     else:
         print(summary_table(rs.results))
         if rs.comparison is not None:
-            from harness.verify.compare import comparison_text
+            from harness.verify.compare.text import comparison_text
 
             print(comparison_text(rs.comparison))
         if rs.comparison_error:
@@ -74,8 +74,10 @@ def cmd_run(args) -> int:
 
 
 def cmd_compare(args) -> int:
-    from harness.verify.compare import (comparison_text, compare_logs, parse_tol_options,
-                          write_comparison_plot)
+    from harness.verify.compare.align import compare_logs
+    from harness.verify.compare.overlay import write_comparison_plot
+    from harness.verify.compare.text import comparison_text
+    from harness.verify.compare.tolerances import parse_tol_options
     from harness.outputs.log import load_log
 
     tols = parse_tol_options(args.tol)

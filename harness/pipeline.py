@@ -9,7 +9,10 @@ from pathlib import Path
 
 from linear_model.validation import InputError
 
-from harness.verify.compare import Comparison, comparison_text, compare_logs, write_overlay_plots
+from harness.verify.compare.align import compare_logs
+from harness.verify.compare.overlay import write_overlay_plots
+from harness.verify.compare.result import Comparison
+from harness.verify.compare.text import comparison_text
 from harness.outputs.log import csv_text, load_log, write_atomic, RunLog
 from harness.outputs.report import write_report
 

@@ -114,7 +114,7 @@ def get_log(config, scenario, plant: str):
 
 
 def get_comparison(config, scenario, plants: list[str]):
-    from harness.verify.compare import compare_logs
+    from harness.verify.compare.align import compare_logs
 
     cache = config.stash[_STATE]["compare"]
     key = str(Path(scenario.file).resolve())
@@ -200,7 +200,7 @@ class CheckItem(pytest.Item):
         sf = self.scenario_file
         sc = sf.scenario
         if self.kind == "compare":
-            from harness.verify.compare import judge_tolerance
+            from harness.verify.compare.tolerances import judge_tolerance
 
             c = get_comparison(self.config, sc, sf.checks.plants)
             v = judge_tolerance(c, self.name, self.arg)

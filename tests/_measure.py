@@ -32,7 +32,7 @@ def log(scenario: str, plant: str):
 
 @functools.lru_cache(maxsize=None)
 def comparison(scenario: str):
-    from harness.verify.compare import compare_logs
+    from harness.verify.compare.align import compare_logs
 
     return compare_logs(log(scenario, "linear"), log(scenario, "jsbsim"),
                         use_scenario_tolerances=False)

@@ -4,7 +4,7 @@
 # `command` the command that produces the numbers, and `numbers` what the suite re-measures:
 #   run: SCENARIO (+ plant, metric)   a scenario flown on a plant; metric from the scenario-check
 #                                     vocabulary (harness/verify/checks.py) or `outcome`
-#   compare: SCENARIO (+ metric)      linear vs JSBSim, a tolerance name of harness/verify/compare.py
+#   compare: SCENARIO (+ metric)      linear vs JSBSim, a tolerance name of harness/verify/compare/tolerances.py
 #   campaign: FILE (+ group, stat)    a committed campaign's statistics.json group, dotted stat
 #   call: module:function (+ key)     a function of scripts/ or tests/_measure.py, dotted key
 # Each number gives `printed` (the README's text, which must occur in `text`); it passes when

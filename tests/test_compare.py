@@ -4,7 +4,8 @@ from pathlib import Path
 
 import pytest
 
-from harness.verify.compare import compare_logs, flight_hash
+from harness.verify.compare.align import compare_logs
+from harness.verify.compare.identity import flight_hash
 from harness.outputs.log import RunLog, load_log
 from harness.pipeline import write_log
 from harness.runner import run

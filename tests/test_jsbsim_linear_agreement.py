@@ -8,7 +8,7 @@ Bounds are those figures x 1.5."""
 
 import pytest
 
-from harness.verify.compare import compare_logs
+from harness.verify.compare.align import compare_logs
 from harness.outputs.log import load_log
 from harness.pipeline import write_log
 from harness.runner import run

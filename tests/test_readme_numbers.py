@@ -53,7 +53,7 @@ def measure(entry: dict, num: dict):
 
         return log_metric(log, num["metric"])
     if "compare" in entry:
-        from harness.verify.compare import judge_tolerance
+        from harness.verify.compare.tolerances import judge_tolerance
 
         return judge_tolerance(_measure.comparison(entry["compare"]), num["metric"], 1e9).value
     if "campaign" in entry:

@@ -63,6 +63,7 @@ from linear_model.validation import (InputError, require_choice, require_int,
 
 from harness.jsbsim import fdm as fdm_mod
 from harness.jsbsim.autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
+from harness.jsbsim.columns import EXTRA_COLUMNS
 from harness.jsbsim.initial import initial_conditions, place
 from harness.jsbsim.touchdown import GearLayout, TouchdownRecord, classify_gear
 from harness.plants import Contact, InitialState, PlantEvent, PlantState
@@ -191,12 +192,7 @@ class JSBSimPlant:
     """
 
     name = "jsbsim"
-    extra_columns: tuple[str, ...] = (
-        "airspeed_fps", "ground_speed_fps", "alpha_aero_deg", "theta_deg", "gamma_deg",
-        "throttle_norm", "thrust_lbs", "speedbrake_norm", "elevator_pos_deg", "elevator_sat",
-        "elevator_rate_sat", "wow_main", "wow_nose", "gear_force_lbs", "main_gear_agl_ft",
-        "wind_north_fps", "wind_down_fps", "rollout_time_s",
-    )
+    extra_columns: tuple[str, ...] = EXTRA_COLUMNS
 
     def __init__(self, aircraft: Aircraft, options: dict, *, wind_fps: float = 0.0):
         self.aircraft = aircraft

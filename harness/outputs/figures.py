@@ -3,7 +3,7 @@
 ``autoland figure fig7 [--out DIR]`` flies each ``scenarios/paper_fig7_dhp_multi_*.yaml`` on
 the linear plant with its DHP controller and again with the LQR of section 3.3 (the same
 scenario, controller replaced), overlays all flight paths in one h-x plot and reports, per
-glideslope angle, the largest |h_DHP - h_LQR| along x (:func:`harness.verify.compare.compare_logs`).
+glideslope angle, the largest |h_DHP - h_LQR| along x (:func:`harness.verify.compare.align.compare_logs`).
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from harness.verify.compare import compare_logs  # noqa: E402
+from harness.verify.compare.align import compare_logs  # noqa: E402
 from harness.verify.criteria import X_TD_WINDOW_FT  # noqa: E402
 from harness.outputs.log import load_log, write_atomic  # noqa: E402
 from harness.pipeline import write_log  # noqa: E402

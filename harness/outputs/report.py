@@ -15,7 +15,9 @@ import math
 import tempfile
 from pathlib import Path
 
-from harness.verify.compare import Comparison, labelled_logs, log_events, overlay_signals, plant_label
+from harness.verify.compare.align import log_events
+from harness.verify.compare.overlay import labelled_logs, overlay_signals, plant_label
+from harness.verify.compare.result import Comparison
 from harness.outputs.log import RunLog, write_atomic
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:1100px}

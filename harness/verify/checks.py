@@ -42,8 +42,9 @@ import numpy as np
 
 from linear_model.validation import InputError
 
-from harness.verify.compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
-                      validate_tolerances)
+from harness.verify.compare.align import log_events
+from harness.verify.compare.tolerances import (DERIVED, KNOWN_SIGNALS, split_signal_segment,
+                                               validate_tolerances)
 from harness.verify.criteria import TOUCHDOWN_METRICS, resolve_criteria
 from harness.outputs.log import RunLog
 

@@ -1,7 +1,7 @@
 """Golden logs: a committed reference CSV per scenario and plant, with an envelope.
 
 The envelope check interpolates the run onto the golden log's ``x_ft`` samples (the x view of
-:mod:`harness.verify.compare`) and requires ``|run - golden| <= tolerance`` for every signal of the
+:mod:`harness.verify.compare.align`) and requires ``|run - golden| <= tolerance`` for every signal of the
 golden entry's ``tolerances`` over the overlapping range, and that the run covers at least
 :data:`MIN_COVERAGE` of the golden log's x span (a run that stops early leaves the envelope).
 
@@ -21,7 +21,8 @@ import numpy as np
 from linear_model.validation import InputError
 
 from harness.verify.checks import GoldenSpec, parse_golden
-from harness.verify.compare import DERIVED, increasing_mask
+from harness.verify.compare.align import increasing_mask
+from harness.verify.compare.tolerances import DERIVED
 from harness.verify.criteria import TOUCHDOWN_METRICS
 from harness.outputs.log import csv_text, load_log, sidecar_path, write_atomic, RunLog
 
