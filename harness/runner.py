@@ -136,9 +136,14 @@ class OneAircraft:
 
     @property
     def state(self) -> BatchState:
+        # One new buffer per call, its rows as the fields (views): the runner keeps the
+        # previous period's state, so nothing is overwritten in place.
         s = self.plant.state
-        return BatchState(*(None if getattr(s, f) is None else np.array([getattr(s, f)])
-                            for f in BatchState.__slots__))
+        v = np.array(((s.t_s,), (s.dalpha_deg,), (s.q_dps,), (s.dtheta_deg,), (s.x_ft,),
+                      (s.h_ft,), (s.hdot_fps,), (s.xdot_fps,), (s.de_deg,),
+                      (math.nan if s.airspeed_fps is None else s.airspeed_fps,)))
+        return BatchState(v[0], v[1], v[2], v[3], v[4], v[5], v[6], v[7], v[8],
+                          None if s.airspeed_fps is None else v[9])
 
     def rollout_complete(self, i: int) -> bool:
         return bool(self.plant.rollout_complete())
@@ -362,7 +367,8 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
         cmd_h, cmd_hd, cmd_mode = cmd.h_cmd_ft.copy(), cmd.hdot_cmd_fps.copy(), cmd.mode.copy()
         cmd_g = cmd.gamma_gs_deg.copy()
         k = 0
-        while live.any():
+        # np.count_nonzero: the truth of a small mask without the cost of ndarray.any/all.
+        while np.count_nonzero(live):
             t = k * period
             air = live & ~rolling
             if k >= n_max:
@@ -370,38 +376,50 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                     reason[ids[i]] = f"no touchdown within t_max_s = {r['sim']['t_max_s']} s"
                 live &= ~air
                 air[:] = False
-            if air.any():
+            # Every aircraft airborne (a single one until touchdown; a batch early on): the
+            # masked updates below are the new values themselves, so the masks are skipped.
+            all_air = np.count_nonzero(air) == air.size
+            if all_air or np.count_nonzero(air):
                 cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps, active=air)
-                if log:  # the command logged (held after touchdown)
+                if log and all_air:  # the command logged (held after touchdown)
+                    cmd_h, cmd_hd, cmd_mode, cmd_g = (cmd.h_cmd_ft, cmd.hdot_cmd_fps, cmd.mode,
+                                                      cmd.gamma_gs_deg)
+                elif log:
                     cmd_h = np.where(air, cmd.h_cmd_ft, cmd_h)
                     cmd_hd = np.where(air, cmd.hdot_cmd_fps, cmd_hd)
                     cmd_mode = np.where(air, cmd.mode, cmd_mode)
                     cmd_g = np.where(air, cmd.gamma_gs_deg, cmd_g)
                 if set_mode is not None:
-                    for i in np.flatnonzero(air & (cmd.mode != mode)):
-                        set_mode(str(cmd.mode[i]))
-                    mode = np.where(air, cmd.mode, mode)
+                    switch = air & (cmd.mode != mode)
+                    if np.count_nonzero(switch):
+                        for i in np.flatnonzero(switch):
+                            set_mode(str(cmd.mode[i]))
+                    mode = cmd.mode if all_air else np.where(air, cmd.mode, mode)
                 if k % hold == 0:
                     obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                       s.hdot_fps, s.xdot_fps, cmd, s.airspeed_fps)
-                    de_cmd = np.where(air, np.asarray(law(obs, hold * period), dtype=float),
-                                      de_cmd)
+                    de_new = np.array(law(obs, hold * period), dtype=float)  # a copy
+                    de_cmd = (de_new if all_air and de_new.shape == air.shape
+                              else np.where(air, de_new, de_cmd))
                 bad = air & ~np.isfinite(de_cmd)
-                for i in np.flatnonzero(bad):
-                    reason[ids[i]] = "controller output NaN/inf"
-                live &= ~bad
+                if np.count_nonzero(bad):
+                    for i in np.flatnonzero(bad):
+                        reason[ids[i]] = "controller output NaN/inf"
+                    live &= ~bad
+                    all_air = False
                 # max_de_step_deg: the largest command change between two airborne periods
                 # after the first STEP_AFTER_S (the push-over onto the path is left out).
-                airborne = air & live
                 if k >= 1 and (k - 1) * period >= STEP_AFTER_S - 1e-9:
-                    max_step = np.where(airborne, np.maximum(max_step, np.abs(de_cmd - last_de)),
-                                        max_step)
-                last_de = np.where(airborne, de_cmd, last_de)
+                    step = np.maximum(max_step, np.abs(de_cmd - last_de))
+                    max_step = step if all_air else np.where(air & live, step, max_step)
+                last_de = de_cmd if all_air else np.where(air & live, de_cmd, last_de)
             # After touchdown (rollout) the elevator is held and the air is calm.
             ug_k, wg_k = gusts.row(min(k, n_max))
-            ug_k = np.where(rolling, 0.0, ug_k)
-            wg_k = np.where(rolling, 0.0, wg_k)
-            max_de = np.where(live, np.maximum(max_de, np.abs(s.de_deg)), max_de)
+            if np.count_nonzero(rolling):
+                ug_k = np.where(rolling, 0.0, ug_k)
+                wg_k = np.where(rolling, 0.0, wg_k)
+            peak = np.maximum(max_de, np.abs(s.de_deg))
+            max_de = peak if all_air else np.where(live, peak, max_de)
             if log:
                 for i in np.flatnonzero(live):
                     rows[i].append(_row(s, i, de_cmd, cmd_h, cmd_hd, cmd_mode, cmd_g,
@@ -416,13 +434,20 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
                 if not rolling[i]:
                     contact[ids[i]] = c
                     rolling[i] = True
-            for i in np.flatnonzero(live & rolling):
-                if not has_rollout or plant.rollout_complete(i):
+            if np.count_nonzero(rolling):
+                for i in np.flatnonzero(live & rolling):
+                    if not has_rollout or plant.rollout_complete(i):
+                        live[i] = False
+            if live.size == 1:  # one aircraft: its reason is the test (no masks)
+                why = _diverged(s.one(0), stop) if live[0] and not rolling[0] else ""
+                if why:
+                    reason[ids[0]] = why
+                    live[0] = False
+            else:
+                div = live & ~rolling & _diverging(s, stop)
+                for i in np.flatnonzero(div):
+                    reason[ids[i]] = _diverged(s.one(i), stop)
                     live[i] = False
-            div = live & ~rolling & _diverging(s, stop)
-            for i in np.flatnonzero(div):
-                reason[ids[i]] = _diverged(s.one(i), stop)
-                live[i] = False
             if compact and live.size >= 64 and 2 * np.count_nonzero(live) <= live.size:
                 _keep_done(~live, ids, max_de, max_step, s, commands, final_max_de,
                            final_max_step, events_of)

@@ -52,6 +52,15 @@ def flare_law_difference(design: dict, flown: dict, *, rtol: float = 1e-9) -> st
     return None
 
 
+def _of_n(v, n: int) -> np.ndarray:
+    """``v`` as a float array of ``n``, for reading only: a scalar is broadcast (a read-only
+    view), an array that already is one is returned as it is (the runner's per-period
+    states: neither copy nor view)."""
+    if type(v) is np.ndarray and v.dtype == np.float64 and v.shape == (n,):
+        return v
+    return np.broadcast_to(np.asarray(v, dtype=float), (n,))
+
+
 def flare_command(k, sink_fps, tau_ft, x_f_ft, hdot_td_fps, x_ft):
     """``(h_cmd, dh_cmd/dx)`` of the eq. 2.2 flare, elementwise over arrays.
 
@@ -197,12 +206,14 @@ class CommandGenerator:
         ``active`` (batch): a boolean mask of the aircraft whose mode logic may advance (the
         others, landed or failed, keep their mode); default all.
         """
-        x = np.broadcast_to(np.asarray(x_ft, dtype=float), (self.n,))
-        h = np.broadcast_to(np.asarray(h_ft, dtype=float), (self.n,))
-        xdot = np.broadcast_to(np.asarray(xdot_fps, dtype=float), (self.n,))
+        n = self.n
+        x, h, xdot = _of_n(x_ft, n), _of_n(h_ft, n), _of_n(xdot_fps, n)
         free = ~self._in_flare if active is None else ~self._in_flare & active
         for j, change in enumerate(self._pending):
-            for i in np.flatnonzero(free & (self._next == j) & (h <= change.h_ft)):
+            switch = free & (self._next == j) & (h <= change.h_ft)
+            if not np.count_nonzero(switch):  # cheaper than ndarray.any on a few aircraft
+                continue
+            for i in np.flatnonzero(switch):
                 self._h_a[i] = self._h_a[i] - (x[i] - self._x_a[i]) * self._tan[i]
                 self._x_a[i] = x[i]
                 self._gamma[i] = change.gamma_deg
@@ -211,7 +222,8 @@ class CommandGenerator:
                 self._events[i].append((t_s, "glideslope_change", float(x[i]), float(h[i])))
         if self.flare_enabled:
             h_f = self.flare_height_ft(self._gamma)
-            for i in np.flatnonzero(free & (h <= h_f)):
+            engage = free & (h <= h_f)
+            for i in (np.flatnonzero(engage) if np.count_nonzero(engage) else ()):
                 law = FlareLaw(float(h_f[i]), self.hdot_td_fps, float(self._gamma[i]),
                                self.v_fps, x_f_ft=float(x[i]), tau_x_ft=self.tau_x_ft)
                 self._laws[i] = law
@@ -220,16 +232,22 @@ class CommandGenerator:
                 self._in_flare[i] = True
                 self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
         fl = self._in_flare
-        h_gs = self._h_a - (x - self._x_a) * self._tan
-        hd_gs = -self._tan * xdot
-        if fl.any():
+        n_fl = np.count_nonzero(fl)
+        if n_fl < n:
+            h_gs = self._h_a - (x - self._x_a) * self._tan
+            hd_gs = -self._tan * xdot
+        if n_fl == n:  # every aircraft in the flare (a single one, once it flares): no masks
+            h_cmd, dh_dx = flare_command(self._k, self._sink, self._tau, self._x_f,
+                                         self.hdot_td_fps, x)
+            hdot_cmd, tau = dh_dx * xdot, self._tau.copy()
+        elif n_fl:
             h_fl, dh_dx = flare_command(self._k, self._sink, self._tau, self._x_f,
                                         self.hdot_td_fps, x)
             h_cmd = np.where(fl, h_fl, h_gs)
             hdot_cmd = np.where(fl, dh_dx * xdot, hd_gs)
             tau = np.where(fl, self._tau, 0.0)
         else:
-            h_cmd, hdot_cmd, tau = h_gs, hd_gs, np.zeros(self.n)
+            h_cmd, hdot_cmd, tau = h_gs, hd_gs, np.zeros(n)
         if self._scalar:
             return Command(float(h_cmd[0]), float(hdot_cmd[0]), FLARE if fl[0] else GLIDESLOPE,
                            float(self._gamma[0]), float(tau[0]))
