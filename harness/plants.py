@@ -82,8 +82,13 @@ class BatchState:
     airspeed_fps: np.ndarray | None = None  # true airspeed (JSBSim); None: held at V (linear)
 
     def one(self, i: int) -> PlantState:
-        return PlantState(*(None if getattr(self, f) is None else float(getattr(self, f)[i])
-                            for f in PlantState.__slots__))
+        """Aircraft ``i``'s state (the runner's divergence test of a single aircraft, each
+        period: spelled out rather than a loop over the fields)."""
+        v = self.airspeed_fps
+        return PlantState(float(self.t_s[i]), float(self.dalpha_deg[i]), float(self.q_dps[i]),
+                          float(self.dtheta_deg[i]), float(self.x_ft[i]), float(self.h_ft[i]),
+                          float(self.hdot_fps[i]), float(self.xdot_fps[i]),
+                          float(self.de_deg[i]), None if v is None else float(v[i]))
 
 
 @dataclass
