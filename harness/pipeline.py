@@ -8,12 +8,13 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from linear_model.validation import InputError
+from linear_model.atomic import write_atomic
 
 from harness.verify.compare.align import compare_logs
 from harness.verify.compare.overlay import write_overlay_plots
 from harness.verify.compare.result import Comparison
 from harness.verify.compare.text import comparison_text
-from harness.outputs.log import csv_text, load_log, write_atomic, RunLog
+from harness.outputs.log import csv_text, load_log, RunLog
 from harness.outputs.report import write_report
 
 

@@ -49,9 +49,9 @@ import numpy as np
 from scipy.stats import t as student_t
 
 from linear_model.validation import InputError, read_yaml, require_int, require_mapping
+from linear_model.atomic import write_atomic
 
 from harness.verify.criteria import TOUCHDOWN_METRICS
-from harness.outputs.log import write_atomic
 from harness.campaign.spec import TOP_KEYS, Campaign, parse_campaign
 from harness.campaign.stats import OUTCOMES, clopper_pearson
 

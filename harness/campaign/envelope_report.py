@@ -11,7 +11,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harness.outputs.log import write_atomic
+from linear_model.atomic import write_atomic
+
 from harness.campaign.envelope import CAUSE_LABELS, CAUSES, verdict_rows
 from harness.campaign.report import _plt
 

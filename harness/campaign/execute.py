@@ -27,8 +27,8 @@ from pathlib import Path
 from typing import Any, Callable
 
 from linear_model.validation import InputError
+from linear_model.atomic import write_atomic
 
-from harness.outputs.log import write_atomic
 from harness.scenario import load_scenario, parse_scenario, scenario_hash
 from harness.campaign.spec import Campaign, Job
 

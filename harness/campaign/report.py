@@ -8,7 +8,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-from harness.outputs.log import write_atomic
+from linear_model.atomic import write_atomic
+
 from harness.campaign.stats import PERCENTILES
 
 HIST_METRICS = ("x_td_ft", "hdot_td_fps", "theta_td_deg", "xdot_td_fps")

@@ -14,7 +14,8 @@ from typing import Any
 import numpy as np
 from scipy.stats import beta
 
-from harness.outputs.log import write_atomic
+from linear_model.atomic import write_atomic
+
 from harness.campaign.spec import DISPERSION_KEYS
 
 #: Touchdown metrics summarised (xdot_td_fps is the ground speed).

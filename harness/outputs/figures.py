@@ -16,9 +16,11 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from linear_model.atomic import write_atomic  # noqa: E402
+
 from harness.verify.compare.align import compare_logs  # noqa: E402
 from harness.verify.criteria import X_TD_WINDOW_FT  # noqa: E402
-from harness.outputs.log import load_log, write_atomic  # noqa: E402
+from harness.outputs.log import load_log  # noqa: E402
 from harness.pipeline import write_log  # noqa: E402
 from harness.runner import run  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402

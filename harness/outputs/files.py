@@ -12,7 +12,9 @@ from typing import Any
 
 import numpy as np
 
-from harness.outputs.log import csv_text, write_atomic
+from linear_model.atomic import write_atomic
+
+from harness.outputs.log import csv_text
 from harness.runner import RunResult
 
 _PACKAGES = ("autoland", "numpy", "scipy", "torch", "jsbsim", "pyyaml", "matplotlib")

@@ -1,4 +1,5 @@
-"""Run logs: a CSV with units in the column names and a JSON sidecar, written atomically.
+"""Run logs: a CSV with units in the column names and a JSON sidecar (its text and its reader;
+the writers write it with :func:`linear_model.atomic.write_atomic`).
 
 Floats are written with ``repr`` (shortest round-trip form), so the same run gives a
 byte-identical CSV and the loader gets back exactly the numbers the run produced.
@@ -15,7 +16,6 @@ from typing import Any
 
 import numpy as np
 
-from linear_model.atomic import write_atomic  # noqa: F401  (re-exported for the writers)
 from linear_model.validation import InputError
 
 #: Columns every plant logs, in order. ``mode`` is text; everything else is a float.

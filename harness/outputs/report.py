@@ -15,10 +15,12 @@ import math
 import tempfile
 from pathlib import Path
 
+from linear_model.atomic import write_atomic
+
 from harness.verify.compare.align import log_events
 from harness.verify.compare.overlay import labelled_logs, overlay_signals, plant_label
 from harness.verify.compare.result import Comparison
-from harness.outputs.log import RunLog, write_atomic
+from harness.outputs.log import RunLog
 
 _CSS = """body{font-family:sans-serif;margin:2em;max-width:1100px}
 table{border-collapse:collapse;margin:0.5em 0 1.5em}

@@ -19,12 +19,13 @@ from pathlib import Path
 import numpy as np
 
 from linear_model.validation import InputError
+from linear_model.atomic import write_atomic
 
 from harness.verify.checks import GoldenSpec, parse_golden
 from harness.verify.compare.align import increasing_mask
 from harness.verify.compare.tolerances import DERIVED
 from harness.verify.criteria import TOUCHDOWN_METRICS
-from harness.outputs.log import csv_text, load_log, sidecar_path, write_atomic, RunLog
+from harness.outputs.log import csv_text, load_log, sidecar_path, RunLog
 
 MIN_COVERAGE = 0.95
 
