@@ -209,7 +209,9 @@ class CommandGenerator:
         n = self.n
         x, h, xdot = _of_n(x_ft, n), _of_n(h_ft, n), _of_n(xdot_fps, n)
         free = ~self._in_flare if active is None else ~self._in_flare & active
-        for j, change in enumerate(self._pending):
+        # No aircraft free to change mode (all in the flare or done): no mode logic at all.
+        any_free = np.count_nonzero(free) > 0
+        for j, change in enumerate(self._pending if any_free else ()):
             switch = free & (self._next == j) & (h <= change.h_ft)
             if not np.count_nonzero(switch):  # cheaper than ndarray.any on a few aircraft
                 continue
@@ -220,7 +222,7 @@ class CommandGenerator:
                 self._tan[i] = np.tan(np.radians(self._gamma[i]))
                 self._next[i] = j + 1
                 self._events[i].append((t_s, "glideslope_change", float(x[i]), float(h[i])))
-        if self.flare_enabled:
+        if self.flare_enabled and any_free:
             h_f = self.flare_height_ft(self._gamma)
             engage = free & (h <= h_f)
             for i in (np.flatnonzero(engage) if np.count_nonzero(engage) else ()):
