@@ -4,7 +4,7 @@
 # `command` the command that produces the numbers, and `numbers` what the suite re-measures:
 #   run: SCENARIO (+ plant, metric)   a scenario flown on a plant; metric from the scenario-check
 #                                     vocabulary (harness/verify/checks.py) or `outcome`
-#   compare: SCENARIO (+ metric)      linear vs JSBSim, a tolerance name of harness/verify/compare.py
+#   compare: SCENARIO (+ metric)      linear vs JSBSim, a tolerance name of harness/verify/compare/tolerances.py
 #   campaign: FILE (+ group, stat)    a committed campaign's statistics.json group, dotted stat
 #   call: module:function (+ key)     a function of scripts/ or tests/_measure.py, dotted key
 # Each number gives `printed` (the README's text, which must occur in `text`); it passes when
@@ -351,6 +351,12 @@ entries:
     slow: true
   - text: "| `autoland run scenarios/jsbsim_fig4_pid_gust.yaml --plant jsbsim --no-plots`"
     command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "loops (ratio 6.15 to 4.18, the back-to-back pair above). What remains, in the profile:"
+    command: python benchmarks/bench_jsbsim.py
     slow: true
   - text: "| `autoland envelope envelopes/paper_designs.yaml --workers 2` (9660 landings"
     command: autoland envelope envelopes/paper_designs.yaml --workers 2
