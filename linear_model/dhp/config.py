@@ -36,23 +36,14 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..validation import (
-    InputError,
-    read_yaml,
-    require_choice,
-    require_int,
-    require_mapping,
-    require_number,
-)
+from schemas import validate
+from schemas.training import Design, Training, TrainingConfig
+
+from ..validation import read_yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
-_TOP = {"aircraft", "output", "seed", "kind", "dt_s", "weights", "gamma_deg", "gamma_range_deg",
-        "flare", "network", "training", "design"}
-_TRAIN_INT = {"cycles": (1, 1000), "points": (100, 10_000_000), "horizon_steps": (5, 10000),
-              "flare_horizon_steps": (5, 10000), "tube": (0, 1000), "critic_sweeps": (1, 100),
-              "fit_iters": (1, 100000), "init_iters": (1, 100000), "threads": (1, 64),
-              "target_steps": (1, 1000)}
-DESIGN_DEFAULTS = {"speed": False, "retard_time_s": 8.0, "horizon_s": 10.0}
+#: The speed-design defaults (the schema's, :class:`schemas.training.Design`).
+DESIGN_DEFAULTS = Design().model_dump()
 
 
 @dataclass
@@ -79,11 +70,8 @@ class TrainConfig:
     design: dict = field(default_factory=lambda: dict(DESIGN_DEFAULTS))
 
     def t(self, key: str):
-        defaults = {"cycles": 30, "points": 1_000_000, "horizon_steps": 40,
-                    "flare_horizon_steps": 30, "tube": 20, "tube_sigma": 0.3, "critic_sweeps": 1,
-                    "fit_iters": 50, "init_iters": 100, "threads": 2, "l2": 1e-6,
-                    "critic_target": "eq39", "target_steps": 1}
-        return self.training.get(key, defaults[key])
+        """A ``training:`` setting: the file's, else the schema's default."""
+        return self.training[key] if key in self.training else Training.model_fields[key].default
 
 
 def resolve(path: str) -> Path:
@@ -92,97 +80,16 @@ def resolve(path: str) -> Path:
     return p if p.is_absolute() else REPO_ROOT / p
 
 
-def _hidden(v, file, key):
-    if not isinstance(v, list) or not all(isinstance(h, int) and not isinstance(h, bool)
-                                          and 1 <= h <= 1024 for h in v):
-        raise InputError(file, key, "a list of layer widths (integers 1..1024), [] for none", v)
-    return list(v)
-
-
 def load_config(path: str) -> TrainConfig:
     """Load and validate a training config; raises :class:`InputError` naming file and key."""
     file = str(path)
-    p = Path(path)
-    raw = read_yaml(p, what="training config")
-    require_mapping(raw, file=file, key="", allowed=_TOP, required={"aircraft", "output", "kind"})
-    for k in ("aircraft", "output"):
-        if not isinstance(raw[k], str) or not raw[k]:
-            raise InputError(file, k, "a path string", raw[k])
-    cfg = TrainConfig(file=file, aircraft=raw["aircraft"], output=raw["output"])
-    cfg.kind = require_choice(raw["kind"], file=file, key="kind",
-                              choices=("single", "multi", "family"))
-    cfg.seed = require_int(raw.get("seed", 0), file=file, key="seed", lo=0)
-    cfg.dt_s = require_number(raw.get("dt_s", 1.0), file=file, key="dt_s", lo=0.01, hi=5.0)
-    w = require_mapping(raw.get("weights", {}), file=file, key="weights",
-                        allowed={"a1", "a2", "a3", "a4"})
-    a = dict(zip(("a1", "a2", "a3"), cfg.weights), a4=None)
-    for k, v in w.items():
-        a[k] = require_number(v, file=file, key=f"weights.{k}", lo=0.0,
-                              lo_open=(k in ("a3", "a4")))
-    cfg.weights, cfg.a4 = (a["a1"], a["a2"], a["a3"]), a["a4"]
-    dsn = require_mapping(raw.get("design", {}), file=file, key="design",
-                          allowed=set(DESIGN_DEFAULTS))
-    if "speed" in dsn and not isinstance(dsn["speed"], bool):
-        raise InputError(file, "design.speed", "true or false", dsn["speed"])
-    cfg.design = dict(DESIGN_DEFAULTS, speed=dsn.get("speed", False))
-    for k, lo, hi in (("retard_time_s", 0.5, 60.0), ("horizon_s", 1.0, 1000.0)):
-        if k in dsn:
-            cfg.design[k] = require_number(dsn[k], file=file, key=f"design.{k}", lo=lo, hi=hi)
-    if "gamma_deg" in raw:
-        if cfg.kind != "single":
-            raise InputError(file, "gamma_deg", "only with kind: single", raw["gamma_deg"])
-        cfg.gamma_deg = require_number(raw["gamma_deg"], file=file, key="gamma_deg",
-                                       lo=0.5, hi=10.0)
-    if "gamma_range_deg" in raw:
-        g = raw["gamma_range_deg"]
-        if cfg.kind == "single" or not isinstance(g, list) or len(g) != 2:
-            raise InputError(file, "gamma_range_deg", "[lo, hi] with kind: multi or family", g)
-        lo = require_number(g[0], file=file, key="gamma_range_deg[0]", lo=0.5, hi=10.0)
-        hi = require_number(g[1], file=file, key="gamma_range_deg[1]", lo=lo, hi=10.0)
-        cfg.gamma_range_deg = (lo, hi)
-    fl = require_mapping(raw.get("flare", {}), file=file, key="flare",
-                         allowed={"h_f_ft", "hdot_td_fps", "tau_x_ft"})
-    if "tau_x_ft" in fl:
-        if "h_f_ft" in fl:
-            raise InputError(file, "flare.tau_x_ft", "either flare.h_f_ft or flare.tau_x_ft",
-                             "both")
-        cfg.tau_x_ft = require_number(fl["tau_x_ft"], file=file, key="flare.tau_x_ft", lo=100,
-                                      hi=10000)
-        cfg.h_f_ft = None
-    if "h_f_ft" in fl:
-        cfg.h_f_ft = require_number(fl["h_f_ft"], file=file, key="flare.h_f_ft", lo=5, hi=200)
-    if "hdot_td_fps" in fl:
-        cfg.hdot_td_fps = require_number(fl["hdot_td_fps"], file=file, key="flare.hdot_td_fps",
-                                         lo=-10.0, hi=0.0, hi_open=True)
-    net = require_mapping(raw.get("network", {}), file=file, key="network",
-                          allowed={"action_hidden", "critic_hidden", "linear_skip"})
-    if "action_hidden" in net:
-        cfg.action_hidden = _hidden(net["action_hidden"], file, "network.action_hidden")
-    if "critic_hidden" in net:
-        cfg.critic_hidden = _hidden(net["critic_hidden"], file, "network.critic_hidden")
-    if "linear_skip" in net:
-        if not isinstance(net["linear_skip"], bool):
-            raise InputError(file, "network.linear_skip", "true or false", net["linear_skip"])
-        cfg.linear_skip = net["linear_skip"]
-    tr = require_mapping(raw.get("training", {}), file=file, key="training",
-                         allowed=set(_TRAIN_INT) | {"tube_sigma", "l2", "critic_target"})
-    out = {}
-    for k, v in tr.items():
-        if k == "tube_sigma":
-            out[k] = require_number(v, file=file, key="training.tube_sigma", lo=0.0, hi=10.0)
-        elif k == "l2":
-            out[k] = require_number(v, file=file, key="training.l2", lo=0.0, hi=1.0)
-        elif k == "critic_target":
-            out[k] = require_choice(v, file=file, key="training.critic_target",
-                                    choices=("eq39", "full"))
-        else:
-            lo, hi = _TRAIN_INT[k]
-            out[k] = require_int(v, file=file, key=f"training.{k}", lo=lo, hi=hi)
-    cfg.training = out
-    if cfg.design["speed"] and cfg.tau_x_ft is None:
-        raise InputError(file, "flare.tau_x_ft", "a fixed flare distance constant with "
-                         "design.speed: true", None)
-    if cfg.t("target_steps") > 1 and cfg.t("critic_target") != "full":
-        raise InputError(file, "training.target_steps", "1 unless critic_target: full",
-                         cfg.t("target_steps"))
-    return cfg
+    raw = read_yaml(Path(path), what="training config")
+    m = validate(TrainingConfig, raw, file=file)
+    return TrainConfig(
+        file=file, aircraft=m.aircraft, output=m.output, seed=m.seed, kind=m.kind, dt_s=m.dt_s,
+        weights=(m.weights.a1, m.weights.a2, m.weights.a3), a4=m.weights.a4,
+        gamma_deg=m.gamma_deg, gamma_range_deg=tuple(m.gamma_range_deg),
+        h_f_ft=m.flare.h_f_ft, hdot_td_fps=m.flare.hdot_td_fps, tau_x_ft=m.flare.tau_x_ft,
+        action_hidden=list(m.network.action_hidden), critic_hidden=list(m.network.critic_hidden),
+        linear_skip=m.network.linear_skip,
+        training=m.training.model_dump(exclude_unset=True), design=m.design.model_dump())
