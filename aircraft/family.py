@@ -23,12 +23,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from linear_model.validation import InputError, read_yaml, require_mapping, require_number
+from linear_model.validation import InputError, read_yaml
+from schemas import validate
+from schemas.aircraft import FamilyFile
 
 from .model import Aircraft, load_aircraft
-
-_TOP = {"name", "jsbsim", "condition", "speedbrake_condition", "members"}
-
 
 @dataclass(frozen=True)
 class Member:
@@ -68,34 +67,9 @@ def load_family(path: str | Path) -> Family:
     p = Path(path)
     file = str(p)
     raw = read_yaml(p, what="aircraft family")
-    require_mapping(raw, file=file, key="", allowed=_TOP,
-                    required={"name", "jsbsim", "condition", "members"})
-    require_mapping(raw["jsbsim"], file=file, key="jsbsim", allowed={"model", "dt_s"},
-                    required={"model"})
-    require_mapping(raw["condition"], file=file, key="condition",
-                    allowed={"vt_fps", "h_agl_ft", "flaps_norm", "gear_down"},
-                    required={"vt_fps", "h_agl_ft"})
-    require_mapping(raw.get("speedbrake_condition", {}), file=file, key="speedbrake_condition",
-                    allowed={"speedbrake_norm", "alpha_max_deg"})
-    if not isinstance(raw["members"], list) or len(raw["members"]) < 2:
-        raise InputError(file, "members", "a list of at least two members", raw["members"])
-    members, last = [], -1.0
-    for i, m in enumerate(raw["members"]):
-        key = f"members[{i}]"
-        require_mapping(m, file=file, key=key, allowed={"gamma_deg", "file", "speedbrake"},
-                        required={"gamma_deg", "file"})
-        g = require_number(m["gamma_deg"], file=file, key=f"{key}.gamma_deg", lo=0.5, hi=10.0)
-        if g <= last:
-            raise InputError(file, f"{key}.gamma_deg", f"an angle above {last:g} (members in "
-                             "increasing order)", g)
-        if not isinstance(m["file"], str) or not m["file"].endswith(".yaml"):
-            raise InputError(file, f"{key}.file", "a .yaml file name", m["file"])
-        sb = m.get("speedbrake", False)
-        if not isinstance(sb, bool):
-            raise InputError(file, f"{key}.speedbrake", "true or false", sb)
-        members.append(Member(g, p.parent / m["file"], sb))
-        last = g
-    return Family(raw["name"], p, raw, tuple(members))
+    m = validate(FamilyFile, raw, file=file)
+    members = tuple(Member(e.gamma_deg, p.parent / e.file, e.speedbrake) for e in m.members)
+    return Family(m.name, p, raw, members)
 
 
 def member_header(fam: Family, m: Member) -> dict[str, Any]:

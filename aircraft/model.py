@@ -26,20 +26,9 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from linear_model.validation import (
-    InputError,
-    read_yaml,
-    require_mapping,
-    require_number,
-)
-
-DERIVATIVE_KEYS = ("Xu", "Xw", "Xq", "Zu", "Zw", "Zq", "Mu", "Mw", "Mq",
-                   "XdE", "ZdE", "MdE", "XdT", "ZdT", "MdT")
-OPTIONAL_DERIVATIVE_KEYS = ("Ztheta", "Xtheta", "Mtheta")
-
-_TOP = frozenset({"name", "description", "jsbsim", "condition", "trim", "derivatives",
-                  "elevator", "geometry", "provenance", "modes"})
-
+from linear_model.validation import read_yaml
+from schemas import validate
+from schemas.aircraft import AircraftFile
 
 @dataclass(frozen=True)
 class Condition:
@@ -103,22 +92,6 @@ class Aircraft:
         return d
 
 
-def _section(raw: dict, key: str, file: str, allowed: set[str], required: set[str]) -> dict:
-    return require_mapping(raw.get(key, {}), file=file, key=key, allowed=allowed, required=required)
-
-
-def _numbers(sec: dict, prefix: str, file: str,
-             **bounds: tuple[float | None, float | None]) -> dict:
-    out = {}
-    for k, v in sec.items():
-        if isinstance(v, bool) or k in ("gear_down",):
-            out[k] = v
-            continue
-        lo, hi = bounds.get(k, (None, None))
-        out[k] = require_number(v, file=file, key=f"{prefix}.{k}", lo=lo, hi=hi)
-    return out
-
-
 def load_aircraft(path: str | Path) -> Aircraft:
     """Load and validate an aircraft file.
 
@@ -128,68 +101,13 @@ def load_aircraft(path: str | Path) -> Aircraft:
         Missing file, YAML syntax error, unknown key, wrong type or unphysical value.
     """
     file = str(path)
-    p = Path(path)
-    raw = read_yaml(p, what="aircraft")
-    require_mapping(raw, file=file, key="", allowed=_TOP,
-                    required={"name", "condition", "trim", "derivatives", "elevator"})
-    if not isinstance(raw["name"], str):
-        raise InputError(file, "name", "a string", raw["name"])
-
-    cond = _section(raw, "condition", file,
-                    {"vt_fps", "h_agl_ft", "gamma_deg", "flaps_norm", "gear_down",
-                     "speedbrake_norm", "alpha_max_deg"}, {"vt_fps", "h_agl_ft"})
-    cond = _numbers(cond, "condition", file, vt_fps=(1.0, 2000.0), h_agl_ft=(0.0, 60000.0),
-                    gamma_deg=(-15.0, 15.0), flaps_norm=(0.0, 1.0), speedbrake_norm=(0.0, 1.0),
-                    alpha_max_deg=(1.0, 30.0))
-    if not isinstance(cond.get("gear_down", True), bool):
-        raise InputError(file, "condition.gear_down", "true or false", cond["gear_down"])
-
-    trim = _section(raw, "trim", file, {"alpha_deg", "theta_deg", "gamma_deg", "pitch_trim_norm",
-                                        "elevator_deg", "throttle_norm"},
-                    {"alpha_deg", "theta_deg", "gamma_deg"})
-    trim = _numbers(trim, "trim", file, alpha_deg=(-30.0, 30.0), theta_deg=(-45.0, 45.0),
-                    gamma_deg=(-15.0, 15.0), pitch_trim_norm=(-1.0, 1.0), throttle_norm=(0.0, 1.0))
-
-    der = require_mapping(raw["derivatives"], file=file, key="derivatives",
-                          allowed=set(DERIVATIVE_KEYS) | set(OPTIONAL_DERIVATIVE_KEYS),
-                          required=set(DERIVATIVE_KEYS))
-    der = {k: require_number(v, file=file, key=f"derivatives.{k}") for k, v in der.items()}
-    der.setdefault("Ztheta", 0.0)
-    der.setdefault("Mtheta", 0.0)
-
-    elev = _section(raw, "elevator", file, {"deg_per_norm", "sign", "min_deg", "max_deg",
-                                            "rate_limit_dps"}, {"deg_per_norm"})
-    elev = _numbers(elev, "elevator", file, deg_per_norm=(0.0, 90.0), min_deg=(-90.0, 0.0),
-                    max_deg=(0.0, 90.0), rate_limit_dps=(0.0, 1000.0))
-    if elev["deg_per_norm"] <= 0:
-        raise InputError(file, "elevator.deg_per_norm", "a number > 0", elev["deg_per_norm"])
-    if "sign" in elev and elev["sign"] not in (1, -1, 1.0, -1.0):
-        raise InputError(file, "elevator.sign", "1 or -1", elev["sign"])
-    if "sign" in elev:
-        elev["sign"] = int(elev["sign"])
-
-    geom = _section(raw, "geometry", file, {"cg_height_on_gear_ft"}, set())
-    geom = _numbers(geom, "geometry", file, cg_height_on_gear_ft=(0.0, 50.0))
-
-    jsb = raw.get("jsbsim")
-    if jsb is not None:
-        jsb = require_mapping(jsb, file=file, key="jsbsim", allowed={"model", "dt_s"},
-                              required={"model"})
-        if not isinstance(jsb["model"], str):
-            raise InputError(file, "jsbsim.model", "a JSBSim aircraft name", jsb["model"])
-        if "dt_s" in jsb:
-            require_number(jsb["dt_s"], file=file, key="jsbsim.dt_s", lo=0.0, hi=0.1, lo_open=True)
-
-    for key in ("provenance", "modes"):
-        if not isinstance(raw.get(key, {}), dict):
-            raise InputError(file, key, "a mapping", raw[key])
-    if not isinstance(raw.get("description", ""), str):
-        raise InputError(file, "description", "a string", raw["description"])
-
+    m = validate(AircraftFile, read_yaml(Path(path), what="aircraft"), file=file)
     return Aircraft(
-        name=raw["name"], path=file, condition=Condition(**cond), trim=TrimPoint(**trim),
-        derivatives=der, elevator=ElevatorMap(**elev),
-        cg_height_on_gear_ft=geom.get("cg_height_on_gear_ft", 0.0), jsbsim=jsb,
-        description=raw.get("description", ""), provenance=raw.get("provenance", {}),
-        modes=raw.get("modes", {}),
+        name=m.name, path=file, condition=Condition(**m.condition.model_dump()),
+        trim=TrimPoint(**m.trim.model_dump()),
+        derivatives=m.derivatives.model_dump(exclude_none=True),  # no Xtheta: -g cos(gamma0)
+        elevator=ElevatorMap(**m.elevator.model_dump()),
+        cg_height_on_gear_ft=m.geometry.cg_height_on_gear_ft,
+        jsbsim=None if m.jsbsim is None else m.jsbsim.model_dump(exclude_unset=True), description=m.description, provenance=m.provenance,
+        modes=m.modes,
     )
