@@ -34,9 +34,7 @@ Design
 
 from __future__ import annotations
 
-#: The flare retard's ramp to idle (s): the JSBSim plant's default and the retard the
-#: speed-flare design assumes (chosen by scripts/sweep_retard_time.py; see README).
-RETARD_TIME_S = 8.0
+from schemas.scenario import RETARD_TIME_S  # noqa: F401  (the one flare-retard default)
 
 
 class Autothrottle:

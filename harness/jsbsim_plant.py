@@ -58,11 +58,12 @@ import jsbsim
 
 from aircraft import Aircraft
 from linear_model.signals import FLARE, GLIDESLOPE
-from linear_model.validation import (InputError, require_choice, require_int,
-                                     require_mapping, require_number)
+from linear_model.validation import InputError, require_number
+from schemas import validate
+from schemas.scenario import JSBSimOptions
 
 from . import fdm as fdm_mod
-from .autothrottle import RETARD_TIME_S, Autothrottle, Speedbrake
+from .autothrottle import Autothrottle, Speedbrake
 from .jsbsim_touchdown import GearLayout, TouchdownRecord, classify_gear
 from .plants import Contact, InitialState, PlantEvent, PlantState
 
@@ -71,34 +72,8 @@ D2R = math.pi / 180.0
 DEFAULT_DT_S = 1.0 / 120.0
 
 #: The scenario's ``jsbsim:`` keys and their defaults (``dt_s: None`` = the aircraft file's
-#: ``jsbsim.dt_s``, else 1/120 s). Units are in the names.
-JSBSIM_OPTION_DEFAULTS: dict[str, Any] = {
-    "dt_s": None,                  # JSBSim integration step (s)
-    "trim_height": "condition",    # "condition" (file's h_agl_ft) | "initial" (IC height)
-    "autothrottle": True,          # PI airspeed hold; False holds the trimmed throttle
-    "at_kp_per_fps": 0.03,         # throttle per ft/s of airspeed error
-    "at_ki_per_fps_s": 0.005,      # throttle per (ft/s * s)
-    "at_period_s": 0.05,           # autothrottle / speedbrake update period (s)
-    "flare_retard": True,          # ramp the throttle to idle when the flare starts
-    "retard_time_s": RETARD_TIME_S,  # ramp duration (s): reaches idle near contact, see README
-    "speedbrake": "auto",          # "auto" | "on" | "off"
-    "speedbrake_margin_fps": 5.0,  # overspeed at idle that deploys it in "auto" (ft/s)
-    "ground_spoilers": False,      # deploy the ground spoilers at main-gear contact
-    "turbulence": "harness",       # "harness" (the runner's ug, wg) | "milspec" (JSBSim's, added)
-    "turbulence_seed": 0,          # atmosphere/randomseed for "milspec"
-    "milspec_w20_fps": 25.0,       # wind at 20 ft for "milspec" (ft/s): 25 light, 50 moderate
-    "milspec_severity": 3,         # "milspec" probability-of-exceedance index, 1..7
-    "rollout_s": 5.0,              # time the runner flies on after touchdown (s)
-    "bounce_min_s": 0.1,           # main gear airborne this long after touchdown = a bounce (s)
-    "alpha_max_deg": 14.0,         # stall: aero alpha above this while airborne (CLmax at 13.2)
-    "theta_min_deg": -20.0,        # excessive pitch: absolute theta below this
-    "theta_max_deg": 25.0,         # excessive pitch: absolute theta above this
-    "h_max_ft": 3000.0,            # h_ft above this: diverged
-    "weight_delta_lbs": 0.0,       # ballast added at the loaded CG before the trim (lbs)
-    "cg_delta_in": 0.0,            # CG shift aft before the trim (in), a weightless couple
-}
-
-_BOOLS = ("autothrottle", "flare_retard", "ground_spoilers")
+#: ``jsbsim.dt_s``, else 1/120 s): :class:`schemas.scenario.JSBSimOptions`'s.
+JSBSIM_OPTION_DEFAULTS: dict[str, Any] = JSBSimOptions().model_dump()
 
 
 def resolve_jsbsim_options(options: dict | None, *, scenario_file: str) -> dict[str, Any]:
@@ -110,38 +85,8 @@ def resolve_jsbsim_options(options: dict | None, *, scenario_file: str) -> dict[
         Unknown key, wrong type or out-of-range value, as
         ``InputError(scenario_file, "jsbsim.<key>", expected, found)``.
     """
-    f = scenario_file
     opts = {} if options is None else options
-    require_mapping(opts, file=f, key="jsbsim", allowed=set(JSBSIM_OPTION_DEFAULTS))
-    out = dict(JSBSIM_OPTION_DEFAULTS)
-    out.update(opts)
-    k = lambda name: f"jsbsim.{name}"  # noqa: E731
-    if out["dt_s"] is not None:
-        out["dt_s"] = require_number(out["dt_s"], file=f, key=k("dt_s"), lo=0.0, hi=0.05,
-                                     lo_open=True)
-    for name in _BOOLS:
-        if not isinstance(out[name], bool):
-            raise InputError(f, k(name), "true or false", out[name])
-    out["trim_height"] = require_choice(out["trim_height"], file=f, key=k("trim_height"),
-                                        choices=("initial", "condition"))
-    out["speedbrake"] = require_choice(out["speedbrake"], file=f, key=k("speedbrake"),
-                                       choices=("auto", "on", "off"))
-    out["turbulence"] = require_choice(out["turbulence"], file=f, key=k("turbulence"),
-                                       choices=("harness", "milspec"))
-    num = {"at_kp_per_fps": (0.0, 1.0, False), "at_ki_per_fps_s": (0.0, 1.0, False),
-           "at_period_s": (0.0, 1.0, True), "retard_time_s": (0.0, 60.0, False),
-           "speedbrake_margin_fps": (0.0, 100.0, False), "milspec_w20_fps": (0.0, 150.0, False),
-           "rollout_s": (0.0, 120.0, False), "bounce_min_s": (0.0, 10.0, False), "alpha_max_deg": (5.0, 40.0, False),
-           "theta_min_deg": (-90.0, 0.0, False), "theta_max_deg": (0.0, 90.0, False),
-           "h_max_ft": (10.0, 60000.0, False), "weight_delta_lbs": (-30000.0, 40000.0, False),
-           "cg_delta_in": (-40.0, 40.0, False)}
-    for name, (lo, hi, lo_open) in num.items():
-        out[name] = require_number(out[name], file=f, key=k(name), lo=lo, hi=hi, lo_open=lo_open)
-    out["turbulence_seed"] = require_int(out["turbulence_seed"], file=f, key=k("turbulence_seed"),
-                                         lo=0, hi=2**31 - 1)
-    out["milspec_severity"] = require_int(out["milspec_severity"], file=f,
-                                          key=k("milspec_severity"), lo=1, hi=7)
-    return out
+    return validate(JSBSimOptions, opts, file=scenario_file, key="jsbsim").model_dump()
 
 
 def build_jsbsim_plant(aircraft: Aircraft, options: dict | None, *, wind_fps: float,

@@ -7,6 +7,7 @@ from typing import Annotated, Literal
 from pydantic import Field, ValidationInfo, model_validator
 
 from ._base import Schema, fail
+from .scenario import RETARD_TIME_S
 
 Gamma = Annotated[float, Field(ge=0.5, le=10.0)]
 Width = Annotated[int, Field(ge=1, le=1024)]
@@ -23,8 +24,8 @@ class Weights(Schema):
 class Design(Schema):
     speed: bool = Field(False, description="the flare on the 6-state model with the throttle "
                         "retard (linear_model.lqr.speed_flare_problem)")
-    retard_time_s: float = Field(8.0, ge=0.5, le=60.0, description="the throttle retard the "
-                                 "speed design assumes")
+    retard_time_s: float = Field(RETARD_TIME_S, ge=0.5, le=60.0, description="the throttle "
+                                 "retard the speed design assumes")
     horizon_s: float = Field(10.0, ge=1.0, le=1000.0, description="discount horizon of the "
                              "speed flare")
 
