@@ -5,15 +5,13 @@ from __future__ import annotations
 from aircraft import Aircraft
 from linear_model.pid import PID_DEFAULTS, PIDController
 from linear_model.signals import Controller
-from linear_model.validation import require_mapping, require_number
+from schemas import validate
+from schemas.controllers import PIDParams
 
 
 def build_pid(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """The paper's PID baseline; every gain in :data:`linear_model.pid.PID_DEFAULTS` settable."""
-    require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed=set(PID_DEFAULTS))
-    gains = {k: require_number(v, file=scenario_file, key=f"controller.params.{k}", lo=0)
-             for k, v in params.items()}
+    gains = validate(PIDParams, params, file=scenario_file, key="controller.params").model_dump()
     return PIDController(v_fps=aircraft.condition.vt_fps, gamma0_deg=aircraft.trim.gamma_deg,
                          **gains)
 

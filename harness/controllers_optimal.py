@@ -46,73 +46,38 @@ from linear_model.commands import FLARE_LAW_KEYS
 from linear_model.dhp.config import resolve
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
-from linear_model.lqr import A1, A2, A3, LQRController, Retard, retard_for
+from linear_model.lqr import LQRController, Retard, retard_for
 from linear_model.signals import Controller
-from linear_model.validation import InputError, require_mapping, require_number
+from linear_model.validation import InputError
+from schemas import validate
+from schemas.controllers import AdaptiveParams, DHPParams, LQRParams
 
-from .autothrottle import RETARD_TIME_S
-
-_LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
-             "max_rate_dps", "schedule", "allow_model_mismatch"}
-
-
-def _max_rate(params: dict, file: str) -> float | None:
-    v = params.get("max_rate_dps")
-    return None if v is None else require_number(v, file=file,
-                                                 key="controller.params.max_rate_dps",
-                                                 lo=0.0, lo_open=True)
+PARAMS = "controller.params"
 
 
 def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """The section 3.3 LQR (glideslope + flare), see :class:`linear_model.lqr.LQRController`."""
-    params = params or {}
-    require_mapping(params, file=scenario_file, key="controller.params", allowed=_LQR_KEYS)
-    key = lambda k: f"controller.params.{k}"  # noqa: E731
-    a1 = require_number(params.get("a1", A1), file=scenario_file, key=key("a1"), lo=0.0)
-    a2 = require_number(params.get("a2", A2), file=scenario_file, key=key("a2"), lo=0.0)
-    a3 = require_number(params.get("a3", A3), file=scenario_file, key=key("a3"), lo=0.0,
-                        lo_open=True)
-    dt = require_number(params.get("dt_s", 1.0), file=scenario_file, key=key("dt_s"),
-                        lo=0.001, hi=5.0)
-    allow = params.get("allow_model_mismatch", False)
-    if not isinstance(allow, bool) or ("allow_model_mismatch" in params
-                                       and "schedule" not in params):
-        raise InputError(scenario_file, key("allow_model_mismatch"),
-                         "true or false, with schedule:", allow)
-    if "schedule" in params:  # gains scheduled over a model family (issue 10)
-        extra = sorted({"a4", "speed", "retard_time_s", "horizon_s", "max_rate_dps"} & set(params))
-        if extra:
-            raise InputError(scenario_file, key(extra[0]), "no incremental, speed or rate "
-                             "option beside schedule: (the schedule is the plain LQR)",
-                             params[extra[0]])
+    p = validate(LQRParams, params or {}, file=scenario_file, key=PARAMS)
+    weights = (p.a1, p.a2, p.a3)
+    if p.schedule is not None:  # gains scheduled over a model family (issue 10)
         from .controllers_family import build_lqr_schedule
 
         try:
-            return build_lqr_schedule(params["schedule"], dt, (a1, a2, a3), aircraft=aircraft,
-                                      scenario_file=scenario_file, allow=allow)
+            return build_lqr_schedule(p.schedule, p.dt_s, weights, aircraft=aircraft,
+                                      scenario_file=scenario_file, allow=p.allow_model_mismatch)
         except ValueError as exc:
-            raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
+            raise InputError(scenario_file, PARAMS, "a solvable LQR problem",
                              str(exc)) from None
-    a4 = params.get("a4")
-    if a4 is not None:
-        a4 = require_number(a4, file=scenario_file, key=key("a4"), lo=0.0, lo_open=True)
-    speed = params.get("speed", False)
-    if not isinstance(speed, bool):
-        raise InputError(scenario_file, key("speed"), "true or false", speed)
     spec = None
-    if speed:
-        rt = require_number(params.get("retard_time_s", RETARD_TIME_S), file=scenario_file,
-                            key=key("retard_time_s"), lo=0.5, hi=60.0)
-        hz = require_number(params.get("horizon_s", 10.0), file=scenario_file,
-                            key=key("horizon_s"), lo=1.0, hi=1000.0)
+    if p.speed:
         m6 = model_for_aircraft(aircraft, keep_speed=True)
-        spec = (m6, retard_for(m6, aircraft.trim.throttle_norm, time_s=rt), hz)
+        spec = (m6, retard_for(m6, aircraft.trim.throttle_norm, time_s=p.retard_time_s),
+                p.horizon_s)
     try:
-        ctrl = LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), a4, speed=spec)
+        ctrl = LQRController(model_for_aircraft(aircraft), p.dt_s, weights, p.a4, speed=spec)
     except ValueError as exc:
-        raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
-                         str(exc)) from None
-    ctrl.max_rate_dps = _max_rate(params, scenario_file)
+        raise InputError(scenario_file, PARAMS, "a solvable LQR problem", str(exc)) from None
+    ctrl.max_rate_dps = p.max_rate_dps
     return ctrl
 
 
@@ -139,19 +104,9 @@ def check_model(meta: dict, aircraft: Aircraft, *, file: str, allow: bool) -> No
 
 def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """A trained DHP controller from ``params['checkpoint']`` (see module docstring)."""
-    require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch",
-                             "design_trim", "max_rate_dps"},
-                    required={"checkpoint"})
-    ck = params["checkpoint"]
-    if not isinstance(ck, str) or not ck:
-        raise InputError(scenario_file, "controller.params.checkpoint",
-                         "a checkpoint directory path", ck)
-    allow, allow_flare = (params.get(k, False) for k in ("allow_model_mismatch",
-                                                         "allow_flare_mismatch"))
-    for k, v in (("allow_model_mismatch", allow), ("allow_flare_mismatch", allow_flare)):
-        if not isinstance(v, bool):
-            raise InputError(scenario_file, f"controller.params.{k}", "true or false", v)
+    p = validate(DHPParams, params, file=scenario_file, key=PARAMS)
+    ck, allow, allow_flare, design_trim = (p.checkpoint, p.allow_model_mismatch,
+                                           p.allow_flare_mismatch, p.design_trim)
     d = resolve(ck)
     if not ((d / TENSORS).is_file() and (d / META).is_file()):
         raise InputError(scenario_file, "controller.params.checkpoint",
@@ -162,10 +117,6 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, "controller.params.checkpoint",
                          "a readable autoland DHP checkpoint", f"{type(exc).__name__}: {exc}"
                          ) from None
-    design_trim = params.get("design_trim", False)
-    if not isinstance(design_trim, bool):
-        raise InputError(scenario_file, "controller.params.design_trim", "true or false",
-                         design_trim)
     if meta.get("kind") != "family" and not design_trim:
         check_model(meta, aircraft, file=scenario_file, allow=allow)
     flare = meta.get("flare") or {}
@@ -173,10 +124,10 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a checkpoint whose metadata states its flare law {FLARE_LAW_KEYS}",
                          f"{ck}: flare {flare}")
-    if (meta.get("kind") == "family" or design_trim) and "max_rate_dps" in params:
+    if (meta.get("kind") == "family" or design_trim) and p.max_rate_dps is not None:
         raise InputError(scenario_file, "controller.params.max_rate_dps",
                          "no rate limit on a family or design_trim DHP (not implemented there)",
-                         params["max_rate_dps"])
+                         p.max_rate_dps)
     if meta.get("kind") == "family":  # one network across the glideslope family
         from .controllers_family import build_family_dhp
 
@@ -194,7 +145,7 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                              with_gamma=(meta["kind"] == "multi"),
                              scales={m: meta["state_scaling"][m] for m in ("glideslope", "flare")},
                              incremental=bool(dsn.get("incremental")), retard=retard)
-        ctrl.max_rate_dps = _max_rate(params, scenario_file)
+        ctrl.max_rate_dps = p.max_rate_dps
     ctrl.flare_law = {k: flare[k] for k in FLARE_LAW_KEYS}
     ctrl.flare_law_source = ck
     ctrl.allow_flare_mismatch = allow_flare
@@ -205,36 +156,15 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
     """Online (incremental-model) DHP from a checkpoint, see :mod:`linear_model.dhp.adaptive`.
 
     ``params``: ``checkpoint`` and ``allow_model_mismatch`` as for ``dhp``, plus every key of
-    :data:`linear_model.dhp.adaptive.ADAPTIVE_DEFAULTS` (optional, validated here).
+    :class:`schemas.controllers.AdaptiveParams` (optional).
     """
-    from linear_model.dhp.adaptive import ADAPTIVE_DEFAULTS, LAYERS, MODES, AdaptiveDHPController
+    from linear_model.dhp.adaptive import AdaptiveDHPController
 
-    params = params or {}
-    require_mapping(params, file=scenario_file, key="controller.params",
-                    allowed={"checkpoint", "allow_model_mismatch", "allow_flare_mismatch"}
-                    | set(ADAPTIVE_DEFAULTS),
-                    required={"checkpoint"})
-    base = build_dhp({k: params[k] for k in ("checkpoint", "allow_model_mismatch",
-                                             "allow_flare_mismatch") if k in params},
+    p = validate(AdaptiveParams, params or {}, file=scenario_file, key=PARAMS)
+    base = build_dhp(p.model_dump(include=set(DHPParams.model_fields), exclude_unset=True),
                      aircraft=aircraft, scenario_file=scenario_file)
-    key = lambda k: f"controller.params.{k}"  # noqa: E731
-    num = lambda k, **b: require_number(params.get(k, ADAPTIVE_DEFAULTS[k]),  # noqa: E731
-                                        file=scenario_file, key=key(k), **b)
-    opts = {"forgetting": num("forgetting", lo=0.5, hi=1.0),
-            "rls_p0": num("rls_p0", lo=0.0, lo_open=True, hi=1e6),
-            "lr_critic": num("lr_critic", lo=0.0, hi=10.0),
-            "lr_action": num("lr_action", lo=0.0, hi=10.0)}
-    for k in ("max_step", "max_model_step", "model_bound", "critic_bound", "gain_bound",
-              "innovation_bound"):
-        opts[k] = num(k, lo=0.0, lo_open=True, hi=100.0)
-    for k, names in (("adapt_action", LAYERS), ("adapt_critic", LAYERS), ("adapt_modes", MODES)):
-        v = params.get(k, ADAPTIVE_DEFAULTS[k])
-        if not isinstance(v, list) or any(not isinstance(x, str) or x not in names for x in v) \
-                or len(set(v)) != len(v):
-            raise InputError(scenario_file, key(k), f"a list of distinct names from {list(names)}",
-                             v)
-        opts[k] = list(v)
-    meta, nets = load(resolve(params["checkpoint"]))
+    opts = p.model_dump(exclude=set(DHPParams.model_fields))
+    meta, nets = load(resolve(p.checkpoint))
     w, e = meta["weights"], aircraft.elevator
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,
                                  weights=(w["a1"], w["a2"], w["a3"]),

@@ -26,16 +26,12 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from schemas.controllers import PIDParams
+
 from .signals import Observation
 
-PID_DEFAULTS = {
-    "k_theta": 2.0,  # deg elevator per deg pitch error
-    "k_q": 2.0,  # deg elevator per deg/s pitch rate
-    "k_h": 0.3,  # deg pitch per ft height error
-    "k_i": 0.0,  # deg pitch per ft s (off: the flight-path feed-forward leaves no bias)
-    "k_hdot": 0.6,  # deg pitch per ft/s sink-rate error
-    "i_limit_deg": 5.0,
-}
+#: The PID gains and their defaults (units: :class:`schemas.controllers.PIDParams`).
+PID_DEFAULTS = PIDParams().model_dump()
 
 
 @dataclass

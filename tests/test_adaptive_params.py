@@ -26,11 +26,13 @@ def _fly(repo_root, **params):
     ({"checkpoint": CK, "lr_action": -0.1}, "controller.params.lr_action", -0.1),
     ({"checkpoint": CK, "model_bound": 0.0}, "controller.params.model_bound", 0.0),
     ({"checkpoint": CK, "rls_p0": float("nan")}, "controller.params.rls_p0", None),
-    ({"checkpoint": CK, "adapt_action": ["skip", "outptu"]}, "controller.params.adapt_action",
-     ["skip", "outptu"]),
+    ({"checkpoint": CK, "adapt_action": ["skip", "outptu"]},
+     "controller.params.adapt_action[1]", "outptu"),
+    ({"checkpoint": CK, "adapt_action": ["skip", "skip"]}, "controller.params.adapt_action",
+     ["skip", "skip"]),
     ({"checkpoint": CK, "adapt_critic": "skip"}, "controller.params.adapt_critic", "skip"),
-    ({"checkpoint": CK, "adapt_modes": ["approach"]}, "controller.params.adapt_modes",
-     ["approach"]),
+    ({"checkpoint": CK, "adapt_modes": ["approach"]}, "controller.params.adapt_modes[0]",
+     "approach"),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):

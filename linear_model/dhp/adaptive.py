@@ -53,10 +53,13 @@ No randomness: the same observations give bit-identical outputs.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from schemas.controllers import ADAPTIVE_OPTIONS, AdaptiveParams
 
 from ..dynamics import LongitudinalModel
 from ..lqr import error_state, flare_problem, glideslope_problem
@@ -65,25 +68,11 @@ from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
 
 ON, FROZEN, FALLBACK = 0, 1, 2
 STATE_NAMES = {ON: "on", FROZEN: "frozen", FALLBACK: "fallback"}
-LAYERS = ("hidden", "output", "skip")
 
-#: Defaults of the ``dhp_adaptive`` options (README "Online adaptation").
-ADAPTIVE_DEFAULTS = {
-    "forgetting": 0.98,        # RLS forgetting factor f (0 < f <= 1)
-    "rls_p0": 1.0,             # initial RLS covariance (scaled units), P0 = p0 I
-    "lr_critic": 0.01,         # critic gradient step
-    "lr_action": 0.01,         # action gradient step
-    "max_step": 0.02,          # per-step parameter change / ||w0|| (each network)
-    "max_model_step": 0.05,    # per-step model change / ||Theta_0||
-    "model_bound": 0.5,        # supervisor: ||G - B|| / ||B||
-    "critic_bound": 0.5,       # supervisor: ||w_c - w_c0|| / ||w_c0||
-    "gain_bound": 0.5,         # fallback: ||k - k0|| / ||k0|| at the current state
-    "innovation_bound": 2.0,   # supervisor: ||dz - dz_pred|| / ||dz_pred||, twice in a row
-    "adapt_action": ["output", "skip"],   # layers of the action that adapt
-    "adapt_critic": ["output", "skip"],   # layers of the critic that adapt
-    "adapt_modes": ["glideslope", "flare"],  # modes whose networks adapt
-}
-MODES = ("glideslope", "flare")
+#: Defaults of the ``dhp_adaptive`` options (README "Online adaptation"; meaning and bounds:
+#: :class:`schemas.controllers.AdaptiveParams`).
+ADAPTIVE_DEFAULTS = {k: copy.deepcopy(AdaptiveParams.model_fields[k].default)
+                     for k in ADAPTIVE_OPTIONS}
 
 
 class NumpyMLP:
@@ -129,7 +118,7 @@ class NumpyMLP:
         return new
 
     def layer_mask(self, layers) -> np.ndarray:
-        """1 on the parameters of ``layers`` (names in :data:`LAYERS`), 0 elsewhere."""
+        """1 on the parameters of ``layers`` (names in :data:`schemas.controllers.LAYERS`), 0 elsewhere."""
         mask, i = np.zeros_like(self.w), 0
         for j, s in enumerate(self.shapes):
             n = int(np.prod(s))
