@@ -41,6 +41,8 @@ from typing import Any
 import numpy as np
 
 from linear_model.validation import InputError
+from schemas import validate
+from schemas.checks import ChecksBlock, CompareBlock, GoldenEntry, GoldenPerPlant, LimitMap
 
 from .compare import (DERIVED, KNOWN_SIGNALS, log_events, split_signal_segment,
                       validate_tolerances)
@@ -52,8 +54,6 @@ STATS = ("max_abs", "rms", "max", "min")  # max_abs before max: prefix match ord
 EVENT_METRICS = {"t_flare_s": ("flare", "t_s"), "x_flare_ft": ("flare", "x_ft"),
                  "t_glideslope_change_s": ("glideslope_change", "t_s"),
                  "x_glideslope_change_ft": ("glideslope_change", "x_ft")}
-CHECK_KEYS = {"plants", "criteria", "limits", "compare", "slow"} | set(PLANTS)
-PLANT_KEYS = {"criteria", "limits"}
 METRIC_HELP = (f"a touchdown metric {list(TOUCHDOWN_METRICS[:5])}, {list(EVENT_METRICS)}, or "
                "<max_abs|rms|max|min>_<signal>[_glideslope|_flare]")
 
@@ -143,26 +143,19 @@ class GoldenSpec:
 
 
 def _limits(spec: Any, *, file: str, key: str) -> dict[str, Limit]:
+    """``metric: max`` / ``metric: [lo, hi]`` (sense: :class:`schemas.checks.LimitMap`), each
+    metric of the vocabulary (:func:`parse_metric`)."""
     if spec is None:
         return {}
-    if not isinstance(spec, dict):
-        raise InputError(file, key, "a mapping metric: limit", spec)
+    validate(LimitMap, spec, file=file, key=key)
     out = {}
     for m, lim in spec.items():
-        k = f"{key}.{m}"
         try:
-            parse_metric(str(m))
+            parse_metric(m)
         except ValueError:
-            raise InputError(file, k, METRIC_HELP, "unknown metric") from None
-
-        def num(v):
-            return (not isinstance(v, bool) and isinstance(v, (int, float)) and math.isfinite(v))
-        if num(lim):
-            out[str(m)] = Limit(str(m), None, float(lim))
-        elif isinstance(lim, list) and len(lim) == 2 and all(map(num, lim)) and lim[0] <= lim[1]:
-            out[str(m)] = Limit(str(m), float(lim[0]), float(lim[1]))
-        else:
-            raise InputError(file, k, "a number (upper bound) or [lo, hi] with lo <= hi", lim)
+            raise InputError(file, f"{key}.{m}", METRIC_HELP, "unknown metric") from None
+        out[m] = (Limit(m, float(lim[0]), float(lim[1])) if isinstance(lim, list)
+                  else Limit(m, None, float(lim)))
     return out
 
 
@@ -175,7 +168,8 @@ def _criteria(spec: Any, scenario_criteria: Any, *, file: str, key: str):
 
 
 def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, GoldenSpec]:
-    """Validate a ``golden:`` entry; paths resolved relative to the scenario file."""
+    """Validate a ``golden:`` entry (:class:`schemas.checks.GoldenEntry` per plant); paths
+    resolved relative to the scenario file."""
     if spec is None:
         return {}
     if not isinstance(spec, dict):
@@ -184,36 +178,21 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
         if default_plant not in PLANTS:
             raise InputError(file, "golden", "a mapping per plant (the scenario's plant is "
                              f"{default_plant!r})", spec)
-        spec = {default_plant: spec}
+        entries = {default_plant: validate(GoldenEntry, spec, file=file, key="golden")}
+    else:
+        per = validate(GoldenPerPlant, spec, file=file, key="golden")
+        entries = {p: getattr(per, p) for p in spec if getattr(per, p) is not None}
     out = {}
     base = Path(file).parent
-    for plant, entry in spec.items():
-        k = f"golden.{plant}"
-        if plant not in PLANTS:
-            raise InputError(file, k, f"a plant name, one of {list(PLANTS)}", plant)
-        if not isinstance(entry, dict) or set(entry) - {"file", "tolerances"} \
-                or "file" not in entry:
-            raise InputError(file, k, "a mapping {file: PATH, tolerances: {signal: value}}",
-                             entry)
-        if not isinstance(entry["file"], str) or not entry["file"]:
-            raise InputError(file, f"{k}.file", "a path relative to the scenario file",
-                             entry["file"])
-        tols = entry.get("tolerances") or {}
-        if not isinstance(tols, dict) or not tols:
-            raise InputError(file, f"{k}.tolerances", "a non-empty mapping signal: envelope",
-                             tols)
-        clean = {}
-        for sig, v in tols.items():
+    for plant, entry in entries.items():
+        for sig in entry.tolerances:
             if sig not in KNOWN_SIGNALS and sig not in TOUCHDOWN_METRICS:
-                raise InputError(file, f"{k}.tolerances.{sig}",
+                raise InputError(file, f"golden.{plant}.tolerances.{sig}",
                                  "a log signal (e.g. h_ft, de_deg, dtheta_deg) or a touchdown "
                                  f"metric {list(TOUCHDOWN_METRICS[:5])}", "unknown metric")
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) \
-                    or v < 0:
-                raise InputError(file, f"{k}.tolerances.{sig}", "a finite number >= 0", v)
-            clean[sig] = float(v)
-        p = Path(entry["file"])
-        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p, clean)
+        p = Path(entry.file)
+        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p,
+                                {k: float(v) for k, v in entry.tolerances.items()})
     return out
 
 
@@ -221,59 +200,44 @@ def parse_compare_block(spec: Any, *, file: str) -> dict[str, float]:
     """The scenario's ``compare:`` block -> its tolerances."""
     if not spec:
         return {}
-    if not isinstance(spec, dict) or set(spec) - {"tolerances"}:
-        raise InputError(file, "compare", "a mapping {tolerances: {name: value}}", spec)
-    return validate_tolerances(spec.get("tolerances"), file=file, key="compare.tolerances")
+    block = validate(CompareBlock, spec, file=file, key="compare")
+    return validate_tolerances(block.tolerances, file=file, key="compare.tolerances")
 
 
 def parse_checks(resolved: dict, *, file: str) -> ScenarioChecks:
-    """Validate the ``checks:``, ``compare:`` and ``golden:`` blocks of a resolved scenario."""
+    """Validate the ``checks:``, ``compare:`` and ``golden:`` blocks of a resolved scenario
+    (shape and sense: :class:`schemas.checks.ChecksBlock`; metric names here)."""
     compare_tols = parse_compare_block(resolved.get("compare"), file=file)
-    c = resolved.get("checks") or {}
-    if not isinstance(c, dict):
-        raise InputError(file, "checks", "a mapping", c)
-    unknown = set(c) - CHECK_KEYS
-    if unknown:
-        raise InputError(file, f"checks.{sorted(unknown)[0]}", f"one of {sorted(CHECK_KEYS)}",
-                         "unknown key")
+    c = validate(ChecksBlock, resolved.get("checks") or {}, file=file, key="checks")
     plant = resolved.get("plant", "linear")
-    plants = c.get("plants", list(PLANTS) if plant == "both" else [plant])
-    if isinstance(plants, str):
-        plants = list(PLANTS) if plants == "both" else [plants]
-    if not isinstance(plants, list) or not plants or any(p not in PLANTS for p in plants) \
-            or len(set(plants)) != len(plants):
-        raise InputError(file, "checks.plants", f"a list of distinct plants from {list(PLANTS)}",
-                         plants)
-    base_crit = _criteria(c.get("criteria"), resolved.get("criteria"), file=file,
+    plants = c.plants if "plants" in c.model_fields_set else (
+        list(PLANTS) if plant == "both" else [plant])
+    base_crit = _criteria(c.criteria, resolved.get("criteria"), file=file,
                           key="checks.criteria")
-    base_lim = _limits(c.get("limits"), file=file, key="checks.limits")
+    base_lim = _limits(c.limits, file=file, key="checks.limits")
     per_plant = {}
     for p in plants:
-        over = c.get(p) or {}
-        if not isinstance(over, dict) or set(over) - PLANT_KEYS:
-            raise InputError(file, f"checks.{p}", "a mapping with keys criteria, limits", over)
-        crit = (_criteria(over["criteria"], resolved.get("criteria"), file=file,
-                          key=f"checks.{p}.criteria") if "criteria" in over else base_crit)
+        over = getattr(c, p)
+        crit = (_criteria(over.criteria, resolved.get("criteria"), file=file,
+                          key=f"checks.{p}.criteria")
+                if over is not None and "criteria" in over.model_fields_set else base_crit)
         lim = dict(base_lim)
-        lim.update(_limits(over.get("limits"), file=file, key=f"checks.{p}.limits"))
+        if over is not None:
+            lim.update(_limits(over.limits, file=file, key=f"checks.{p}.limits"))
         per_plant[p] = PlantChecks(crit, lim)
-    comp = c.get("compare")
-    if comp is None or comp is False:
+    if c.compare is None or c.compare is False:
         comp_tols = {}
-    elif comp is True:
+    elif c.compare is True:
         comp_tols = dict(compare_tols)
         if not comp_tols:
             raise InputError(file, "checks.compare", "tolerances in the compare: block "
-                             "(compare: {tolerances: ...}) or a mapping here", comp)
+                             "(compare: {tolerances: ...}) or a mapping here", c.compare)
     else:
-        comp_tols = validate_tolerances(comp, file=file, key="checks.compare")
+        comp_tols = validate_tolerances(c.compare, file=file, key="checks.compare")
     if comp_tols and len(plants) != 2:
         raise InputError(file, "checks.plants", "two plants for the compare checks", plants)
-    slow = c.get("slow", False)
-    if not isinstance(slow, bool):
-        raise InputError(file, "checks.slow", "true or false", slow)
     golden = parse_golden(resolved.get("golden"), plant, file=file)
-    return ScenarioChecks(plants, per_plant, comp_tols, slow, golden)
+    return ScenarioChecks(plants, per_plant, comp_tols, c.slow, golden)
 
 
 def validate_blocks(scenario) -> ScenarioChecks:

@@ -51,6 +51,8 @@ import numpy as np
 
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
+from schemas import validate
+from schemas.checks import ToleranceMap
 
 from .criteria import TOUCHDOWN_METRICS
 from .log import CORE_COLUMNS, TEXT_COLUMNS, RunLog
@@ -116,22 +118,19 @@ TOLERANCE_HELP = ("rms_<signal>[_glideslope|_flare], max_<signal>[_...], a touch
 
 def validate_tolerances(tols: Any, *, file: str, key: str,
                         signals: tuple[str, ...] = KNOWN_SIGNALS) -> dict[str, float]:
-    """Check a tolerance mapping ``name: value > = 0``; InputError names file and key."""
+    """Check a tolerance mapping ``name: value`` (sense: :class:`schemas.checks.ToleranceMap`,
+    names: :func:`parse_tolerance_name`); InputError names file and key."""
     if tols is None:
         return {}
     if not isinstance(tols, dict):
         raise InputError(file, key, "a mapping name: tolerance", tols)
-    out = {}
-    for name, val in tols.items():
+    validate(ToleranceMap, tols, file=file, key=key)
+    for name in tols:
         try:
             parse_tolerance_name(str(name), signals)
         except ValueError:
             raise InputError(file, f"{key}.{name}", TOLERANCE_HELP, "unknown metric") from None
-        if isinstance(val, bool) or not isinstance(val, (int, float)) or not math.isfinite(val) \
-                or val < 0:
-            raise InputError(file, f"{key}.{name}", "a finite number >= 0", val)
-        out[str(name)] = float(val)
-    return out
+    return {str(name): float(val) for name, val in tols.items()}
 
 
 def parse_tol_options(items: list[str] | None) -> dict[str, float]:

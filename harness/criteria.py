@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 
 from linear_model.validation import InputError
+from schemas import validate
+from schemas.checks import CriteriaRanges
 
 from .plants import Contact
 
@@ -50,17 +52,11 @@ def resolve_criteria(spec, *, file: str, key: str = "criteria") -> dict[str, tup
         return dict(CRITERIA_SETS[spec])
     if not isinstance(spec, dict) or not spec:
         raise InputError(file, key, "a criteria set name or a mapping metric: [lo, hi]", spec)
-    out = {}
-    for m, lim in spec.items():
+    for m in spec:
         if m not in METRICS:
             raise InputError(file, f"{key}.{m}", f"one of {list(METRICS)}", "unknown metric")
-        ok = (isinstance(lim, list) and len(lim) == 2
-              and all(isinstance(v, (int, float)) and not isinstance(v, bool)
-                      and math.isfinite(v) for v in lim) and lim[0] <= lim[1])
-        if not ok:
-            raise InputError(file, f"{key}.{m}", "[lo, hi] with lo <= hi", lim)
-        out[m] = (float(lim[0]), float(lim[1]))
-    return out
+    validate(CriteriaRanges, spec, file=file, key=key)  # [lo, hi], lo <= hi, plausible size
+    return {m: (float(lo), float(hi)) for m, (lo, hi) in spec.items()}
 
 
 def judge(metrics: dict[str, float] | None, criteria: dict[str, tuple[float, float]]) -> dict:

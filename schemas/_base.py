@@ -23,7 +23,7 @@ import typing
 from typing import Any, Literal, TypeVar, Union
 
 import annotated_types as at
-from pydantic import BaseModel, ConfigDict, ValidationError
+from pydantic import BaseModel, ConfigDict, RootModel, ValidationError
 from pydantic.fields import FieldInfo
 from pydantic_core import PydanticCustomError, PydanticUndefined
 
@@ -129,6 +129,8 @@ def _resolve(model: type[BaseModel], loc: tuple) -> tuple[Any, Any, list, Any]:
     parts: list = []
     for seg in loc:
         tp, _ = _unwrap(tp)
+        if isinstance(tp, type) and issubclass(tp, RootModel):
+            tp, _ = _unwrap(tp.model_fields["root"].annotation)
         if _is_union(tp):
             members = _non_none(tp)
             models = [m for m in members if isinstance(m, type) and issubclass(m, BaseModel)]
