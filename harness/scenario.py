@@ -21,7 +21,7 @@ from aircraft import AIRCRAFT_DIR, Aircraft, load_aircraft
 from linear_model.commands import CommandGenerator, GlideslopeChange
 from linear_model.validation import InputError, read_yaml
 from schemas import validate
-from schemas.scenario import CONTROLLERS, GUST_MODELS, PLANTS, ScenarioFile
+from schemas.scenario import CONTROLLERS, GUST_MODELS, PLANTS, JSBSimOptions, ScenarioFile
 
 from .checks import parse_checks
 from .criteria import resolve_criteria
@@ -112,13 +112,16 @@ def _load_aircraft_cached(path: Path) -> Aircraft:
 def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
     """Validate a raw mapping against :class:`schemas.scenario.ScenarioFile` and fill defaults.
 
-    Beyond the schema (which needs no other file): the aircraft file exists and loads, every
+    The ``jsbsim:`` options are checked (:class:`schemas.scenario.JSBSimOptions`) whatever
+    the plant, and kept as given. Beyond the schema (which needs no other file): the aircraft
+    file exists and loads, every
     glideslope of the scenario sinks faster than the flare's touchdown target on that
     aircraft's airspeed, the criteria name known metrics, and the ``checks:``, ``compare:``
     and ``golden:`` blocks (:func:`harness.checks.parse_checks`).
     """
     r = validate(ScenarioFile, raw, file=file).model_dump()
     r["name"] = r["name"] or Path(file).stem
+    validate(JSBSimOptions, r["jsbsim"], file=file, key="jsbsim")  # kept as given: the hash
     ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)
     if not ac_path.is_file():
         raise InputError(file, "aircraft", "an existing aircraft file", str(ac_path))
