@@ -27,8 +27,12 @@ from .checks import parse_checks
 from .criteria import resolve_criteria
 from .plants import InitialState
 
-__all__ = ["CONTROLLERS", "GUST_MODELS", "PLANTS", "Scenario", "load_scenario",
+__all__ = ["CONTROLLERS", "DEFAULTS", "GUST_MODELS", "PLANTS", "Scenario", "load_scenario",
            "parse_scenario", "scenario_hash"]
+
+#: Every key a scenario may have, with its default (:class:`schemas.scenario.ScenarioFile`'s;
+#: ``name: None`` means the file's stem).
+DEFAULTS: dict[str, Any] = ScenarioFile().model_dump()
 
 
 @dataclass(frozen=True)

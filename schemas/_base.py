@@ -77,8 +77,10 @@ def input_error(exc: ValidationError, model: type[BaseModel], *, file: str,
     key = _join([prefix] if prefix else [], parts)
     kind, ctx, found = err["type"], err.get("ctx") or {}, err.get("input")
     if kind == "autoland":
-        return InputError(file, _join([key] if key else [], [ctx["key"]] if ctx["key"] else []),
-                          ctx["expected"], ctx.get("found", found))
+        sub = ctx["key"]
+        where = key + sub if sub.startswith("[") else _join([key] if key else [],
+                                                            [sub] if sub else [])
+        return InputError(file, where, ctx["expected"], ctx.get("found", found))
     if kind == "extra_forbidden":
         allowed = sorted(parent.model_fields) if parent is not None else []
         return InputError(file, key or "<top level>", f"one of {allowed}", "unknown key")

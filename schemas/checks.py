@@ -19,6 +19,7 @@ from typing import Annotated, Any
 from pydantic import AfterValidator, ConfigDict, Field, RootModel
 
 from ._base import Schema, fail
+from .scenario import plant_list
 
 #: The largest magnitude a value or tolerance of each unit (the name's suffix) can have in a
 #: landing: 100 000 ft of track, 1000 ft/s, half a turn, an hour.
@@ -113,15 +114,6 @@ class ToleranceMap(_Root):
     root: Tolerances
 
 
-def _plants(v: Any) -> list[str]:
-    if isinstance(v, str):
-        v = ["linear", "jsbsim"] if v == "both" else [v]
-    if (not isinstance(v, list) or not v or any(p not in ("linear", "jsbsim") for p in v)
-            or len(set(map(str, v))) != len(v)):
-        raise fail("a list of distinct plants from ['linear', 'jsbsim']", found=v)
-    return v
-
-
 CRITERIA_TEXT = "true (the scenario's criteria), false, a set name or {metric: [lo, hi]}"
 
 
@@ -135,8 +127,8 @@ class PlantChecks(Schema):
 class ChecksBlock(Schema):
     """A scenario's ``checks:`` (every key optional)."""
 
-    plants: Annotated[Any, AfterValidator(_plants)] = Field(None, json_schema_extra={
-        "expected": "a list of distinct plants from ['linear', 'jsbsim']"},
+    plants: Annotated[Any, AfterValidator(plant_list)] = Field(None, json_schema_extra={
+        "expected": "a list of distinct plants from ['linear', 'jsbsim'] or both"},
         description="plants to check (default: the scenario's plant; both: both)")
     criteria: bool | str | dict[str, Any] | None = Field(None, json_schema_extra={
         "expected": CRITERIA_TEXT}, description="criteria to check beyond the summary's")

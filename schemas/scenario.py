@@ -26,6 +26,18 @@ CONTROLLERS: tuple[str, ...] = get_args(ControllerType)
 GUST_MODELS: tuple[str, ...] = get_args(GustModel)
 
 
+def plant_list(v: Any) -> list[str]:
+    """A list of distinct plants (one name alone is a list of one; ``both`` is both)."""
+    if isinstance(v, str):
+        v = [v]
+    if v == ["both"]:
+        v = list(PLANTS)
+    if (not isinstance(v, list) or not v or any(p not in PLANTS for p in v)
+            or len(set(map(str, v))) != len(v)):
+        raise fail(f"a non-empty list of distinct plants from {list(PLANTS)}", found=v)
+    return v
+
+
 class Controller(Schema):
     type: ControllerType = Field("pid", description="the controller")
     params: dict[str, Any] = Field(default_factory=dict, description="its parameters (see "

@@ -48,18 +48,15 @@ from typing import Any
 import numpy as np
 from scipy.stats import t as student_t
 
-from linear_model.validation import InputError, read_yaml, require_int, require_mapping
+from linear_model.validation import InputError, read_yaml
+from schemas import validate
+from schemas.envelope import MAX_SEEDS, EnvelopeFile
 
 from ..criteria import TOUCHDOWN_METRICS
 from ..log import write_atomic
-from .spec import TOP_KEYS, Campaign, parse_campaign
+from .spec import Campaign, parse_campaign
 from .stats import OUTCOMES, clopper_pearson
 
-ENVELOPE_KEYS = (TOP_KEYS - {"runs"}) | {"seeds", "axes", "tolerances", "maps"}
-#: Default agreement tolerances on the paired JSBSim - linear touchdown differences.
-DEFAULT_TOLERANCES = {"hdot_td_fps": 0.5, "x_td_ft": 200.0, "theta_td_deg": 1.0}
-TOLERANCE_KEYS = TOUCHDOWN_METRICS
-MAX_SEEDS = 100_000
 
 #: Causes of a JSBSim run's departure from the linear model, in the order a run is assigned
 #: its one cause (the first that applies), with the rule. Thresholds are on the run's
@@ -95,43 +92,33 @@ def load_envelope(path: str | Path, *, seeds: int | None = None) -> Campaign:
     file = str(path)
     p = Path(path)
     raw = read_yaml(p, what="envelope")
-    raw = require_mapping(raw if raw is not None else {}, file=file, key="",
-                          allowed=ENVELOPE_KEYS,
-                          required={"base_scenario", "seeds", "seed", "controllers", "axes"})
-    n = require_int(raw["seeds"], file=file, key="seeds", lo=1, hi=MAX_SEEDS)
+    m = validate(EnvelopeFile, raw, file=file)
+    n = m.seeds
     if seeds is not None:
-        n = require_int(seeds, file="<command line>", key="--seeds", lo=1, hi=MAX_SEEDS)
-    plants = raw.get("plants", ["linear", "jsbsim"])
-    if plants == "both":
-        plants = ["linear", "jsbsim"]
-    if not isinstance(plants, list) or sorted(map(str, plants)) != ["jsbsim", "linear"]:
-        raise InputError(file, "plants", "[linear, jsbsim] (the verdict compares the two)",
-                         plants)
-    tol_raw = raw.get("tolerances", DEFAULT_TOLERANCES)
-    require_mapping(tol_raw, file=file, key="tolerances", allowed=set(TOLERANCE_KEYS))
-    if not tol_raw:
-        raise InputError(file, "tolerances", "at least one touchdown metric", tol_raw)
-    tolerances = {}
-    for m, v in tol_raw.items():
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0 < v < math.inf:
-            raise InputError(file, f"tolerances.{m}", "a positive number", v)
-        tolerances[m] = float(v)
+        if isinstance(seeds, bool) or not isinstance(seeds, int) or not 1 <= seeds <= MAX_SEEDS:
+            raise InputError("<command line>", "--seeds", f"an integer >= 1 and <= {MAX_SEEDS}",
+                             seeds)
+        n = seeds
+    for k in m.tolerances:
+        if k not in TOUCHDOWN_METRICS:
+            raise InputError(file, f"tolerances.{k}", f"one of {list(TOUCHDOWN_METRICS)}",
+                             "unknown key")
+    tolerances = {k: float(v) for k, v in m.tolerances.items()}
     craw = {k: v for k, v in raw.items() if k not in ("seeds", "axes", "tolerances", "maps")}
     craw["runs"] = n
     craw["plants"] = ["linear", "jsbsim"]
     camp = parse_campaign(craw, file=file, base_dir=p.parent, stem=p.stem, axes=raw["axes"])
     axes = [k for k, _ in camp.axes]
-    maps = raw.get("maps")
-    if maps is None:
+    if m.maps is None:
         if "gamma_deg" in axes and "w20_fps" in axes:
             maps = {"rows": "gamma_deg", "columns": "w20_fps"}
         else:
             maps = {"rows": axes[0], "columns": axes[1] if len(axes) > 1 else axes[0]}
-    require_mapping(maps, file=file, key="maps", allowed={"rows", "columns"},
-                    required={"rows", "columns"})
-    for k in ("rows", "columns"):
-        if maps[k] not in axes:
-            raise InputError(file, f"maps.{k}", f"one of the axes {axes}", maps[k])
+    else:
+        maps = m.maps.model_dump()
+        for k in ("rows", "columns"):
+            if maps[k] not in axes:
+                raise InputError(file, f"maps.{k}", f"one of the axes {axes}", maps[k])
     camp.resolved["envelope"] = {"seeds": n, "tolerances": tolerances, "maps": dict(maps),
                                  "axes": [[k, vs] for k, vs in camp.axes]}
     return camp

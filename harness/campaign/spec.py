@@ -69,64 +69,14 @@ from typing import Any
 
 import numpy as np
 
-from linear_model.validation import (InputError, read_yaml, require_int, require_mapping,
-                                     require_number)
+from linear_model.validation import InputError, read_yaml
+from schemas import validate
+from schemas.campaign import DISPERSION_KEYS, CampaignFile
+from schemas.envelope import EnvelopeCampaign
 
-from ..scenario import CONTROLLERS, PLANTS, Scenario, load_scenario, parse_scenario
+from ..scenario import Scenario, load_scenario, parse_scenario
 
-TOP_KEYS = {"name", "description", "base_scenario", "runs", "seed", "plants", "controllers",
-            "gust_model", "dispersions", "on_path", "outputs"}
-#: Dispersion keys in draw order (do not reorder: it changes every campaign's draws).
-DISPERSION_KEYS = ("w20_fps", "tailwind_fps", "gamma_deg", "dh0_ft", "dx0_ft", "dw0_fps",
-                   "weight_delta_lbs", "cg_delta_in")
 JSBSIM_ONLY = ("weight_delta_lbs", "cg_delta_in")
-DISTS = {"constant": ({"value"}, set()), "uniform": ({"lo", "hi"}, set()),
-         "normal": ({"mean", "std"}, {"lo", "hi"}), "choice": ({"values"}, {"weights"})}
-MAX_RUNS = 1_000_000
-
-
-def _num(v: Any, file: str, key: str) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(float(v)):
-        raise InputError(file, key, "a finite number", v)
-    return float(v)
-
-
-def parse_dist(raw: Any, *, file: str, key: str) -> dict:
-    """Validate one distribution mapping; a bare number means ``constant``."""
-    if isinstance(raw, (int, float)) and not isinstance(raw, bool):
-        raw = {"dist": "constant", "value": raw}
-    if not isinstance(raw, dict) or "dist" not in raw:
-        raise InputError(file, key, f"a mapping with dist: one of {sorted(DISTS)}", raw)
-    kind = raw["dist"]
-    if not isinstance(kind, str) or kind not in DISTS:  # a list is unhashable (fuzz)
-        raise InputError(file, f"{key}.dist", f"one of {sorted(DISTS)}", kind)
-    req, opt = DISTS[kind]
-    require_mapping(raw, file=file, key=key, allowed=req | opt | {"dist"}, required=req)
-    d: dict[str, Any] = {"dist": kind}
-    if kind == "choice":
-        vals = raw["values"]
-        if not isinstance(vals, list) or not vals:
-            raise InputError(file, f"{key}.values", "a non-empty list of numbers", vals)
-        d["values"] = [_num(v, file, f"{key}.values[{n}]") for n, v in enumerate(vals)]
-        if "weights" in raw:
-            w = raw["weights"]
-            if (not isinstance(w, list) or len(w) != len(vals)
-                    or any(_num(x, file, f"{key}.weights") < 0 for x in w) or sum(w) <= 0):
-                raise InputError(file, f"{key}.weights",
-                                 f"{len(vals)} non-negative numbers with a positive sum", w)
-            d["weights"] = [float(x) / sum(w) for x in w]
-        return d
-    for k in sorted(req | opt):
-        if k in raw:
-            d[k] = _num(raw[k], file, f"{key}.{k}")
-    if kind == "uniform" and not d["lo"] <= d["hi"]:
-        raise InputError(file, f"{key}.hi", f"a number >= lo ({d['lo']})", d["hi"])
-    if kind == "normal":
-        if d["std"] < 0:
-            raise InputError(file, f"{key}.std", "a number >= 0", d["std"])
-        if "lo" in d and "hi" in d and not d["lo"] <= d["hi"]:
-            raise InputError(file, f"{key}.hi", f"a number >= lo ({d['lo']})", d["hi"])
-    return d
 
 
 def draw(d: dict, rng: np.random.Generator) -> float:
@@ -292,13 +242,6 @@ class Campaign:
         return self._jobs
 
 
-def parse_on_path(op: Any, *, file: str, key: str) -> dict:
-    """``{x_td_cmd_ft}``: the commanded touchdown point of :func:`place_on_path` (ft)."""
-    require_mapping(op, file=file, key=key, allowed={"x_td_cmd_ft"}, required={"x_td_cmd_ft"})
-    return {"x_td_cmd_ft": require_number(op["x_td_cmd_ft"], file=file,
-                                          key=f"{key}.x_td_cmd_ft", lo=-5000, hi=5000)}
-
-
 def place_on_path(raw: dict, v_fps: float, x_td_cmd_ft: float) -> None:
     """Put a run's initial point on its glideslope and its commanded touchdown at
     ``x_td_cmd_ft`` (in place, on a raw scenario mapping).
@@ -347,93 +290,48 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
                    axes: Any = None) -> Campaign:
     """Validate a campaign mapping; an envelope (:mod:`.envelope`) passes its raw ``axes``,
     which also allows ``controllers[n].only``."""
-    raw = require_mapping(raw if raw is not None else {}, file=file, key="", allowed=TOP_KEYS,
-                          required={"base_scenario", "runs", "seed", "controllers"})
-    r: dict[str, Any] = {}
-    r["name"] = raw.get("name", stem)
-    if not isinstance(r["name"], str) or not r["name"] or "/" in r["name"]:
-        raise InputError(file, "name", "a non-empty string without '/'", r["name"])
-    r["description"] = raw.get("description", "")
-    if not isinstance(r["description"], str):
-        raise InputError(file, "description", "a string", r["description"])
-    bs = raw["base_scenario"]
-    if not isinstance(bs, str) or not bs:
-        raise InputError(file, "base_scenario", "a path to a scenario YAML file", bs)
-    bpath = Path(bs) if Path(bs).is_absolute() else base_dir / bs
+    m = validate(CampaignFile if axes is None else EnvelopeCampaign, raw, file=file)
+    r: dict[str, Any] = {"name": m.name or stem, "description": m.description}
+    bpath = Path(m.base_scenario)
+    bpath = bpath if bpath.is_absolute() else base_dir / bpath
     if not bpath.is_file():
         raise InputError(file, "base_scenario", "an existing scenario file", str(bpath))
     r["base_scenario"] = str(bpath.resolve())
     base = load_scenario(bpath)
-    r["runs"] = require_int(raw["runs"], file=file, key="runs", lo=1, hi=MAX_RUNS)
-    r["seed"] = require_int(raw["seed"], file=file, key="seed", lo=0, hi=2**63 - 1)
-    plants = raw.get("plants", [base.resolved["plant"]])
-    if plants == ["both"] or plants == "both":
-        plants = ["linear", "jsbsim"]
-    if (not isinstance(plants, list) or not plants or len(set(map(str, plants))) != len(plants)
-            or any(pl not in PLANTS for pl in plants)):
-        raise InputError(file, "plants", f"a non-empty list of distinct plants from {PLANTS}",
-                         plants)
-    r["plants"] = list(plants)
-    disp_raw = raw.get("dispersions", {}) or {}
-    require_mapping(disp_raw, file=file, key="dispersions", allowed=set(DISPERSION_KEYS))
-    axis_list = parse_axes(axes, base, file=file, dispersed=set(disp_raw)) if axes is not None \
+    r["runs"], r["seed"] = m.runs, m.seed
+    r["plants"] = list(m.plants) if "plants" in m.model_fields_set else (
+        ["linear", "jsbsim"] if base.resolved["plant"] == "both" else [base.resolved["plant"]])
+    given = raw.get("dispersions") or {}
+    axis_list = parse_axes(axes, base, file=file, dispersed=set(given)) if axes is not None \
         else []
-    ctrls = raw["controllers"]
-    if not isinstance(ctrls, list) or not ctrls:
-        raise InputError(file, "controllers", "a non-empty list of {name, type, params}", ctrls)
-    controllers, names = [], set()
-    for n, c in enumerate(ctrls):
-        k = f"controllers[{n}]"
-        require_mapping(c, file=file, key=k,
-                        allowed={"name", "type", "params", "sim", "flare", "glideslope", "on_path"}
-                        | ({"only"} if axes is not None else set()), required={"type"})
-        if c["type"] not in CONTROLLERS:
-            raise InputError(file, f"{k}.type", f"one of {list(CONTROLLERS)}", c["type"])
-        name = c.get("name", c["type"])
-        if not isinstance(name, str) or not name or not name.replace("_", "").isalnum():
-            raise InputError(file, f"{k}.name", "a name of letters, digits and _", name)
-        if name in names:
-            raise InputError(file, f"{k}.name", "a name not used by another controller", name)
-        names.add(name)
-        params = c.get("params", {}) or {}
-        if not isinstance(params, dict):
-            raise InputError(file, f"{k}.params", "a mapping", params)
-        sim = c.get("sim", {}) or {}
-        require_mapping(sim, file=file, key=f"{k}.sim", allowed=set(base.resolved["sim"]))
-        # The flare law (and the aim point) belong to a design: per-controller overrides.
-        flare = c.get("flare", {}) or {}
-        require_mapping(flare, file=file, key=f"{k}.flare", allowed=set(base.resolved["flare"]))
-        gs = c.get("glideslope", {}) or {}
-        require_mapping(gs, file=file, key=f"{k}.glideslope", allowed={"aim_x_ft"})
-        entry = {"name": name, "type": c["type"], "params": params, "sim": sim}
-        entry.update({k: v for k, v in (("flare", flare), ("glideslope", gs)) if v})
-        if "only" in c:
-            entry["only"] = parse_only(c["only"], axis_list, file=file, key=f"{k}.only")
-        if "on_path" in c:  # the design's own commanded touchdown point
-            entry["on_path"] = parse_on_path(c["on_path"], file=file, key=f"{k}.on_path")
+    controllers = []
+    for n, (c, craw) in enumerate(zip(m.controllers, raw["controllers"])):
+        # overrides as given (values are checked in the flown scenario; the hash is the file's)
+        entry = {"name": c.name or c.type, "type": c.type,
+                 "params": copy.deepcopy(craw.get("params") or {}),
+                 "sim": copy.deepcopy(craw.get("sim") or {})}
+        for k in ("flare", "glideslope"):  # the flare law and the aim point of a design
+            if craw.get(k):
+                entry[k] = copy.deepcopy(craw[k])
+        if "only" in craw:
+            entry["only"] = parse_only(craw["only"], axis_list, file=file,
+                                       key=f"controllers[{n}].only")
+        if c.on_path is not None:  # the design's own commanded touchdown point
+            entry["on_path"] = c.on_path.model_dump()
         controllers.append(entry)
     r["controllers"] = controllers
-    gm = raw.get("gust_model")
-    if gm is not None and gm not in ("none", "dryden1", "dryden2"):
-        raise InputError(file, "gust_model", "one of none, dryden1, dryden2", gm)
-    r["gust_model"] = gm
-    disp = {k: parse_dist(disp_raw[k], file=file, key=f"dispersions.{k}")
-            for k in DISPERSION_KEYS if k in disp_raw}
+    r["gust_model"] = m.gust_model
+    disp = {k: getattr(m.dispersions, k).resolved() for k in DISPERSION_KEYS
+            if m.dispersions is not None and getattr(m.dispersions, k) is not None}
     for k in JSBSIM_ONLY:
-        if k in disp:
-            if "jsbsim" not in r["plants"]:
-                raise InputError(file, f"dispersions.{k}", "plants to include jsbsim",
-                                 r["plants"])
+        if k in disp and "jsbsim" not in r["plants"]:
+            raise InputError(file, f"dispersions.{k}", "plants to include jsbsim", r["plants"])
     r["dispersions"] = disp
-    if raw.get("on_path") is not None:
+    if m.on_path is not None:
         # only when given, so the hash of a campaign without it is what it was before
-        r["on_path"] = parse_on_path(raw["on_path"], file=file, key="on_path")
-    o = raw.get("outputs", {}) or {}
-    require_mapping(o, file=file, key="outputs", allowed={"plots", "report"})
-    for k in ("plots", "report"):
-        if not isinstance(o.get(k, True), bool):
-            raise InputError(file, f"outputs.{k}", "true or false", o[k])
-    r["outputs"] = {"plots": o.get("plots", True), "report": o.get("report", True)}
+        r["on_path"] = m.on_path.model_dump()
+    o = m.outputs.model_dump() if m.outputs is not None else {"plots": True, "report": True}
+    r["outputs"] = {"plots": o["plots"], "report": o["report"]}
     camp = Campaign(file=file, resolved=r, base=base, controllers=controllers, dispersions=disp,
                     axes=axis_list)
     validate_up_front(camp)
@@ -459,9 +357,9 @@ def axis_key_exists(key: str, base: Scenario) -> bool:
 
 
 def parse_axes(raw: Any, base: Scenario, *, file: str, dispersed: set) -> list[tuple[str, list]]:
-    """Validate an envelope's ``axes`` mapping: ``{key: [value, ...]}`` in file order."""
-    if not isinstance(raw, dict) or not raw:
-        raise InputError(file, "axes", "a non-empty mapping {key: [values]}", raw)
+    """Validate an envelope's ``axes`` mapping (a non-empty mapping of non-empty lists,
+    :class:`schemas.envelope.EnvelopeFile`): keys of the scenario, values it takes, in file
+    order."""
     out = []
     for key, values in raw.items():
         k = f"axes.{key}"
@@ -471,11 +369,11 @@ def parse_axes(raw: Any, base: Scenario, *, file: str, dispersed: set) -> list[t
                              "jsbsim.autothrottle)", "no such key")
         if key in dispersed:
             raise InputError(file, k, "a key that is not also under dispersions", key)
-        if not isinstance(values, list) or not values:
-            raise InputError(file, k, "a non-empty list of values", values)
         for n, v in enumerate(values):
             if key in DISPERSION_KEYS:
-                _num(v, file, f"{k}[{n}]")
+                if isinstance(v, bool) or not isinstance(v, (int, float)) \
+                        or not math.isfinite(v):
+                    raise InputError(file, f"{k}[{n}]", "a finite number", v)
             elif not (v is None or isinstance(v, (bool, int, float, str))):
                 raise InputError(file, f"{k}[{n}]", "a number, true/false, a string or null", v)
         if len({json.dumps(v) for v in values}) != len(values):
@@ -487,11 +385,10 @@ def parse_axes(raw: Any, base: Scenario, *, file: str, dispersed: set) -> list[t
 def parse_only(raw: Any, axes: list[tuple[str, list]], *, file: str, key: str) -> dict:
     """A controller's ``only: {axis key: [values]}``: the cells it flies."""
     names = dict(axes)
-    require_mapping(raw, file=file, key=key, allowed=set(names))
     out = {}
-    for a, vs in raw.items():
-        if not isinstance(vs, list) or not vs:
-            raise InputError(file, f"{key}.{a}", f"a non-empty list of values of axes.{a}", vs)
+    for a, vs in raw.items():  # a mapping of non-empty lists (schemas.envelope)
+        if a not in names:
+            raise InputError(file, f"{key}.{a}", f"one of {sorted(names)}", "unknown key")
         for v in vs:
             if v not in names[a]:
                 raise InputError(file, f"{key}.{a}", f"values of axes.{a} {names[a]}", v)
