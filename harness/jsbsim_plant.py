@@ -58,7 +58,7 @@ import jsbsim
 
 from aircraft import Aircraft
 from linear_model.signals import FLARE, GLIDESLOPE
-from linear_model.validation import InputError, require_number
+from linear_model.validation import InputError
 from schemas import validate
 from schemas.scenario import JSBSimOptions
 
@@ -113,7 +113,7 @@ def build_jsbsim_plant(aircraft: Aircraft, options: dict | None, *, wind_fps: fl
     if not aircraft.jsbsim or "model" not in aircraft.jsbsim:
         raise InputError(aircraft.path, "jsbsim.model", "a JSBSim aircraft name (plant: jsbsim)",
                          "missing")
-    wind = require_number(wind_fps, file=scenario_file, key="wind", lo=-100.0, hi=100.0)
+    wind = float(wind_fps)  # its bounds: the scenario's wind.tailwind_fps
     if abs(wind) >= aircraft.condition.vt_fps:
         raise InputError(scenario_file, "wind", f"|wind| < {aircraft.condition.vt_fps} ft/s", wind)
     return JSBSimPlant(aircraft, opts, wind_fps=wind)
