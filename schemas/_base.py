@@ -72,7 +72,10 @@ def validate(model: type[M], raw: Any, *, file: str, key: str = "",
 def input_error(exc: ValidationError, model: type[BaseModel], *, file: str,
                 prefix: str = "") -> InputError:
     """The first error of ``exc`` as the one-line :class:`InputError` (file, key, expected, found)."""
-    err = exc.errors(include_url=False)[0]
+    errors = exc.errors(include_url=False)
+    # A union reports each member's refusal; the member of the value's own type (the one whose
+    # error is not a type mismatch) says what is wrong with it.
+    err = next((e for e in errors if not e["type"].endswith("_type")), errors[0])
     tp, info, parts, parent = _resolve(model, err["loc"])
     key = _join([prefix] if prefix else [], parts)
     kind, ctx, found = err["type"], err.get("ctx") or {}, err.get("input")
@@ -174,19 +177,27 @@ def _resolve(model: type[BaseModel], loc: tuple) -> tuple[Any, Any, list, Any]:
     return tp, info, parts, parent
 
 
+def _num(x: float) -> str:
+    """A bound as a reader writes it: 5000, 0.5, 9223372036854775807, 1e-06."""
+    x = float(x) if not isinstance(x, int) else x
+    if isinstance(x, int) or (x.is_integer() and abs(x) < 1e16):
+        return str(int(x))
+    return f"{x:g}"
+
+
 def _bounds(meta: list) -> str:
     lo = hi = ""
     for m in meta:
         items = m.metadata if isinstance(m, FieldInfo) else [m]
         for b in items:
             if isinstance(b, at.Ge):
-                lo = f">= {b.ge:g}"
+                lo = f">= {_num(b.ge)}"
             elif isinstance(b, at.Gt):
-                lo = f"> {b.gt:g}"
+                lo = f"> {_num(b.gt)}"
             elif isinstance(b, at.Le):
-                hi = f"<= {b.le:g}"
+                hi = f"<= {_num(b.le)}"
             elif isinstance(b, at.Lt):
-                hi = f"< {b.lt:g}"
+                hi = f"< {_num(b.lt)}"
     return " and ".join(s for s in (lo, hi) if s)
 
 
@@ -209,13 +220,17 @@ def expected_text(tp: Any, info: FieldInfo | None = None) -> str:
     extra = getattr(info, "json_schema_extra", None)
     if isinstance(extra, dict) and "expected" in extra:
         return str(extra["expected"])
-    meta = list(info.metadata) if info is not None else []
+    return _describe(tp, list(info.metadata) if info is not None else [])
+
+
+def _describe(tp: Any, meta: list) -> str:
     base, more = _unwrap(tp)
-    meta += more
+    meta = meta + more
     if _is_union(base):
         members = _non_none(base)
-        text = " or ".join(expected_text(m) for m in members)
-        return text + (" or null" if len(members) < len(typing.get_args(base)) else "")
+        text = " or ".join(_describe(m, meta) for m in members)
+        nullable = len(members) < len(typing.get_args(base)) and not text.endswith(" or null")
+        return text + (" or null" if nullable else "")
     bounds = _bounds(meta)
     if base is bool:
         return "true or false"
@@ -236,7 +251,7 @@ def expected_text(tp: Any, info: FieldInfo | None = None) -> str:
         lo, hi = _lengths(meta)
         n = (f"{lo} " if lo == hi and lo else "non-empty " if lo else "")
         args = typing.get_args(base)
-        item = expected_text(args[0]) if args else "any value"
+        item = _describe(args[0], []) if args else "any value"
         return f"a {n}list, each {item}".replace("a 1 list", "a list of 1")
     if base is Any:
         return "any value"
@@ -250,30 +265,47 @@ def _default_text(info: FieldInfo) -> str:
     v = info.get_default(call_default_factory=True)
     if isinstance(v, BaseModel):
         return "(section)"
+    if v == "":
+        return '`""`'
     return "`" + json.dumps(v).replace('"', "") + "`"
 
 
-def rows(model: type[BaseModel], prefix: str = "") -> list[tuple[str, str, str, str]]:
-    """``(key, expected, default, meaning)`` of every key of ``model``, sections expanded."""
+def _section_model(tp: Any) -> type[BaseModel] | None:
+    """The model of a section field (``Model`` or ``Model | None``), else None."""
+    tp, _ = _unwrap(tp)
+    members = _non_none(tp) if _is_union(tp) else [tp]
+    if len(members) == 1:
+        m, _ = _unwrap(members[0])
+        if isinstance(m, type) and issubclass(m, BaseModel) and not issubclass(m, RootModel):
+            return m
+    return None
+
+
+def rows(model: type[BaseModel], prefix: str = "",
+         stop: tuple = ()) -> list[tuple[str, str, str, str]]:
+    """``(key, expected, default, meaning)`` of every key of ``model``, sections expanded
+    (except the models in ``stop``, which have a table of their own)."""
     out = []
     for name, info in model.model_fields.items():
         key = f"{prefix}{name}"
-        tp, _ = _unwrap(info.annotation)
-        sub = tp if isinstance(tp, type) and issubclass(tp, BaseModel) else None
-        if sub is not None and not (info.json_schema_extra or {}).get("expected"):
-            out.append((key, "a mapping", "", info.description or ""))
-            out.extend(rows(sub, prefix=f"{key}."))
+        sub = _section_model(info.annotation)
+        if sub is not None and sub not in stop and not (info.json_schema_extra or {}).get(
+                "expected"):
+            opt = _is_union(_unwrap(info.annotation)[0])
+            out.append((key, "a mapping" + (" or null" if opt else ""),
+                        "" if info.is_required() else "(section)", info.description or ""))
+            out.extend(rows(sub, prefix=f"{key}.", stop=stop))
             continue
         out.append((key, expected_text(info.annotation, info), _default_text(info),
                     info.description or ""))
     return out
 
 
-def markdown_table(model: type[BaseModel], prefix: str = "") -> str:
+def markdown_table(model: type[BaseModel], prefix: str = "", stop: tuple = ()) -> str:
     """The README key table of ``model`` (generated; ``tests/test_schema_tables.py`` keeps the
     README equal to it)."""
     lines = ["| key | expected | default | meaning |", "|---|---|---|---|"]
-    for key, exp, default, doc in rows(model, prefix):
+    for key, exp, default, doc in rows(model, prefix, stop):
         cells = [f"`{key}`", exp.replace("|", "\\|"), default.replace("|", "\\|"),
                  doc.replace("|", "\\|")]
         lines.append("| " + " | ".join(cells) + " |")

@@ -29,15 +29,21 @@ DISTS = {"constant": ({"value"}, set()), "uniform": ({"lo", "hi"}, set()),
 class Dist(Schema):
     """One distribution; a bare number means ``{dist: constant, value: number}``."""
 
-    dist: Literal["constant", "uniform", "normal", "choice"]
-    value: float | None = None
-    lo: float | None = None
-    hi: float | None = None
-    mean: float | None = None
-    std: float | None = Field(None, ge=0.0)
+    dist: Literal["constant", "uniform", "normal", "choice"] = Field(description="constant: "
+                                                                     "value; uniform: lo, hi; "
+                                                                     "normal: mean, std[, lo, "
+                                                                     "hi]; choice: values[, "
+                                                                     "weights]")
+    value: float | None = Field(None, description="constant")
+    lo: float | None = Field(None, description="uniform; normal: clip below (lo <= hi)")
+    hi: float | None = Field(None, description="uniform; normal: clip above")
+    mean: float | None = Field(None, description="normal")
+    std: float | None = Field(None, ge=0.0, description="normal")
     values: list[float] | None = Field(None, min_length=1, json_schema_extra={
-        "expected": "a non-empty list of numbers"})
-    weights: list[Annotated[float, Field(ge=0.0)]] | None = None
+        "expected": "a non-empty list of numbers"}, description="choice")
+    weights: list[Annotated[float, Field(ge=0.0)]] | None = Field(None, description="choice: "
+                                                                  "one per value, positive sum "
+                                                                  "(normalised)")
 
     @model_validator(mode="before")
     @classmethod

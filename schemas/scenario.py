@@ -117,9 +117,9 @@ class Sim(Schema):
 class Stop(Schema):
     """Divergence limits: a run beyond them is a failed landing."""
 
-    max_abs_dalpha_deg: float = Field(20.0, gt=0.0, le=90.0)
-    max_abs_dtheta_deg: float = Field(30.0, gt=0.0, le=90.0)
-    max_h_ft: float = Field(3000.0, gt=0.0, le=60000.0)
+    max_abs_dalpha_deg: float = Field(20.0, gt=0.0, le=90.0, description="alpha perturbation")
+    max_abs_dtheta_deg: float = Field(30.0, gt=0.0, le=90.0, description="pitch perturbation")
+    max_h_ft: float = Field(3000.0, gt=0.0, le=60000.0, description="height")
 
 
 class Outputs(Schema):
@@ -137,13 +137,15 @@ class ScenarioFile(Schema):
     plant: Literal["linear", "jsbsim", "both"] = Field("linear", description="overridden by "
                                                        "--plant")
     controller: Controller = Field(default_factory=Controller)
-    initial: Initial = Field(default_factory=Initial)
+    initial: Initial = Field(default_factory=Initial, description="the paper's initial "
+                             "conditions (perturbations from trim)")
     glideslope: Glideslope = Field(default_factory=Glideslope)
     flare: Flare = Field(default_factory=Flare)
     gusts: Gusts = Field(default_factory=Gusts)
     wind: Wind = Field(default_factory=Wind)
     sim: Sim = Field(default_factory=Sim)
-    stop: Stop = Field(default_factory=Stop)
+    stop: Stop = Field(default_factory=Stop, description="divergence limits: a run beyond "
+                       "them is a failed landing")
     criteria: str | dict[str, Any] = Field("benchmark", json_schema_extra={
         "expected": "a criteria set name or a mapping metric: [lo, hi]"},
         description="a named set (benchmark, structural) or {metric: [lo, hi]}")

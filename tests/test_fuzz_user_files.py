@@ -5,9 +5,11 @@ other types, NaN and infinities, keys deleted or added, values nested deep, othe
 the command either runs (exit 0 or 1) or refuses it with exit 2 and one line on stderr naming
 the file, with no traceback and no output folder. Any other exception fails the test.
 
-Scenarios, campaigns and aircraft files go through the whole ``autoland`` command (a campaign
-with ``--workers 0``); a training config through its loader only, since a valid one would
-start a training run. ``make test`` runs a bounded example count; ``pytest -m fuzz_long
+Scenarios (one with a PID, one with an LQR and ``checks:``/``compare:`` blocks), campaigns and
+aircraft files go through the whole ``autoland`` command (a campaign with ``--workers 0``); a
+training config, an envelope (a valid one would fly JSBSim) and ``dhp_adaptive`` controller
+parameters (built from the committed checkpoint, not flown) through their loaders only, where
+a refusal must be the one-line :class:`InputError` naming the file. ``make test`` runs a bounded example count; ``pytest -m fuzz_long
 tests/test_fuzz_user_files.py`` runs the long profile.
 """
 
@@ -24,9 +26,12 @@ import yaml
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from harness.campaign.envelope import load_envelope
 from harness.cli import main
+from harness.controllers import build_controller
+from harness.scenario import parse_scenario
 from linear_model.dhp.config import load_config
-from linear_model.validation import InputError
+from linear_model.validation import InputError, read_yaml
 
 REPO = Path(__file__).resolve().parent.parent
 SHORT, LONG = 12, 400
@@ -44,6 +49,23 @@ CAMPAIGN = {"name": "fzc", "base_scenario": "base.yaml", "runs": 2, "seed": 5,
             "dispersions": {"w20_fps": {"dist": "uniform", "lo": 0.0, "hi": 30.0},
                             "dh0_ft": {"dist": "normal", "mean": 0.0, "std": 5.0,
                                        "lo": -10.0, "hi": 10.0}}}
+CHECKED = {"name": "fzk", "controller": {"type": "lqr", "params": {"a1": 0.01, "dt_s": 1.0}},
+           "sim": {"t_max_s": 40.0}, "outputs": {"plots": False},
+           "compare": {"tolerances": {"rms_h_ft": 5.0, "x_td_ft": 200.0}},
+           "checks": {"plants": ["linear"], "criteria": "benchmark",
+                      "limits": {"max_abs_h_err_ft_glideslope": 10.0, "hdot_td_fps": [-3.0, 0.0]},
+                      "linear": {"limits": {"rms_de_deg": 5.0}}, "slow": False}}
+ENVELOPE = {"name": "fze", "base_scenario": str(REPO / "envelopes" / "base_fixed_tau.yaml"),
+            "seed": 3, "seeds": 2, "plants": ["linear", "jsbsim"],
+            "on_path": {"x_td_cmd_ft": 700.0}, "axes": {"gamma_deg": [2.75, 5.0]},
+            "controllers": [{"name": "pid", "type": "pid"},
+                            {"name": "lqr", "type": "lqr", "only": {"gamma_deg": [2.75]}}],
+            "dispersions": {"dh0_ft": {"dist": "normal", "mean": 0.0, "std": 5.0}},
+            "tolerances": {"hdot_td_fps": 0.5, "x_td_ft": 200.0},
+            "maps": {"rows": "gamma_deg", "columns": "gamma_deg"}}
+ADAPTIVE = {"checkpoint": "checkpoints/dhp_single_2p75", "forgetting": 0.98, "rls_p0": 1.0,
+            "lr_critic": 0.01, "max_step": 0.02, "adapt_action": ["output", "skip"],
+            "adapt_modes": ["glideslope", "flare"]}
 AIRCRAFT = yaml.safe_load((REPO / "aircraft" / "b737_approach.yaml").read_text())
 CONFIG = yaml.safe_load((REPO / "configs" / "dhp_single_2p75.yaml").read_text())
 CONFIG["aircraft"] = str(REPO / CONFIG["aircraft"])
@@ -134,19 +156,47 @@ def _aircraft_case(data: bytes) -> None:
         _clean(rc, err, ac if str(ac) in err else sc, out)
 
 
+def _refused_cleanly(load, f: Path) -> None:
+    try:
+        load()
+    except InputError as exc:
+        msg = str(exc)
+        assert "\n" not in msg and msg.startswith(str(f)), msg
+
+
 def _config_case(data: bytes) -> None:
     with tempfile.TemporaryDirectory() as d:
         f = Path(d) / "cfg.yaml"
         f.write_bytes(data)
-        try:
-            load_config(str(f))
-        except InputError as exc:
-            msg = str(exc)
-            assert "\n" not in msg and msg.startswith(str(f)), msg
+        _refused_cleanly(lambda: load_config(str(f)), f)
 
 
-CASES = {"scenario": (SCENARIO, _scenario_case), "campaign": (CAMPAIGN, _campaign_case),
-         "aircraft": (AIRCRAFT, _aircraft_case), "training_config": (CONFIG, _config_case)}
+def _envelope_case(data: bytes) -> None:
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "e.yaml"
+        f.write_bytes(data)
+        _refused_cleanly(lambda: load_envelope(f), f)
+
+
+def _adaptive_params_case(data: bytes) -> None:
+    """The mutated document is ``controller.params`` of a dhp_adaptive scenario."""
+    with tempfile.TemporaryDirectory() as d:
+        f = Path(d) / "p.yaml"
+        f.write_bytes(data)
+
+        def build():
+            params = read_yaml(f, what="controller parameters")
+            sc = parse_scenario({"controller": {"type": "dhp_adaptive", "params": params}},
+                                file=str(f), base_dir=REPO / "scenarios")
+            build_controller(sc.resolved["controller"], aircraft=sc.aircraft,
+                             scenario_file=str(f))
+        _refused_cleanly(build, f)
+
+
+CASES = {"scenario": (SCENARIO, _scenario_case), "scenario_checks": (CHECKED, _scenario_case),
+         "campaign": (CAMPAIGN, _campaign_case), "envelope": (ENVELOPE, _envelope_case),
+         "aircraft": (AIRCRAFT, _aircraft_case), "training_config": (CONFIG, _config_case),
+         "dhp_adaptive_params": (ADAPTIVE, _adaptive_params_case)}
 
 
 def _fuzz(kind: str, n: int) -> None:
