@@ -29,6 +29,15 @@ from typing import Any
 from linear_model.validation import read_yaml
 from schemas import validate
 from schemas.aircraft import AircraftFile
+from schemas.aircraft import Condition as _C
+from schemas.aircraft import Elevator as _E
+from schemas.aircraft import Trim as _T
+
+
+def _default(model, key: str):
+    """A key's default: the schema's (the one place; these dataclasses are what code builds)."""
+    return model.model_fields[key].default
+
 
 @dataclass(frozen=True)
 class Condition:
@@ -36,11 +45,11 @@ class Condition:
 
     vt_fps: float
     h_agl_ft: float
-    gamma_deg: float = 0.0  # trim flight-path angle, negative descending
-    flaps_norm: float = 1.0
-    gear_down: bool = True
-    speedbrake_norm: float = 0.0
-    alpha_max_deg: float | None = None  # widen the trim's alpha search for steep glides
+    gamma_deg: float = _default(_C, "gamma_deg")  # trim flight-path angle, negative descending
+    flaps_norm: float = _default(_C, "flaps_norm")
+    gear_down: bool = _default(_C, "gear_down")
+    speedbrake_norm: float = _default(_C, "speedbrake_norm")
+    alpha_max_deg: float | None = _default(_C, "alpha_max_deg")  # widen the trim's alpha search
 
 
 @dataclass(frozen=True)
@@ -50,9 +59,9 @@ class TrimPoint:
     alpha_deg: float
     theta_deg: float
     gamma_deg: float
-    pitch_trim_norm: float = 0.0
-    elevator_deg: float = 0.0  # surface position at trim, TE down positive
-    throttle_norm: float = 0.0
+    pitch_trim_norm: float = _default(_T, "pitch_trim_norm")
+    elevator_deg: float = _default(_T, "elevator_deg")  # surface at trim, TE down positive
+    throttle_norm: float = _default(_T, "throttle_norm")
 
 
 @dataclass(frozen=True)
@@ -64,10 +73,10 @@ class ElevatorMap:
     """
 
     deg_per_norm: float
-    sign: int = 1
-    min_deg: float = -17.19
-    max_deg: float = 17.19
-    rate_limit_dps: float = 60.0
+    sign: int = _default(_E, "sign")
+    min_deg: float = _default(_E, "min_deg")
+    max_deg: float = _default(_E, "max_deg")
+    rate_limit_dps: float = _default(_E, "rate_limit_dps")
 
 
 @dataclass(frozen=True)
@@ -108,6 +117,7 @@ def load_aircraft(path: str | Path) -> Aircraft:
         derivatives=m.derivatives.model_dump(exclude_none=True),  # no Xtheta: -g cos(gamma0)
         elevator=ElevatorMap(**m.elevator.model_dump()),
         cg_height_on_gear_ft=m.geometry.cg_height_on_gear_ft,
-        jsbsim=None if m.jsbsim is None else m.jsbsim.model_dump(exclude_unset=True), description=m.description, provenance=m.provenance,
+        jsbsim=None if m.jsbsim is None else m.jsbsim.model_dump(exclude_unset=True),
+        description=m.description, provenance=m.provenance,
         modes=m.modes,
     )

@@ -71,7 +71,8 @@ def validate(model: type[M], raw: Any, *, file: str, key: str = "",
 
 def input_error(exc: ValidationError, model: type[BaseModel], *, file: str,
                 prefix: str = "") -> InputError:
-    """The first error of ``exc`` as the one-line :class:`InputError` (file, key, expected, found)."""
+    """The first error of ``exc`` as the one-line :class:`InputError`: file, key, expected,
+    found."""
     errors = exc.errors(include_url=False)
     # A union reports each member's refusal; the member of the value's own type (the one whose
     # error is not a type mismatch) says what is wrong with it.

@@ -9,8 +9,8 @@ Scenarios (one with a PID, one with an LQR and ``checks:``/``compare:`` blocks),
 aircraft files go through the whole ``autoland`` command (a campaign with ``--workers 0``); a
 training config, an envelope (a valid one would fly JSBSim) and ``dhp_adaptive`` controller
 parameters (built from the committed checkpoint, not flown) through their loaders only, where
-a refusal must be the one-line :class:`InputError` naming the file. ``make test`` runs a bounded example count; ``pytest -m fuzz_long
-tests/test_fuzz_user_files.py`` runs the long profile.
+a refusal must be the one-line :class:`InputError` naming the file. ``make test`` runs a
+bounded example count; ``pytest -m fuzz_long tests/test_fuzz_user_files.py`` the long profile.
 """
 
 from __future__ import annotations

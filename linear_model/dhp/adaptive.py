@@ -118,7 +118,8 @@ class NumpyMLP:
         return new
 
     def layer_mask(self, layers) -> np.ndarray:
-        """1 on the parameters of ``layers`` (names in :data:`schemas.controllers.LAYERS`), 0 elsewhere."""
+        """1 on the parameters of ``layers`` (names in :data:`schemas.controllers.LAYERS`), 0
+        elsewhere."""
         mask, i = np.zeros_like(self.w), 0
         for j, s in enumerate(self.shapes):
             n = int(np.prod(s))

@@ -37,13 +37,18 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from schemas import validate
-from schemas.training import Design, Training, TrainingConfig
+from schemas.training import Design, Flare, Network, Training, TrainingConfig, Weights
 
 from ..validation import read_yaml
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 #: The speed-design defaults (the schema's, :class:`schemas.training.Design`).
 DESIGN_DEFAULTS = Design().model_dump()
+_W, _F, _N = Weights(), Flare(), Network()
+
+
+def _default(key: str):
+    return TrainingConfig.model_fields[key].default
 
 
 @dataclass
@@ -53,20 +58,20 @@ class TrainConfig:
     file: str
     aircraft: str
     output: str
-    seed: int = 0
+    seed: int = _default("seed")
     kind: str = "single"
-    dt_s: float = 1.0
-    weights: tuple[float, float, float] = (0.01, 1.0, 0.009)
-    gamma_deg: float = 2.75
-    gamma_range_deg: tuple[float, float] = (2.0, 7.0)
-    h_f_ft: float | None = 50.0
-    hdot_td_fps: float = -2.5
-    tau_x_ft: float | None = None
-    action_hidden: list = field(default_factory=lambda: [2, 2])
-    critic_hidden: list = field(default_factory=lambda: [2, 2])
-    linear_skip: bool = True
+    dt_s: float = _default("dt_s")
+    weights: tuple[float, float, float] = (_W.a1, _W.a2, _W.a3)
+    gamma_deg: float = _default("gamma_deg")
+    gamma_range_deg: tuple[float, float] = tuple(_default("gamma_range_deg"))
+    h_f_ft: float | None = _F.h_f_ft
+    hdot_td_fps: float = _F.hdot_td_fps
+    tau_x_ft: float | None = _F.tau_x_ft
+    action_hidden: list = field(default_factory=lambda: list(_N.action_hidden))
+    critic_hidden: list = field(default_factory=lambda: list(_N.critic_hidden))
+    linear_skip: bool = _N.linear_skip
     training: dict = field(default_factory=dict)
-    a4: float | None = None  # elevator-rate weight: the incremental design (issue 10)
+    a4: float | None = _W.a4  # elevator-rate weight: the incremental design (issue 10)
     design: dict = field(default_factory=lambda: dict(DESIGN_DEFAULTS))
 
     def t(self, key: str):
