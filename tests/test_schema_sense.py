@@ -91,3 +91,14 @@ def test_family_members_in_increasing_order(tmp_path):
     with pytest.raises(InputError) as ei:
         load_family(f)
     assert ei.value.key == "members[1].gamma_deg"
+
+
+def test_envelope_controller_only_null_flies_every_cell(tmp_path):
+    """Found by the long fuzz profile: ``only: null`` raised AttributeError."""
+    from _envelope_util import write_envelope
+    from harness.campaign.envelope import load_envelope
+
+    f = write_envelope(tmp_path / "e.yaml", controllers=[{"name": "pid", "type": "pid",
+                                                          "only": None}])
+    camp = load_envelope(f)
+    assert "only" not in camp.controllers[0] and len(camp.cells) == 4

@@ -313,8 +313,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         for k in ("flare", "glideslope"):  # the flare law and the aim point of a design
             if craw.get(k):
                 entry[k] = copy.deepcopy(craw[k])
-        if "only" in craw:
-            entry["only"] = parse_only(craw["only"], axis_list, file=file,
+        if getattr(c, "only", None) is not None:  # an envelope's (null: every cell)
+            entry["only"] = parse_only(c.only, axis_list, file=file,
                                        key=f"controllers[{n}].only")
         if c.on_path is not None:  # the design's own commanded touchdown point
             entry["on_path"] = c.on_path.model_dump()
