@@ -23,9 +23,9 @@ from linear_model.validation import InputError, read_yaml
 from schemas import validate
 from schemas.scenario import CONTROLLERS, GUST_MODELS, PLANTS, JSBSimOptions, ScenarioFile
 
-from .checks import parse_checks
-from .criteria import resolve_criteria
-from .plants import InitialState
+from harness.verify.checks import parse_checks
+from harness.verify.criteria import resolve_criteria
+from harness.plants import InitialState
 
 __all__ = ["CONTROLLERS", "DEFAULTS", "GUST_MODELS", "PLANTS", "Scenario", "load_scenario",
            "parse_scenario", "scenario_hash"]
@@ -121,7 +121,7 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
     file exists and loads, every
     glideslope of the scenario sinks faster than the flare's touchdown target on that
     aircraft's airspeed, the criteria name known metrics, and the ``checks:``, ``compare:``
-    and ``golden:`` blocks (:func:`harness.checks.parse_checks`).
+    and ``golden:`` blocks (:func:`harness.verify.checks.parse_checks`).
     """
     r = validate(ScenarioFile, raw, file=file).model_dump()
     r["name"] = r["name"] or Path(file).stem

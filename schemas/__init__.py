@@ -5,8 +5,8 @@ are stated (issue 13).
 file type              schema                                      loader
 =====================  ==========================================  =============================
 scenario               :class:`schemas.scenario.ScenarioFile`      ``harness.scenario``
-checks/compare/golden  :mod:`schemas.checks`                       ``harness.checks``
-controller params      :mod:`schemas.controllers`                  ``harness.controllers*``
+checks/compare/golden  :mod:`schemas.checks`                       ``harness.verify.checks``
+controller params      :mod:`schemas.controllers`                  ``harness.controllers``
 campaign               :class:`schemas.campaign.CampaignFile`      ``harness.campaign.spec``
 envelope               :class:`schemas.envelope.EnvelopeFile`      ``harness.campaign.envelope``
 training config        :class:`schemas.training.TrainingConfig`    ``linear_model.dhp.config``

@@ -1,5 +1,6 @@
 """A scenario's ``checks:``, ``compare:`` and ``golden:`` blocks and its ``criteria``
-(:mod:`harness.checks`, :mod:`harness.compare`, :mod:`harness.criteria`).
+(:mod:`harness.verify.checks`, :mod:`harness.verify.compare`,
+:mod:`harness.verify.criteria`).
 
 The shape, the sign and the size of every limit and tolerance are checked here; the metric
 vocabulary (which names a log can evaluate) stays with the code that evaluates them. Sense:

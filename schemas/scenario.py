@@ -172,7 +172,7 @@ _SECTIONS = {"controller", "initial", "glideslope", "flare", "gusts", "wind", "s
 
 
 class JSBSimOptions(Schema):
-    """The scenario's ``jsbsim:`` mapping (:mod:`harness.jsbsim_plant`)."""
+    """The scenario's ``jsbsim:`` mapping (:mod:`harness.jsbsim.plant`)."""
 
     dt_s: float | None = Field(None, gt=0.0, le=0.05, description="JSBSim integration step; "
                                "null: the aircraft file's, else 1/120 s")

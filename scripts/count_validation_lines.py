@@ -17,23 +17,26 @@ import subprocess
 import sys
 import tokenize
 
-#: file -> the names (functions, classes' methods as Class.method, constants) that validate.
+#: file (``old|new`` path: the harness re-layout moved some) -> the names (functions,
+#: classes' methods as Class.method, constants) that validate.
 VALIDATION = {
     "linear_model/validation.py": ["require_number", "require_int", "require_mapping",
                                    "require_choice"],
     "harness/scenario.py": ["DEFAULTS", "load_scenario", "_merge", "parse_scenario"],
-    "harness/checks.py": ["CHECK_KEYS", "PLANT_KEYS", "_limits", "_criteria", "parse_golden",
-                          "parse_compare_block", "parse_checks"],
-    "harness/compare.py": ["validate_tolerances"],
-    "harness/criteria.py": ["resolve_criteria"],
+    "harness/checks.py|harness/verify/checks.py": [
+        "CHECK_KEYS", "PLANT_KEYS", "_limits", "_criteria", "parse_golden",
+        "parse_compare_block", "parse_checks"],
+    "harness/compare.py|harness/verify/compare.py": ["validate_tolerances"],
+    "harness/criteria.py|harness/verify/criteria.py": ["resolve_criteria"],
     "harness/campaign/spec.py": ["TOP_KEYS", "DISTS", "MAX_RUNS", "_num", "parse_dist",
                                  "parse_on_path", "parse_campaign", "parse_axes", "parse_only"],
     "harness/campaign/envelope.py": ["ENVELOPE_KEYS", "DEFAULT_TOLERANCES", "TOLERANCE_KEYS",
                                      "MAX_SEEDS", "load_envelope"],
-    "harness/jsbsim_plant.py": ["JSBSIM_OPTION_DEFAULTS", "_BOOLS", "resolve_jsbsim_options"],
-    "harness/controllers.py": ["build_pid"],
-    "harness/controllers_optimal.py": ["_LQR_KEYS", "_max_rate", "build_lqr", "build_dhp",
-                                       "build_dhp_adaptive"],
+    "harness/jsbsim_plant.py|harness/jsbsim/plant.py": [
+        "JSBSIM_OPTION_DEFAULTS", "_BOOLS", "resolve_jsbsim_options"],
+    "harness/controllers.py|harness/controllers/__init__.py": ["build_pid"],
+    "harness/controllers_optimal.py|harness/controllers/optimal.py": [
+        "_LQR_KEYS", "_max_rate", "build_lqr", "build_dhp", "build_dhp_adaptive"],
     "linear_model/dhp/config.py": ["_TOP", "_TRAIN_INT", "DESIGN_DEFAULTS", "TrainConfig.t",
                                    "_hidden", "load_config"],
     "linear_model/pid.py": ["PID_DEFAULTS"],
@@ -94,8 +97,9 @@ def _find(tree: ast.Module, name: str):
 
 def count(rev: str) -> tuple[int, int, dict[str, int]]:
     per: dict[str, int] = {}
-    for path, names in VALIDATION.items():
-        src = _show(rev, path)
+    for paths, names in VALIDATION.items():
+        path, src = next(((p, s) for p in paths.split("|") if (s := _show(rev, p)) is not None),
+                         (paths, None))
         if src is None:
             continue
         tree = ast.parse(src)

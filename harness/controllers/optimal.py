@@ -12,7 +12,7 @@
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
     schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
-                                   # (harness.controllers_family), allow_model_mismatch beside it;
+                                   # (harness.controllers.family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
 
 ``dhp`` params::
@@ -22,7 +22,7 @@
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
     design_trim: false                        # fly it on another trim, states converted to its
-                                              # design trim (harness.controllers_family)
+                                              # design trim (harness.controllers.family)
     max_rate_dps: null                        # elevator command rate limit, deg/s
 
 A checkpoint is refused (:class:`InputError`) when the scenario's aircraft file has a
@@ -60,7 +60,7 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
     p = validate(LQRParams, params or {}, file=scenario_file, key=PARAMS)
     weights = (p.a1, p.a2, p.a3)
     if p.schedule is not None:  # gains scheduled over a model family (issue 10)
-        from .controllers_family import build_lqr_schedule
+        from harness.controllers.family import build_lqr_schedule
 
         try:
             return build_lqr_schedule(p.schedule, p.dt_s, weights, aircraft=aircraft,
@@ -129,12 +129,12 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                          "no rate limit on a family or design_trim DHP (not implemented there)",
                          p.max_rate_dps)
     if meta.get("kind") == "family":  # one network across the glideslope family
-        from .controllers_family import build_family_dhp
+        from harness.controllers.family import build_family_dhp
 
         ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
                                 allow=allow)
     elif design_trim:  # a single-model design flown away from its trim (issue 10)
-        from .controllers_family import build_design_trim_dhp
+        from harness.controllers.family import build_design_trim_dhp
 
         ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
     else:

@@ -15,7 +15,7 @@ from linear_model.validation import InputError
 from schemas import validate
 from schemas.checks import CriteriaRanges
 
-from .plants import Contact
+from harness.plants import Contact
 
 #: The benchmark's touchdown metrics, and with them everything a touchdown reports
 #: (:func:`touchdown_metrics`): the one list the comparison, checks and envelopes use.
