@@ -26,6 +26,7 @@ from typing import Any
 from linear_model.validation import InputError, read_yaml
 from schemas import validate
 from schemas.aircraft import FamilyFile
+from linear_model.paths import resolve_path
 
 from .model import Aircraft, load_aircraft
 
@@ -68,7 +69,9 @@ def load_family(path: str | Path) -> Family:
     file = str(p)
     raw = read_yaml(p, what="aircraft family")
     m = validate(FamilyFile, raw, file=file)
-    members = tuple(Member(e.gamma_deg, p.parent / e.file, e.speedbrake) for e in m.members)
+    members = tuple(Member(e.gamma_deg, resolve_path(e.file, kind="aircraft", file=file,
+                                                     key=f"members[{i}].file"), e.speedbrake)
+                    for i, e in enumerate(m.members))
     return Family(m.name, p, raw, members)
 
 

@@ -85,7 +85,7 @@ class Training(Schema):
 
 
 class TrainingConfig(Schema):
-    """A DHP training configuration (paths relative to the repository root unless absolute)."""
+    """A DHP training configuration (paths by the one rule of :mod:`linear_model.paths`)."""
 
     aircraft: str = Field(min_length=1, json_schema_extra={"expected": "a path string"},
                           description="the aircraft file (or family index) trained on")

@@ -4,13 +4,16 @@ A campaign YAML::
 
     name: pid_linear_1000                      # default: the file's stem
     description: ...
-    base_scenario: ../scenarios/paper_fig4_pid_gust.yaml   # relative to the campaign file
+    base_scenario: paper_fig4_pid_gust         # a packaged name, or a path relative to the
+                                               # campaign file (linear_model.paths)
     runs: 1000                                 # dispersion draws (run indices 0..runs-1)
     seed: 20240601                             # campaign seed, int >= 0
     plants: [linear]                           # any of linear, jsbsim
     controllers:                               # compared on the same draws
       - {name: pid, type: pid, params: {}}
       - {name: dhp, type: dhp, params: {checkpoint: ...}, sim: {controller_period_s: 1.0}}
+                                               # checkpoint/schedule paths: relative to the
+                                               # campaign file (anchored for each run)
                                                # sim: per-controller overrides of the base's sim
       - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
                                                # flare, glideslope.aim_x_ft: the design's own
@@ -69,6 +72,8 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import CONTROLLER_PATH_PARAMS as PATH_PARAMS
+from linear_model.paths import anchored, resolve_path
 from linear_model.validation import InputError, read_yaml
 from schemas import validate
 from schemas.campaign import DISPERSION_KEYS, CampaignFile
@@ -192,10 +197,9 @@ class Campaign:
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
-        if "/" in raw["aircraft"] or raw["aircraft"].endswith((".yaml", ".yml")):
-            p = Path(raw["aircraft"])
-            raw["aircraft"] = str(p if p.is_absolute() else
-                                  (Path(self.base.file).parent / p).resolve())
+        # the base scenario's own paths, anchored at its file (linear_model.paths)
+        raw["aircraft"] = anchored(raw["aircraft"], kind="aircraft",
+                                   base_dir=Path(self.base.file).parent)
         for key, v in cell.items():
             if "." in key:
                 section, sub = key.split(".", 1)
@@ -280,8 +284,8 @@ def envelope_run_id(cell: int, index: int, controller: str, plant: str) -> str:
 
 def load_campaign(path: str | Path) -> Campaign:
     """Read and validate a campaign file (InputError naming the file and key)."""
-    file = str(path)
-    p = Path(path)
+    p = resolve_path(path, kind="campaign", file=None, key="<campaign>")
+    file = str(p) if p != Path(path) else str(path)
     raw = read_yaml(p, what="campaign")
     return parse_campaign(raw, file=file, base_dir=p.parent, stem=p.stem)
 
@@ -292,8 +296,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     which also allows ``controllers[n].only``."""
     m = validate(CampaignFile if axes is None else EnvelopeCampaign, raw, file=file)
     r: dict[str, Any] = {"name": m.name or stem, "description": m.description}
-    bpath = Path(m.base_scenario)
-    bpath = bpath if bpath.is_absolute() else base_dir / bpath
+    bpath = resolve_path(m.base_scenario, kind="scenario", file=file, key="base_scenario",
+                         base_dir=base_dir)
     if not bpath.is_file():
         raise InputError(file, "base_scenario", "an existing scenario file", str(bpath))
     r["base_scenario"] = str(bpath.resolve())
@@ -306,9 +310,12 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         else []
     controllers = []
     for n, (c, craw) in enumerate(zip(m.controllers, raw["controllers"])):
-        # overrides as given (values are checked in the flown scenario; the hash is the file's)
-        entry = {"name": c.name or c.type, "type": c.type,
-                 "params": copy.deepcopy(craw.get("params") or {}),
+        # overrides as given (values are checked in the flown scenario; the hash is the file's);
+        # paths in the campaign file are relative to it, not to the base scenario each run's
+        # scenario is anchored at (linear_model.paths)
+        params = {p: anchored(v, kind=PATH_PARAMS.get(p), base_dir=base_dir) if p in PATH_PARAMS
+                  else v for p, v in copy.deepcopy(craw.get("params") or {}).items()}
+        entry = {"name": c.name or c.type, "type": c.type, "params": params,
                  "sim": copy.deepcopy(craw.get("sim") or {})}
         for k in ("flare", "glideslope"):  # the flare law and the aim point of a design
             if craw.get(k):

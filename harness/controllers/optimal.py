@@ -11,14 +11,15 @@
     retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
-    schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
+    schedule: b737_gs_family       # optional: gains scheduled over a model family (an index)
                                    # (harness.controllers.family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
 
 ``dhp`` params::
 
-    checkpoint: checkpoints/dhp_single_2p75   # a checkpoint directory; relative paths are
-                                              # resolved against the repository root
+    checkpoint: dhp_single_2p75               # a packaged checkpoint's name, or a checkpoint
+                                              # directory relative to the scenario file
+                                              # (linear_model.paths)
     allow_model_mismatch: false               # fly a checkpoint trained on another model
     allow_flare_mismatch: false               # fly it under another flare law
     design_trim: false                        # fly it on another trim, states converted to its
@@ -43,7 +44,7 @@ from pathlib import Path
 from aircraft import Aircraft
 from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
 from linear_model.commands import FLARE_LAW_KEYS
-from linear_model.dhp.config import resolve
+from linear_model.paths import resolve_path
 from linear_model.dhp.controller import DHPController
 from linear_model.dynamics import model_for_aircraft
 from linear_model.lqr import LQRController, Retard, retard_for
@@ -107,7 +108,7 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
     p = validate(DHPParams, params, file=scenario_file, key=PARAMS)
     ck, allow, allow_flare, design_trim = (p.checkpoint, p.allow_model_mismatch,
                                            p.allow_flare_mismatch, p.design_trim)
-    d = resolve(ck)
+    d = resolve_path(ck, kind="checkpoint", file=scenario_file, key="controller.params.checkpoint")
     if not ((d / TENSORS).is_file() and (d / META).is_file()):
         raise InputError(scenario_file, "controller.params.checkpoint",
                          f"a directory with {TENSORS} and {META}", str(Path(ck)))
@@ -132,11 +133,12 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         from harness.controllers.family import build_family_dhp
 
         ctrl = build_family_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
-                                allow=allow)
+                                allow=allow, ckpt_dir=d)
     elif design_trim:  # a single-model design flown away from its trim (issue 10)
         from harness.controllers.family import build_design_trim_dhp
 
-        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file)
+        ctrl = build_design_trim_dhp(meta, nets, aircraft=aircraft, scenario_file=scenario_file,
+                                     ckpt_dir=d)
     else:
         dsn = meta.get("design") or {}
         retard = Retard(**dsn["retard"]) if dsn.get("retard") else None
@@ -164,7 +166,8 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
     base = build_dhp(p.model_dump(include=set(DHPParams.model_fields), exclude_unset=True),
                      aircraft=aircraft, scenario_file=scenario_file)
     opts = p.model_dump(exclude=set(DHPParams.model_fields))
-    meta, nets = load(resolve(p.checkpoint))
+    meta, nets = load(resolve_path(p.checkpoint, kind="checkpoint", file=scenario_file,
+                                   key="controller.params.checkpoint"))
     w, e = meta["weights"], aircraft.elevator
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,
                                  weights=(w["a1"], w["a2"], w["a3"]),

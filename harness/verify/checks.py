@@ -40,6 +40,7 @@ from typing import Any
 
 import numpy as np
 
+from linear_model.paths import resolve_path
 from linear_model.validation import InputError
 from schemas import validate
 from schemas.checks import ChecksBlock, CompareBlock, GoldenEntry, GoldenPerPlant, LimitMap
@@ -183,15 +184,14 @@ def parse_golden(spec: Any, default_plant: str, *, file: str) -> dict[str, Golde
         per = validate(GoldenPerPlant, spec, file=file, key="golden")
         entries = {p: getattr(per, p) for p in spec if getattr(per, p) is not None}
     out = {}
-    base = Path(file).parent
     for plant, entry in entries.items():
         for sig in entry.tolerances:
             if sig not in KNOWN_SIGNALS and sig not in TOUCHDOWN_METRICS:
                 raise InputError(file, f"golden.{plant}.tolerances.{sig}",
                                  "a log signal (e.g. h_ft, de_deg, dtheta_deg) or a touchdown "
                                  f"metric {list(TOUCHDOWN_METRICS[:5])}", "unknown metric")
-        p = Path(entry.file)
-        out[plant] = GoldenSpec(plant, p if p.is_absolute() else base / p,
+        out[plant] = GoldenSpec(plant, resolve_path(entry.file, kind=None, file=file,
+                                                    key=f"golden.{plant}.file"),
                                 {k: float(v) for k, v in entry.tolerances.items()})
     return out
 

@@ -1,9 +1,10 @@
 """DHP training configuration: strict YAML (``yaml.safe_load``), every error an InputError.
 
-Keys (paths relative to the repository root unless absolute)::
+Keys (a bare name is packaged data, a path is relative to this file: linear_model.paths)::
 
-    aircraft: aircraft/b737_approach.yaml   # the linear model the networks are trained on
-    output: checkpoints/dhp_single_2p75     # default checkpoint directory
+    aircraft: b737_approach                 # the linear model the networks are trained on
+    output: dhp_single_2p75                 # default checkpoint directory (a name: the
+                                            # packaged checkpoints, only in a checkout)
     seed: 0
     kind: single | multi                    # paper 3.1 (one trajectory) or 3.2 (random states)
           | family                          # 3.2 across a model family: aircraft names the
@@ -39,9 +40,9 @@ from pathlib import Path
 from schemas import validate
 from schemas.training import Design, Flare, Network, Training, TrainingConfig, Weights
 
-from ..validation import read_yaml
+from ..paths import in_checkout, packaged_dir, resolve_path
+from ..validation import InputError, read_yaml
 
-REPO_ROOT = Path(__file__).resolve().parents[2]
 #: The speed-design defaults (the schema's, :class:`schemas.training.Design`).
 DESIGN_DEFAULTS = Design().model_dump()
 _W, _F, _N = Weights(), Flare(), Network()
@@ -78,17 +79,29 @@ class TrainConfig:
         """A ``training:`` setting: the file's, else the schema's default."""
         return self.training[key] if key in self.training else Training.model_fields[key].default
 
+    def aircraft_path(self) -> Path:
+        """The aircraft file (or family index) ``aircraft`` names."""
+        return resolve_path(self.aircraft, kind="aircraft", file=self.file, key="aircraft")
 
-def resolve(path: str) -> Path:
-    """A config/scenario path: absolute as given, else relative to the repository root."""
-    p = Path(path)
-    return p if p.is_absolute() else REPO_ROOT / p
+    def output_path(self, out_dir: str | None = None) -> Path:
+        """Where the checkpoint goes: ``out_dir`` (the command line's ``--out``, relative to
+        the working directory) or ``output``. Refused when ``output`` is inside an installed
+        package (a packaged config trained without ``--out``)."""
+        if out_dir:
+            return Path(out_dir)
+        p = resolve_path(self.output, kind="checkpoint", file=self.file, key="output", new=True)
+        if not in_checkout():
+            if p.resolve().is_relative_to(packaged_dir("checkpoint").resolve().parent):
+                raise InputError(self.file, "output", "--out DIR (this output is inside the "
+                                 "installed package)", self.output)
+        return p
 
 
 def load_config(path: str) -> TrainConfig:
     """Load and validate a training config; raises :class:`InputError` naming file and key."""
-    file = str(path)
-    raw = read_yaml(Path(path), what="training config")
+    p = resolve_path(path, kind="config", file=None, key="<config>")
+    file = str(p) if p != Path(path) else str(path)
+    raw = read_yaml(p, what="training config")
     m = validate(TrainingConfig, raw, file=file)
     return TrainConfig(
         file=file, aircraft=m.aircraft, output=m.output, seed=m.seed, kind=m.kind, dt_s=m.dt_s,
