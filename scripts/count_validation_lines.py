@@ -26,7 +26,8 @@ VALIDATION = {
     "harness/checks.py|harness/verify/checks.py": [
         "CHECK_KEYS", "PLANT_KEYS", "_limits", "_criteria", "parse_golden",
         "parse_compare_block", "parse_checks"],
-    "harness/compare.py|harness/verify/compare.py": ["validate_tolerances"],
+    "harness/compare.py|harness/verify/compare.py|harness/verify/compare/tolerances.py": [
+        "validate_tolerances"],
     "harness/criteria.py|harness/verify/criteria.py": ["resolve_criteria"],
     "harness/campaign/spec.py": ["TOP_KEYS", "DISTS", "MAX_RUNS", "_num", "parse_dist",
                                  "parse_on_path", "parse_campaign", "parse_axes", "parse_only"],
