@@ -11,6 +11,7 @@
     retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
+    flare_weights: {a1: 0.5, a2: 1.0}  # the flare mode's own a1, a2 (default a1, a2)
     schedule: aircraft/b737_gs_family.yaml  # optional: gains scheduled over a model family
                                    # (harness.controllers_family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
@@ -53,7 +54,7 @@ from linear_model.validation import InputError, require_mapping, require_number
 from .autothrottle import RETARD_TIME_S
 
 _LQR_KEYS = {"a1", "a2", "a3", "a4", "dt_s", "speed", "retard_time_s", "horizon_s",
-             "max_rate_dps", "schedule", "allow_model_mismatch"}
+             "max_rate_dps", "schedule", "allow_model_mismatch", "flare_weights"}
 
 
 def _max_rate(params: dict, file: str) -> float | None:
@@ -80,7 +81,8 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         raise InputError(scenario_file, key("allow_model_mismatch"),
                          "true or false, with schedule:", allow)
     if "schedule" in params:  # gains scheduled over a model family (issue 10)
-        extra = sorted({"a4", "speed", "retard_time_s", "horizon_s", "max_rate_dps"} & set(params))
+        extra = sorted({"a4", "speed", "retard_time_s", "horizon_s", "max_rate_dps",
+                        "flare_weights"} & set(params))
         if extra:
             raise InputError(scenario_file, key(extra[0]), "no incremental, speed or rate "
                              "option beside schedule: (the schedule is the plain LQR)",
@@ -107,8 +109,13 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
                             key=key("horizon_s"), lo=1.0, hi=1000.0)
         m6 = model_for_aircraft(aircraft, keep_speed=True)
         spec = (m6, retard_for(m6, aircraft.trim.throttle_norm, time_s=rt), hz)
+    fw = require_mapping(params.get("flare_weights", {}), file=scenario_file,
+                         key=key("flare_weights"), allowed={"a1", "a2"})
+    fa = tuple(require_number(fw.get(k, d), file=scenario_file, key=key(f"flare_weights.{k}"),
+                              lo=0.0) for k, d in (("a1", a1), ("a2", a2)))
     try:
-        ctrl = LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), a4, speed=spec)
+        ctrl = LQRController(model_for_aircraft(aircraft), dt, (a1, a2, a3), a4, speed=spec,
+                             flare_weights=fa + (a3,))
     except ValueError as exc:
         raise InputError(scenario_file, "controller.params", "a solvable LQR problem",
                          str(exc)) from None

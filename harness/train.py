@@ -101,6 +101,8 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
         "kind": cfg.kind, "dt_s": cfg.dt_s,
         "weights": dict(zip(("a1", "a2", "a3"), cfg.weights),
                         **({"a4": cfg.a4} if cfg.a4 is not None else {})),
+        **({"flare_weights": dict(zip(("a1", "a2", "a3"), cfg.flare_weights))}
+           if cfg.flare_weights else {}),
         "gamma_deg": cfg.gamma_deg if cfg.kind == "single" else None,
         "gamma_range_deg": list(cfg.gamma_range_deg) if cfg.kind == "multi" else None,
         "flare": {"h_f_ft": cfg.h_f_ft, "hdot_td_fps": cfg.hdot_td_fps,

@@ -443,6 +443,8 @@ class LQRController:
     gains (``r`` is exogenous); the ``r`` gain is the feed-forward of the exponential command.
     With ``rate_weight`` (``a4``) it is the incremental design of :func:`rate_augment`: the
     state carries the elevator it last commanded and ``de = de_prev - K [z; de_prev]``.
+    ``flare_weights`` (``(a1, a2, a3)``, default ``weights``): the flare mode's own eq. 3.7
+    weights (issue 10: a heavier height weight in the flare only).
     Called every ``period_s`` (the design sample time); the runner holds the output.
     ``batched``: accepts an observation of N aircraft (arrays) and returns N elevators.
     """
@@ -451,8 +453,10 @@ class LQRController:
 
     def __init__(self, model: LongitudinalModel, dt_s: float = 1.0,
                  weights: tuple[float, float, float] = (A1, A2, A3),
-                 rate_weight: float | None = None, *, speed: tuple | None = None):
+                 rate_weight: float | None = None, *, speed: tuple | None = None,
+                 flare_weights: tuple[float, float, float] | None = None):
         self.model, self.period_s, self.weights = model, float(dt_s), tuple(weights)
+        self.flare_weights = tuple(flare_weights) if flare_weights else self.weights
         self.rate_weight = rate_weight
         self.gs = glideslope_problem(model, dt_s, weights, rate_weight)
         self._flare_K: dict[float, np.ndarray] = {}
@@ -473,11 +477,11 @@ class LQRController:
         key = round(tau_x_ft, 6)
         if key not in self._flare_K:
             if self.speed is None:
-                p = flare_problem(self.model, self.period_s, tau_x_ft, self.weights,
+                p = flare_problem(self.model, self.period_s, tau_x_ft, self.flare_weights,
                                   self.rate_weight)
             else:
                 m6, retard, horizon = self.speed
-                p = speed_flare_problem(m6, self.period_s, tau_x_ft, self.weights,
+                p = speed_flare_problem(m6, self.period_s, tau_x_ft, self.flare_weights,
                                         self.rate_weight, retard=retard, horizon_s=horizon)
             self._flare_K[key] = p.K
         return self._flare_K[key]

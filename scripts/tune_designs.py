@@ -112,6 +112,31 @@ for tag, prm, tau, xc in (("base", {}, 800.0, 350.0), ("rate30", {"max_rate_dps"
         glideslope={"aim_x_ft": round(aim_for(tau, -1.5, xc), 1)})
 
 
+# round 6 (after the 1000-draw evaluation: 121 of 166 JSBSim misses on hdot_TD < -3 ft/s, nearly
+# all at W20 > 15 ft/s; linear plant the same trend): sink-rate target (the JSBSim bias of about
+# -0.5 ft/s from the retard's speed bleed), sink-rate weight a2, elevator-rate weight a4; 150 draws
+R6 = {"dt_s": 0.05, "a1": 0.05, "a4": 1.0, "max_rate_dps": 60.0}
+for tag, prm, tau, hd, xc in (("base", {}, 800.0, -1.5, 350.0), ("hd1p0", {}, 800.0, -1.0, 350.0),
+                              ("a2_4", {"a2": 4.0}, 800.0, -1.5, 350.0),
+                              ("a2_4_hd1p0", {"a2": 4.0}, 800.0, -1.0, 350.0),
+                              ("a4_0p3", {"a4": 0.3}, 800.0, -1.5, 350.0),
+                              ("a2_4_a4_0p3_hd1p0", {"a2": 4.0, "a4": 0.3}, 800.0, -1.0, 350.0)):
+    add(f"r6_{tag}", type="lqr", params=dict(R6, **prm),
+        flare={"h_f_ft": None, "tau_x_ft": tau, "hdot_td_fps": hd},
+        glideslope={"aim_x_ft": round(aim_for(tau, hd, xc), 1)})
+
+
+# round 7 (round 6 and the README "Why dhp_best misses": a 1-6 ft height error in the flare,
+# from the engagement transient and the gusts, decays with sqrt(a2/a1) = 4.5 s, longer than the
+# flare; a re-anchored path or a sink-rate-only command did not help): the flare mode's own
+# height and sink-rate weights (params flare_weights), the glideslope keeping a1 = 0.05
+for tag, fw in (("fa1_0p2", {"a1": 0.2}), ("fa1_0p5", {"a1": 0.5}), ("fa1_1", {"a1": 1.0}),
+                ("fa1_2", {"a1": 2.0}), ("fa1_0p5_fa2_2", {"a1": 0.5, "a2": 2.0})):
+    add(f"r7_{tag}", type="lqr", params=dict(R6, flare_weights=fw),
+        flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.5},
+        glideslope={"aim_x_ft": round(aim_for(800.0, -1.5, 350.0), 1)})
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)

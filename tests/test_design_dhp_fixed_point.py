@@ -12,6 +12,7 @@ from linear_model.dhp import problems as P
 from linear_model.dhp.config import TrainConfig
 from linear_model.dhp.run import design, train_mode
 from linear_model.dynamics import model_for_aircraft
+from linear_model.lqr import LQRController, flare_problem
 
 AC = load_aircraft("aircraft/b737_approach.yaml")
 
@@ -56,3 +57,21 @@ def test_one_step_target_is_far_from_converged_at_0p05():
     _, res, _ = train_mode(cfg, model_for_aircraft(AC), "glideslope", dsn=dsn)
     assert res.final["gain_error"] > 0.1, res.final
     assert P.state_scale("glideslope", dsn)[-1] == P.DE_PREV_SCALE
+
+
+def test_flare_weights_train_the_flare_to_its_own_riccati_solution():
+    """``flare_weights`` (dhp_best: a1 = 0.5 in the flare, 0.05 on the glideslope) is the
+    problem the flare network converges to, and the LQR flies the same gain."""
+    cfg = _cfg(weights=(0.05, 1.0, 0.009), flare_weights=(0.5, 1.0, 0.009))
+    dsn = design(cfg, None, AC.trim.throttle_norm)
+    model = model_for_aircraft(AC)
+    tr, res, _ = train_mode(cfg, model, "flare", dsn=dsn)
+    assert tr.p.weights == (0.5, 1.0, 0.009)
+    assert res.final["costate_error"] < 0.05, res.final
+    assert res.final["gain_error"] < 0.05, res.final
+    own = flare_problem(model, 0.05, 800.0, (0.5, 1.0, 0.009), 1.0).K
+    other = flare_problem(model, 0.05, 800.0, (0.05, 1.0, 0.009), 1.0).K
+    assert abs(own[0, 3] / other[0, 3]) > 2.0  # the height gain is the flare weights'
+    lqr = LQRController(model, 0.05, (0.05, 1.0, 0.009), 1.0, flare_weights=(0.5, 1.0, 0.009))
+    assert (lqr.flare_gain(800.0) == own).all()
+    assert (LQRController(model, 0.05, (0.05, 1.0, 0.009), 1.0).flare_gain(800.0) == other).all()

@@ -18,6 +18,8 @@ kind: single
     ("weights: {a3: 0}\n", "weights.a3"),
     ("gamma_range_deg: [2, 7]\n", "gamma_range_deg"),
     ("network: {critic_hidden: two}\n", "network.critic_hidden"),
+    ("flare_weights: {a3: 1.0}\n", "flare_weights.a3"),
+    ("flare_weights: {a1: -1.0}\n", "flare_weights.a1"),
 ])
 def test_bad_key(tmp_path, extra, key):
     f = tmp_path / "c.yaml"
@@ -39,3 +41,13 @@ def test_bad_kind_and_good(tmp_path):
 def test_committed_configs_load():
     for name in ("configs/dhp_single_2p75.yaml", "configs/dhp_multi_2to7.yaml"):
         load_config(name)
+
+
+def test_flare_weights_are_the_flare_modes_only(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text(GOOD + "weights: {a1: 0.05}\nflare_weights: {a1: 0.5}\n")
+    cfg = load_config(str(f))
+    assert cfg.mode_weights("flare") == (0.5, 1.0, 0.009)
+    assert cfg.mode_weights("glideslope") == (0.05, 1.0, 0.009)
+    f.write_text(GOOD)
+    assert load_config(str(f)).mode_weights("flare") == (0.01, 1.0, 0.009)

@@ -11,6 +11,8 @@ Keys (paths relative to the repository root unless absolute)::
     dt_s: 1.0                               # DHP sample time (paper: 1 s)
     weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7; a4: elevator-rate weight per (deg per
                                             # sample)^2, the incremental design (issue 10)
+    flare_weights: {a1: 0.5, a2: 1.0}       # optional: the flare mode's height and sink-rate
+                                            # weights (default: those of weights; a3, a4 shared)
     design: {speed: false, retard_time_s: 8.0, horizon_s: 10.0}  # speed: the flare on the
                                             # 6-state model with the throttle retard
                                             # (linear_model.lqr.speed_flare_problem)
@@ -47,7 +49,7 @@ from ..validation import (
 
 REPO_ROOT = Path(__file__).resolve().parents[2]
 _TOP = {"aircraft", "output", "seed", "kind", "dt_s", "weights", "gamma_deg", "gamma_range_deg",
-        "flare", "network", "training", "design"}
+        "flare", "network", "training", "design", "flare_weights"}
 _TRAIN_INT = {"cycles": (1, 1000), "points": (100, 10_000_000), "horizon_steps": (5, 10000),
               "flare_horizon_steps": (5, 10000), "tube": (0, 1000), "critic_sweeps": (1, 100),
               "fit_iters": (1, 100000), "init_iters": (1, 100000), "threads": (1, 64),
@@ -77,6 +79,11 @@ class TrainConfig:
     training: dict = field(default_factory=dict)
     a4: float | None = None  # elevator-rate weight: the incremental design (issue 10)
     design: dict = field(default_factory=lambda: dict(DESIGN_DEFAULTS))
+    flare_weights: tuple[float, float, float] | None = None  # (a1, a2, a3) of the flare mode
+
+    def mode_weights(self, mode: str) -> tuple[float, float, float]:
+        """The eq. 3.7 weights ``(a1, a2, a3)`` a mode is trained with."""
+        return self.flare_weights if mode == "flare" and self.flare_weights else self.weights
 
     def t(self, key: str):
         defaults = {"cycles": 30, "points": 1_000_000, "horizon_steps": 40,
@@ -120,6 +127,15 @@ def load_config(path: str) -> TrainConfig:
         a[k] = require_number(v, file=file, key=f"weights.{k}", lo=0.0,
                               lo_open=(k in ("a3", "a4")))
     cfg.weights, cfg.a4 = (a["a1"], a["a2"], a["a3"]), a["a4"]
+    if "flare_weights" in raw:
+        fw = require_mapping(raw["flare_weights"], file=file, key="flare_weights",
+                             allowed={"a1", "a2"})
+        f = {k: require_number(fw.get(k, a[k]), file=file, key=f"flare_weights.{k}", lo=0.0)
+             for k in ("a1", "a2")}
+        if cfg.kind == "family":
+            raise InputError(file, "flare_weights", "only with kind: single or multi",
+                             raw["flare_weights"])
+        cfg.flare_weights = (f["a1"], f["a2"], a["a3"])
     dsn = require_mapping(raw.get("design", {}), file=file, key="design",
                           allowed=set(DESIGN_DEFAULTS))
     if "speed" in dsn and not isinstance(dsn["speed"], bool):

@@ -92,8 +92,8 @@ def networks(cfg: TrainConfig, n: int, seed: int) -> tuple[MLP, MLP]:
 def train_mode(cfg: TrainConfig, model: LongitudinalModel, mode: str, *, log=None,
                dsn: P.Design | None = None) -> tuple[DHPTrainer, TrainResult, float]:
     """Train one mode; returns the trainer, its result and the rank-2 bound on its data."""
-    prob = P.make_problem(mode, model, cfg.dt_s, cfg.weights, cfg.h_f_ft, cfg.hdot_td_fps,
-                          cfg.tau_x_ft, dsn)
+    prob = P.make_problem(mode, model, cfg.dt_s, cfg.mode_weights(mode), cfg.h_f_ft,
+                          cfg.hdot_td_fps, cfg.tau_x_ft, dsn)
     seed = cfg.seed + (0 if mode == "glideslope" else 1000)
     action, critic = networks(cfg, prob.n, seed)
     tr = DHPTrainer(prob, action, critic, distribution(cfg, mode, model, dsn), settings(cfg),
