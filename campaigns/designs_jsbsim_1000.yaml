@@ -2,7 +2,7 @@
 # 1000 dispersed draws (common random numbers), dispersions as in pid_jsbsim_small, on the
 # nonlinear JSBSim 737 and the linear model. Seed 2026 is used by nothing else:
 # scripts/tune_designs.py chose dhp_best's parameters on seed 31337.
-# nice -n 10 autoland campaign campaigns/designs_jsbsim_1000.yaml --workers 2 [--json]
+# nice -n 10 autoland campaign campaigns/designs_jsbsim_1000.yaml --workers 1 [--json]
 name: designs_jsbsim_1000
 description: PID vs the paper's 1 s DHP vs dhp_best, 1000 dispersed draws, JSBSim and linear.
 base_scenario: ../scenarios/paper_fig4_pid_gust.yaml
@@ -13,13 +13,14 @@ controllers:
   - {name: pid, type: pid}
   # the paper's 1 s single-trajectory DHP (2.75 deg, 50 ft tangent flare to -2.5 ft/s), held 1 s
   - {name: dhp_paper, type: dhp, params: {checkpoint: checkpoints/dhp_single_2p75}}
-  # the incremental 0.05 s DHP with its own flare law and aim point (configs/dhp_best.yaml);
+  # the incremental 0.05 s DHP with its own flare law and aim point (configs/dhp_best.yaml:
+  # flare a1 2.0, -1.0 ft/s target, commanded touchdown x = 350 ft at 2.75 deg);
   # commands limited to the surface's 60 deg/s (3 deg per 0.05 s period)
   - name: dhp_best
     type: dhp
     params: {checkpoint: checkpoints/dhp_best, max_rate_dps: 60.0}
-    flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.5}
-    glideslope: {aim_x_ft: -572.2}
+    flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
+    glideslope: {aim_x_ft: -861.7}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

@@ -27,7 +27,7 @@ controllers:
   # DHP with its own flare law and its own commanded touchdown point (x = 350 ft, the window's
   # centre), both part of the design.
   - {name: dhp_best, type: dhp, params: {checkpoint: checkpoints/dhp_best, max_rate_dps: 60.0},
-     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.5}, on_path: {x_td_cmd_ft: 350.0}}
+     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}, on_path: {x_td_cmd_ft: 350.0}}
 # Within every cell: a small spread of the initial state, so the calm column is not 30 copies
 # of one run (the same draws in every cell and on both plants).
 dispersions:

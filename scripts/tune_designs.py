@@ -131,10 +131,20 @@ for tag, prm, tau, hd, xc in (("base", {}, 800.0, -1.5, 350.0), ("hd1p0", {}, 80
 # flare; a re-anchored path or a sink-rate-only command did not help): the flare mode's own
 # height and sink-rate weights (params flare_weights), the glideslope keeping a1 = 0.05
 for tag, fw in (("fa1_0p2", {"a1": 0.2}), ("fa1_0p5", {"a1": 0.5}), ("fa1_1", {"a1": 1.0}),
-                ("fa1_2", {"a1": 2.0}), ("fa1_0p5_fa2_2", {"a1": 0.5, "a2": 2.0})):
+                ("fa1_2", {"a1": 2.0}), ("fa1_4", {"a1": 4.0}),
+                ("fa1_0p5_fa2_2", {"a1": 0.5, "a2": 2.0})):
     add(f"r7_{tag}", type="lqr", params=dict(R6, flare_weights=fw),
         flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.5},
         glideslope={"aim_x_ft": round(aim_for(800.0, -1.5, 350.0), 1)})
+
+
+# round 8 (round 7: with flare a1 = 1 every miss is hdot_TD < -3 ft/s and x_TD is held near
+# the commanded 350 ft, so the sink-rate target can move toward the window's upper edge)
+for fa1 in (1.0, 2.0):
+    for hd in (-1.0, -0.7):
+        add(f"r8_fa1_{fa1:g}_hd{hd}", type="lqr", params=dict(R6, flare_weights={"a1": fa1}),
+            flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": hd},
+            glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)})
 
 
 def campaign(cands: dict, runs: int, plants: list[str]):

@@ -1,0 +1,25 @@
+# Issue 10 target 4, measured on a reduced copy of envelopes/paper_designs.yaml: the cells at
+# 3 deg or less (2.5, 2.75, 3 x W20 0..75, 30 seeds each, the same seed 1997, base scenario,
+# in-cell dispersions and placement), PID against dhp_best only. Run i of a cell has the same
+# draws as run i of the same cell in paper_designs.yaml (common random numbers), so the PID
+# cells are identical, run for run, to the committed envelope's.
+#   nice -n 10 autoland envelope envelopes/dhp_best_le3deg.yaml --workers 1 --out DIR
+name: dhp_best_le3deg
+description: PID vs dhp_best at glideslopes <= 3 deg x W20, linear vs JSBSim (issue 10 target).
+base_scenario: base_fixed_tau.yaml
+seed: 1997
+seeds: 30
+plants: [linear, jsbsim]
+on_path: {x_td_cmd_ft: 700.0}
+axes:
+  gamma_deg: [2.5, 2.75, 3.0]
+  w20_fps: [0.0, 10.0, 25.0, 50.0, 75.0]
+controllers:
+  - {name: pid, type: pid}
+  - {name: dhp_best, type: dhp, params: {checkpoint: checkpoints/dhp_best, max_rate_dps: 60.0},
+     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}, on_path: {x_td_cmd_ft: 350.0}}
+dispersions:
+  dh0_ft: {dist: normal, mean: 0.0, std: 5.0, lo: -15.0, hi: 15.0}
+  dw0_fps: {dist: normal, mean: 0.0, std: 1.0, lo: -3.0, hi: 3.0}
+tolerances: {hdot_td_fps: 0.5, x_td_ft: 200.0, theta_td_deg: 1.0}
+maps: {rows: gamma_deg, columns: w20_fps}
