@@ -15,7 +15,9 @@ def test_dhp_best_metadata_matches_files():
     assert meta["aircraft_sha256"] == sha256_file(REPO / meta["aircraft_file"])
     assert meta["regenerate"] == ".venv/bin/autoland train configs/dhp_best.yaml"
     assert meta["dt_s"] == 0.05 and meta["design"]["incremental"]
-    assert meta["flare"] == {"h_f_ft": None, "hdot_td_fps": -1.5, "tau_x_ft": 800.0}
+    assert meta["flare"] == {"h_f_ft": None, "hdot_td_fps": -1.0, "tau_x_ft": 800.0}
+    assert meta["weights"] == {"a1": 0.05, "a2": 1.0, "a3": 0.009, "a4": 1.0}
+    assert meta["flare_weights"] == {"a1": 2.0, "a2": 1.0, "a3": 0.009}
     for mode in ("glideslope", "flare"):
         assert meta["final_errors"][mode]["costate_error"] <= 0.01
         assert meta["final_errors"][mode]["gain_error"] <= 0.01
