@@ -367,10 +367,16 @@ entries:
   - text: "| dhp_paper | linear | 57.8 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
-  - text: "| dhp_best | JSBSim | **16.6 %"
+  - text: "| dhp_best | JSBSim | **8.5 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
-  - text: "| dhp_best | linear | 8.2 %"
+  - text: "| dhp_best | linear | **3.0 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| previous dhp_best (round 5) | JSBSim | 16.6 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| previous dhp_best (round 5) | linear | 8.2 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
   - text: "| LQR 1 s | 90 %"
@@ -457,3 +463,48 @@ entries:
       - {plant: linear, metric: hdot_td_fps, printed: "-2.59"}
       - {plant: jsbsim, metric: x_td_ft, printed: "842"}
       - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.40"}
+  - text: "| `r6_base` (= round-5 choice"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_base
+    slow: true
+  - text: "| `r6_hd1p0` (-1.0 ft/s)"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_hd1p0
+    slow: true
+  - text: "| `r6_a2_4` (a2 4)"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_a2_4
+    slow: true
+  - text: "| `r6_a2_4_hd1p0`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_a2_4_hd1p0
+    slow: true
+  - text: "| `r6_a4_0p3` (a4 0.3)"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_a4_0p3
+    slow: true
+  - text: "| `r6_a2_4_a4_0p3_hd1p0`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r6_a2_4_a4_0p3_hd1p0
+    slow: true
+  - text: "| `r7_fa1_0p2`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r7_fa1_0p2
+    slow: true
+  - text: "| `r7_fa1_0p5`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r7_fa1_0p5
+    slow: true
+  - text: "| `r7_fa1_1` "
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r7_fa1_1
+    slow: true
+  - text: "| `r7_fa1_2` "
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r7_fa1_2
+    slow: true
+  - text: "| `r7_fa1_4`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r7_fa1_4
+    slow: true
+  - text: "| `r8_fa1_1_hdm1p0`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_1_hdm1p0
+    slow: true
+  - text: "| **`r8_fa1_2_hdm1p0`**"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_2_hdm1p0
+    slow: true
+  - text: "| `r8_fa1_1_hdm0p7`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_1_hdm0p7
+    slow: true
+  - text: "| `r8_fa1_2_hdm0p7`"
+    command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_2_hdm0p7
+    slow: true
