@@ -508,3 +508,12 @@ entries:
   - text: "| `r8_fa1_2_hdm0p7`"
     command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_2_hdm0p7
     slow: true
+  - text: "  | 2.5 | 30/30 vs 30/30 |"
+    command: autoland envelope envelopes/dhp_best_le3deg.yaml
+    slow: true
+  - text: "  | 2.75 | 30/30 vs 30/30 |"
+    command: autoland envelope envelopes/dhp_best_le3deg.yaml
+    slow: true
+  - text: "  | 3 | 30/30 vs 30/30 |"
+    command: autoland envelope envelopes/dhp_best_le3deg.yaml
+    slow: true
