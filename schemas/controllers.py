@@ -15,6 +15,7 @@ from linear_model.lqr import A1, A2, A3
 
 from ._base import Schema, fail
 from .scenario import RETARD_TIME_S
+from .training import FlareWeights
 
 Layer = Literal["hidden", "output", "skip"]
 Mode = Literal["glideslope", "flare"]
@@ -59,6 +60,8 @@ class LQRParams(Schema):
                              "speed flare")
     max_rate_dps: float | None = Field(None, gt=0.0, le=1000.0, description="elevator command "
                                        "rate limit")
+    flare_weights: FlareWeights | None = Field(None, description="the flare mode's own a1, a2 "
+                                               "(a3 shared); null: a1, a2")
     schedule: str | None = Field(None, min_length=1, json_schema_extra={
         "expected": "an aircraft family index path"}, description="gains scheduled over a "
         "model family (the index path)")
@@ -73,7 +76,8 @@ class LQRParams(Schema):
             raise fail("true or false, with schedule:", key="allow_model_mismatch",
                        found=self.allow_model_mismatch)
         if "schedule" in given:
-            extra = sorted({"a4", "speed", "retard_time_s", "horizon_s", "max_rate_dps"} & given)
+            extra = sorted({"a4", "speed", "retard_time_s", "horizon_s", "max_rate_dps",
+                            "flare_weights"} & given)
             if extra:
                 raise fail("no incremental, speed or rate option beside schedule: (the "
                            "schedule is the plain LQR)", key=extra[0],

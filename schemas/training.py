@@ -21,6 +21,11 @@ class Weights(Schema):
                              "sample)^2: the incremental design (issue 10); null: none")
 
 
+class FlareWeights(Schema):
+    a1: float | None = Field(None, ge=0.0, description="the flare mode's a1; null: the glideslope's a1")
+    a2: float | None = Field(None, ge=0.0, description="the flare mode's a2; null: the glideslope's a2")
+
+
 class Design(Schema):
     speed: bool = Field(False, description="the flare on the 6-state model with the throttle "
                         "retard (linear_model.lqr.speed_flare_problem)")
@@ -97,6 +102,8 @@ class TrainingConfig(Schema):
     seed: int = Field(0, ge=0, description="training seed")
     dt_s: float = Field(1.0, ge=0.01, le=5.0, description="DHP sample time (paper: 1 s)")
     weights: Weights = Field(default_factory=Weights, description="eq. 3.7 weights")
+    flare_weights: FlareWeights | None = Field(None, description="the flare mode's own height "
+                                               "and sink weights (a3 shared); null: weights")
     design: Design = Field(default_factory=Design, description="the speed-aware flare design")
     gamma_deg: Gamma = Field(2.75, description="single: the glideslope trained on")
     gamma_range_deg: list[Gamma] = Field([2.0, 7.0], min_length=2, max_length=2,
@@ -118,6 +125,8 @@ class TrainingConfig(Schema):
             if lo > hi:
                 raise fail(f"a finite number >= {lo:g} (lo <= hi)", key="gamma_range_deg[1]",
                            found=hi)
+        if self.flare_weights is not None and self.kind == "family":
+            raise fail("only with kind: single or multi", key="flare_weights", found="given")
         if self.design.speed and self.flare.tau_x_ft is None:
             raise fail("a fixed flare distance constant with design.speed: true",
                        key="flare.tau_x_ft", found=None)

@@ -11,6 +11,7 @@
     retard_time_s: 8.0             # the retard the design assumes (the JSBSim plant's)
     horizon_s: 10.0                # discount horizon of the speed flare
     max_rate_dps: null             # elevator command rate limit, deg/s (lqr.limit_rate)
+    flare_weights: {a1: 0.5, a2: 1.0}  # the flare mode's own a1, a2 (default a1, a2)
     schedule: b737_gs_family       # optional: gains scheduled over a model family (an index)
                                    # (harness.controllers.family), allow_model_mismatch beside it;
                                    # not with a4, speed or max_rate_dps
@@ -74,8 +75,12 @@ def build_lqr(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
         m6 = model_for_aircraft(aircraft, keep_speed=True)
         spec = (m6, retard_for(m6, aircraft.trim.throttle_norm, time_s=p.retard_time_s),
                 p.horizon_s)
+    fw = p.flare_weights
+    flare_weights = None if fw is None else (p.a1 if fw.a1 is None else fw.a1,
+                                             p.a2 if fw.a2 is None else fw.a2, p.a3)
     try:
-        ctrl = LQRController(model_for_aircraft(aircraft), p.dt_s, weights, p.a4, speed=spec)
+        ctrl = LQRController(model_for_aircraft(aircraft), p.dt_s, weights, p.a4, speed=spec,
+                             flare_weights=flare_weights)
     except ValueError as exc:
         raise InputError(scenario_file, PARAMS, "a solvable LQR problem", str(exc)) from None
     ctrl.max_rate_dps = p.max_rate_dps

@@ -12,6 +12,8 @@ Keys (a bare name is packaged data, a path is relative to this file: linear_mode
     dt_s: 1.0                               # DHP sample time (paper: 1 s)
     weights: {a1: 0.01, a2: 1.0, a3: 0.009} # eq. 3.7; a4: elevator-rate weight per (deg per
                                             # sample)^2, the incremental design (issue 10)
+    flare_weights: {a1: 0.5, a2: 1.0}       # optional: the flare mode's height and sink-rate
+                                            # weights (default: those of weights; a3, a4 shared)
     design: {speed: false, retard_time_s: 8.0, horizon_s: 10.0}  # speed: the flare on the
                                             # 6-state model with the throttle retard
                                             # (linear_model.lqr.speed_flare_problem)
@@ -74,6 +76,11 @@ class TrainConfig:
     training: dict = field(default_factory=dict)
     a4: float | None = _W.a4  # elevator-rate weight: the incremental design (issue 10)
     design: dict = field(default_factory=lambda: dict(DESIGN_DEFAULTS))
+    flare_weights: tuple[float, float, float] | None = None  # (a1, a2, a3) of the flare mode
+
+    def mode_weights(self, mode: str) -> tuple[float, float, float]:
+        """The eq. 3.7 weights ``(a1, a2, a3)`` a mode is trained with."""
+        return self.flare_weights if mode == "flare" and self.flare_weights else self.weights
 
     def t(self, key: str):
         """A ``training:`` setting: the file's, else the schema's default."""
@@ -110,4 +117,7 @@ def load_config(path: str) -> TrainConfig:
         h_f_ft=m.flare.h_f_ft, hdot_td_fps=m.flare.hdot_td_fps, tau_x_ft=m.flare.tau_x_ft,
         action_hidden=list(m.network.action_hidden), critic_hidden=list(m.network.critic_hidden),
         linear_skip=m.network.linear_skip,
-        training=m.training.model_dump(exclude_unset=True), design=m.design.model_dump())
+        training=m.training.model_dump(exclude_unset=True), design=m.design.model_dump(),
+        flare_weights=None if m.flare_weights is None else (
+            m.weights.a1 if m.flare_weights.a1 is None else m.flare_weights.a1,
+            m.weights.a2 if m.flare_weights.a2 is None else m.flare_weights.a2, m.weights.a3))
