@@ -22,8 +22,10 @@ class Weights(Schema):
 
 
 class FlareWeights(Schema):
-    a1: float | None = Field(None, ge=0.0, description="the flare mode's a1; null: the glideslope's a1")
-    a2: float | None = Field(None, ge=0.0, description="the flare mode's a2; null: the glideslope's a2")
+    a1: float | None = Field(None, ge=0.0,
+                             description="the flare mode's a1; null: the glideslope's a1")
+    a2: float | None = Field(None, ge=0.0,
+                             description="the flare mode's a2; null: the glideslope's a2")
 
 
 class Design(Schema):
