@@ -36,6 +36,8 @@ REPO = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(REPO))
 os.environ.setdefault("JSBSIM_DEBUG", "0")
 
+from linear_model.paths import resolve_path  # noqa: E402
+
 from harness.campaign.execute import CHUNK, run_campaign  # noqa: E402
 from harness.campaign.spec import load_campaign  # noqa: E402
 from harness.runner import batch_key, run_batch  # noqa: E402
@@ -46,7 +48,8 @@ def campaign(runs: int, tmp: Path):
     src = REPO / "campaigns" / "compare_controllers_linear.yaml"
     spec = yaml.safe_load(src.read_text())
     spec.update(runs=runs, outputs={"plots": False, "report": False},
-                base_scenario=str((src.parent / spec["base_scenario"]).resolve()))
+                base_scenario=str(resolve_path(spec["base_scenario"], kind="scenario",
+                                               file=str(src), key="base_scenario")))
     f = tmp / f"bench_{runs}.yaml"
     f.write_text(yaml.safe_dump(spec))
     return load_campaign(f)

@@ -28,12 +28,15 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")
 
 from harness.campaign.execute import run_campaign  # noqa: E402
 from harness.campaign.spec import load_campaign  # noqa: E402
+from linear_model.paths import resolve_path  # noqa: E402
 
 
 def campaign(src: str, runs: int, tmp: Path):
-    spec = yaml.safe_load((REPO / "campaigns" / src).read_text())
+    path = REPO / "campaigns" / src
+    spec = yaml.safe_load(path.read_text())
     spec.update(runs=runs, outputs={"plots": False, "report": False},
-                base_scenario=str((REPO / "campaigns" / spec["base_scenario"]).resolve()))
+                base_scenario=str(resolve_path(spec["base_scenario"], kind="scenario",
+                                               file=str(path), key="base_scenario")))
     f = tmp / f"{runs}_{src}"
     f.write_text(yaml.safe_dump(spec))
     return load_campaign(f)

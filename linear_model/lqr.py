@@ -44,10 +44,11 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.linalg import expm
 
+from schemas.controllers import A1, A2, A3  # the paper's eq. 3.7 weights (one place)
+
 from .dynamics import D2R, LongitudinalModel
 from .signals import FLARE, Observation
 
-A1, A2, A3 = 0.01, 1.0, 0.009  # paper eq. 3.7 weights
 GS_STATES = ("dalpha_deg", "q_dps", "theta_e_deg", "e_ft")
 FLARE_STATES = ("dalpha_deg", "q_dps", "dtheta_deg", "e_ft", "r_fps")
 DE_PREV = "de_prev_deg"  # the incremental designs' extra state (see rate_augment)

@@ -11,11 +11,14 @@ from typing import Annotated, Literal, get_args
 
 from pydantic import AfterValidator, Field, model_validator
 
-from linear_model.lqr import A1, A2, A3
 
 from ._base import Schema, fail
 from .scenario import RETARD_TIME_S
 from .training import FlareWeights
+
+#: The paper's eq. 3.7 weights (a1 tracking, a2 rate, a3 elevator), the LQR's and the DHP's
+#: defaults (:mod:`linear_model.lqr` reads them from here).
+A1, A2, A3 = 0.01, 1.0, 0.009
 
 Layer = Literal["hidden", "output", "skip"]
 Mode = Literal["glideslope", "flare"]

@@ -352,13 +352,16 @@ entries:
   - text: "| `autoland run scenarios/jsbsim_fig4_pid_gust.yaml --plant jsbsim --no-plots`"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
+  - text: "4.83 / 4.83, LQR 5.22 / 6.27 -> 5.01 / 6.05, DHP 5.44 / 5.43 -> 5.12 / 5.12, the whole"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
   - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
   - text: "loops (ratio 6.15 to 4.18, the back-to-back pair above). What remains, in the profile:"
     command: python benchmarks/bench_jsbsim.py
     slow: true
-  - text: "| `autoland envelope envelopes/paper_designs.yaml --workers 2` (9660 landings"
+  - text: "| `autoland envelope envelopes/paper_designs.yaml --workers 2` (9900 landings"
     command: autoland envelope envelopes/paper_designs.yaml --workers 2
     slow: true
   - text: "| pid | JSBSim | 56.4 %"
