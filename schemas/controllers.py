@@ -7,14 +7,16 @@ a feedback loop); the bounds above are far beyond any design here yet keep a typ
 
 from __future__ import annotations
 
+import copy
 from typing import Annotated, Literal, get_args
 
 from pydantic import AfterValidator, Field, model_validator
 
 
 from ._base import Schema, fail
-from .scenario import RETARD_TIME_S
-from .training import FlareWeights
+from .training import Design, FlareWeights
+
+_DESIGN = Design.model_fields
 
 #: The paper's eq. 3.7 weights (a1 tracking, a2 rate, a3 elevator), the LQR's and the DHP's
 #: defaults (:mod:`linear_model.lqr` reads them from here).
@@ -55,12 +57,10 @@ class LQRParams(Schema):
                              "per sample)^2: the incremental design")
     dt_s: float = Field(1.0, ge=0.001, le=5.0, description="design sample time = the "
                         "controller period")
-    speed: bool = Field(False, description="flare designed on the 6-state model with the "
-                        "throttle retard")
-    retard_time_s: float = Field(RETARD_TIME_S, ge=0.5, le=60.0, description="the retard the "
-                                 "speed design assumes")
-    horizon_s: float = Field(10.0, ge=1.0, le=1000.0, description="discount horizon of the "
-                             "speed flare")
+    # The speed design's options are the training config's (one definition).
+    speed: bool = copy.copy(_DESIGN["speed"])
+    retard_time_s: float = copy.copy(_DESIGN["retard_time_s"])
+    horizon_s: float = copy.copy(_DESIGN["horizon_s"])
     max_rate_dps: float | None = Field(None, gt=0.0, le=1000.0, description="elevator command "
                                        "rate limit")
     flare_weights: FlareWeights | None = Field(None, description="the flare mode's own a1, a2 "
