@@ -34,8 +34,6 @@ Design
 
 from __future__ import annotations
 
-from schemas.scenario import RETARD_TIME_S  # noqa: F401  (the one flare-retard default)
-
 
 class Autothrottle:
     """PI airspeed hold with conditional integration and a linear retard to idle.
@@ -54,7 +52,7 @@ class Autothrottle:
         Command limits (0..1).
     retard_time_s : float
         Duration of the linear ramp to idle after :meth:`retard` (s); the plant's default is
-        :data:`RETARD_TIME_S`.
+        :data:`schemas.scenario.RETARD_TIME_S`.
     """
 
     __slots__ = ("v_ref", "trim", "kp", "ki", "idle", "max", "retard_time_s",
