@@ -27,12 +27,28 @@ def plant_label(log: RunLog, k: int) -> str:
     return p
 
 
+def controller_label(log: RunLog) -> str:
+    """The controller type, with its checkpoint where it has one (``dhp dhp_best``)."""
+    c = (log.meta.get("scenario") or {}).get("controller") or {}
+    ckpt = (c.get("params") or {}).get("checkpoint")
+    return " ".join(str(x) for x in (c.get("type"), ckpt) if x) or "?"
+
+
+def log_labels(logs: list[RunLog]) -> list[str]:
+    """One distinct label per log: the plant; with the controller where plants repeat (two
+    controllers flown on one plant); with ``#k`` where even that repeats."""
+    labels = [plant_label(lg, k) for k, lg in enumerate(logs)]
+    if len(set(labels)) < len(labels):
+        labels = [f"{lab} {controller_label(lg)}" for lab, lg in zip(labels, logs)]
+    seen: list[str] = []
+    for k, lab in enumerate(labels):
+        seen.append(lab if lab not in seen else f"{lab} #{k + 1}")
+    return seen
+
+
 def labelled_logs(logs: list[RunLog]) -> tuple[dict, dict]:
-    """Arrays and events of each log keyed by a unique plant label (for overlay plots)."""
-    labels: list[str] = []
-    for k, lg in enumerate(logs):
-        lab = plant_label(lg, k)
-        labels.append(lab if lab not in labels else f"{lab}#{k + 1}")
+    """Arrays and events of each log keyed by its :func:`log_labels` label (overlay plots)."""
+    labels = log_labels(logs)
     return ({lab: log_dict(lg) for lab, lg in zip(labels, logs)},
             {lab: log_events(lg) for lab, lg in zip(labels, logs)})
 
@@ -62,11 +78,12 @@ def write_comparison_plot(a: RunLog, b: RunLog, path, title: str) -> None:
     import matplotlib.pyplot as plt
 
     sigs = overlay_signals([a, b])
+    labels = log_labels([a, b])
     fig, axes = plt.subplots(1 + len(sigs), 1, figsize=(8, 3 + 2 * len(sigs)), squeeze=False)
     ax = axes[0, 0]
     ax.plot(a["x_ft"], a["h_cmd_ft"], "k--", lw=1, label="commanded")
     for k, lg in enumerate((a, b)):
-        ax.plot(lg["x_ft"], lg["h_ft"], lw=1.4, label=f"h ({plant_label(lg, k)})")
+        ax.plot(lg["x_ft"], lg["h_ft"], lw=1.4, label=f"h ({labels[k]})")
     ax.set_xlabel("x (ft)")
     ax.set_ylabel("h (ft)")
     ax.set_title(title)
@@ -75,7 +92,7 @@ def write_comparison_plot(a: RunLog, b: RunLog, path, title: str) -> None:
     for ax, s in zip(axes[1:, 0], sigs):
         for k, lg in enumerate((a, b)):
             if s in lg.columns:
-                ax.plot(lg["t_s"], lg[s], lw=1.2, label=plant_label(lg, k))
+                ax.plot(lg["t_s"], lg[s], lw=1.2, label=labels[k])
         ax.set_ylabel(s)
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
