@@ -135,6 +135,17 @@ def in_checkout() -> bool:
     return autoland_data.CHECKOUT
 
 
+def refuse_installed(path: str | Path, *, file: str, key: str, expected: str) -> None:
+    """Raise :class:`InputError` when ``path`` lies in packaged data installed into an
+    environment (not a checkout): the harness writes only where the user said, never into
+    site-packages (``autoland linearize``, ``--update-golden``, training without ``--out``)."""
+    if in_checkout():
+        return
+    p = Path(path).resolve()
+    if any(p.is_relative_to(packaged_dir(k).resolve()) for k in PACKAGED):
+        raise InputError(file, key, expected, f"{path} (inside the installed package)")
+
+
 def anchored(value, *, kind: str | None, base_dir: str | Path):
     """``value`` made independent of the naming file: a bare name (packaged data) as it is,
     a relative path joined to ``base_dir`` and made absolute. Used where a value moves from

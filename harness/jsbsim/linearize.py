@@ -52,6 +52,7 @@ import yaml
 from aircraft.model import Condition, load_aircraft
 from harness.jsbsim import fdm as fdmlib
 from linear_model.atomic import write_atomic
+from linear_model.paths import refuse_installed, resolve_path
 from linear_model.validation import InputError, read_yaml
 
 RTOL = 1e-6
@@ -307,6 +308,10 @@ def run_linearize(path: str | Path, check: bool = False) -> int:
     differing entries (0 equal, 1 different; the file is never written). ``InputError``
     and ``TrimError`` propagate for the CLI to report (exit 2).
     """
+    path = resolve_path(path, kind="aircraft", file=None, key="<aircraft>")
+    if not check:  # before the work: the file is rewritten in place
+        refuse_installed(path, file=str(path), key="<file>", expected="an aircraft file of "
+                         "your own to rewrite (copy the packaged one out first)")
     new = linearize(path)
     if check:
         old = read_yaml(path, what="aircraft")

@@ -20,6 +20,7 @@ import numpy as np
 
 from linear_model.validation import InputError
 from linear_model.atomic import write_atomic
+from linear_model.paths import refuse_installed
 
 from harness.verify.checks import GoldenSpec, parse_golden
 from harness.verify.compare.align import increasing_mask
@@ -140,6 +141,10 @@ def update_golden(scenario, plants: list[str] | None = None) -> list[tuple[str, 
     if not chosen:
         raise InputError(scenario.file, "golden", f"an entry for plant(s) {plants}",
                          sorted(specs))
+    for p in chosen:
+        refuse_installed(specs[p].file, file=scenario.file, key=f"golden.{p}.file",
+                         expected="a golden file of your own to rewrite (copy the scenario "
+                         "and its goldens out of the installed package first)")
     out = []
     for p in chosen:
         res = run(scenario, p)

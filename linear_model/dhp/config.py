@@ -42,7 +42,7 @@ from pathlib import Path
 from schemas import validate
 from schemas.training import Design, Flare, Network, Training, TrainingConfig, Weights
 
-from ..paths import in_checkout, packaged_dir, resolve_path
+from ..paths import refuse_installed, resolve_path
 from ..validation import InputError, read_yaml
 
 #: The speed-design defaults (the schema's, :class:`schemas.training.Design`).
@@ -97,10 +97,8 @@ class TrainConfig:
         if out_dir:
             return Path(out_dir)
         p = resolve_path(self.output, kind="checkpoint", file=self.file, key="output", new=True)
-        if not in_checkout():
-            if p.resolve().is_relative_to(packaged_dir("checkpoint").resolve().parent):
-                raise InputError(self.file, "output", "--out DIR (this output is inside the "
-                                 "installed package)", self.output)
+        refuse_installed(p, file=self.file, key="output", expected="--out DIR (not a "
+                         "directory of the installed package)")
         return p
 
 
