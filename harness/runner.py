@@ -188,7 +188,7 @@ def gust_arrays(scenarios: list[Scenario], period_s: float, n: int):
     g = [s.resolved["gusts"] for s in scenarios]
     return dryden_batch(seeds=[x["seed"] for x in g], w20_fps=[x["w20_fps"] for x in g],
                         v_fps=v, dt_s=period_s, h_ft=h_nom, model=r0["gusts"]["model"],
-                        wind_fps=wind)
+                        wind_fps=wind, components=[x.get("components", "uw") for x in g])
 
 
 def gust_series(scenario: Scenario, period_s: float, n: int) -> SimpleNamespace:

@@ -122,6 +122,8 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
     and ``golden:`` blocks (:func:`harness.verify.checks.parse_checks`).
     """
     r = validate(ScenarioFile, raw, file=file).model_dump()
+    if r["gusts"]["components"] == "uw":  # resolved only when given: earlier hashes hold
+        del r["gusts"]["components"]
     r["name"] = r["name"] or Path(file).stem
     validate(JSBSimOptions, r["jsbsim"], file=file, key="jsbsim")  # kept as given: the hash
     ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)

@@ -334,8 +334,13 @@ class DrydenBatch:
     """
 
     def __init__(self, seeds, w20, V: float, T: float, h: np.ndarray, model: str,
-                 block: int = 128):
+                 block: int = 128, components=None):
         n, N = h.shape
+        # components: per run "uw", "u" or "w"; a dropped component is zeroed after the
+        # recursion, so the kept one is bit-identical to the both-component series
+        comp = ["uw"] * N if components is None else list(components)
+        self._keep = None if all(c == "uw" for c in comp) else (
+            np.array(["u" in c for c in comp]), np.array(["w" in c for c in comp]))
         self.n, self.N, self.model, self.block = n, N, model, block
         self.V, self.T, self.h, self.w20 = V, T, h, np.asarray(w20, dtype=float)
         self.kc = _last_change(h)
@@ -407,6 +412,9 @@ class DrydenBatch:
                     self._a2 = e[c] * (Uw[c] * a1 + self._a2) + l21[c] * xa[r] + l22[c] * xb[r]
                 ug[k] = sigma_u[c] * self._u
                 wg[k] = sigma_w[c] * (_C_W[0] * self._a1 + _C_W[1] * self._a2)
+        if self._keep is not None:
+            ug[a:b] = np.where(self._keep[0], ug[a:b], 0.0)
+            wg[a:b] = np.where(self._keep[1], wg[a:b], 0.0)
         self._done = b
 
     def select(self, idx: np.ndarray) -> None:
@@ -415,6 +423,8 @@ class DrydenBatch:
         self.h, self.w20 = self.h[:, idx], np.broadcast_to(self.w20, (len(self._rngs),))[idx]
         self._rngs = [self._rngs[i] for i in idx]
         self.ug, self.wg = self.ug[:, idx], self.wg[:, idx]
+        if self._keep is not None:
+            self._keep = (self._keep[0][idx], self._keep[1][idx])
         for name in ("_u", "_w", "_a1", "_a2"):
             v = getattr(self, name, None)
             if isinstance(v, np.ndarray):
@@ -466,14 +476,15 @@ def _recursions(seeds, w20, V: float, T: float, h: np.ndarray, model: str):
 
 
 def dryden_batch(*, seeds, w20_fps, v_fps: float, dt_s: float, h_ft: np.ndarray, model: str,
-                 wind_fps=0.0) -> DrydenBatch:
+                 wind_fps=0.0, components=None) -> DrydenBatch:
     """Gust series of N runs at once, produced on demand: ``.row(k)`` gives sample k of every
     run, ``.all()`` the arrays ``(ug_fps, wg_fps)`` of shape (n, N).
 
     Column i equals ``dryden_series(seed=seeds[i], w20_fps=w20_fps[i], h_ft=h_ft[:, i], ...)``
     for every model (the same recursions, :class:`DrydenBatch`); the runner's batch uses it.
     ``wind_fps`` (one per run or one for all) is validated, not added, as in
-    :func:`dryden_series`.
+    :func:`dryden_series`. ``components`` (one per run, default all ``"uw"``): ``"u"`` or
+    ``"w"`` zeroes the other component of that run (the same draws otherwise).
     """
     h = np.asarray(h_ft, dtype=float)
     if h.ndim != 2:
@@ -494,4 +505,6 @@ def dryden_batch(*, seeds, w20_fps, v_fps: float, dt_s: float, h_ft: np.ndarray,
     if model == "dryden1":  # its recursion needs T <= tau_w/2, worst at the lowest height
         hmin = max(float(np.min(h)), H_MIN_FT)
         _check_dryden1(model, T, V, np.array([min(hmin, H_MAX_FT)]), np.array([hmin]))
-    return DrydenBatch(seeds, w20, V, T, h, model)
+    if components is not None and len(components) != N:
+        raise ValueError(f"components: one per run ({N}), got {len(components)}")
+    return DrydenBatch(seeds, w20, V, T, h, model, components=components)

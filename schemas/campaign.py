@@ -15,7 +15,7 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, Field, create_model, model_validator
 
 from ._base import Schema, fail
-from .scenario import Flare, GustModel, Sim, plant_list
+from .scenario import Flare, GustComponents, GustModel, Sim, plant_list
 
 MAX_RUNS = 1_000_000
 #: Dispersion keys in draw order (do not reorder: it changes every campaign's draws).
@@ -152,6 +152,8 @@ class CampaignCommon(Schema):
         "expected": "a non-empty list of distinct plants from ['linear', 'jsbsim']"},
         description="default: the base scenario's plant")
     gust_model: GustModel | None = Field(None, description="override the base's gusts.model")
+    gust_components: GustComponents | None = Field(None, description="override the base's "
+                                                   "gusts.components")
     dispersions: Dispersions | None = Field(None, description="per key a distribution")
     on_path: OnPath | None = Field(None, description="place each run on its own glideslope")
     outputs: Outputs | None = Field(None, description="figures and report")

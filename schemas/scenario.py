@@ -21,6 +21,8 @@ RETARD_TIME_S = 8.0
 Plant = Literal["linear", "jsbsim"]
 ControllerType = Literal["pid", "lqr", "dhp", "dhp_adaptive"]
 GustModel = Literal["none", "dryden1", "dryden2"]
+#: Which gust components are flown: both, horizontal only, vertical only (issue 10 diagnosis).
+GustComponents = Literal["uw", "u", "w"]
 PLANTS: tuple[str, ...] = get_args(Plant)
 CONTROLLERS: tuple[str, ...] = get_args(ControllerType)
 GUST_MODELS: tuple[str, ...] = get_args(GustModel)
@@ -92,6 +94,9 @@ class Gusts(Schema):
     seed: int = Field(0, ge=0, le=2**63 - 1, description="gust seed")
     w20_fps: float = Field(25.0, ge=0.0, le=150.0, description="wind at 20 ft: light 25, "
                            "moderate 50, severe 75")
+    components: GustComponents = Field("uw", description="flown: uw both, u horizontal "
+                                       "only, w vertical only (the other zero; the series "
+                                       "drawn are the same)")
 
 
 class Wind(Schema):

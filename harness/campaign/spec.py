@@ -20,6 +20,7 @@ A campaign YAML::
                                                # (with on_path: a controller may carry its own
                                                # on_path: {x_td_cmd_ft} instead)
     gust_model: dryden2                        # optional: override the base's gusts.model
+    gust_components: u                         # optional: override the base's gusts.components
     dispersions:                               # every key optional
       w20_fps:      {dist: uniform, lo: 0, hi: 30}
       tailwind_fps: {dist: normal, mean: 0, std: 4, lo: -10, hi: 10}   # + = tailwind
@@ -209,6 +210,8 @@ class Campaign:
         raw["gusts"]["seed"] = gust_seed
         if self.resolved["gust_model"] is not None:
             raw["gusts"]["model"] = self.resolved["gust_model"]
+        if self.resolved.get("gust_components") is not None:
+            raw["gusts"]["components"] = self.resolved["gust_components"]
         if "w20_fps" in vals:
             raw["gusts"]["w20_fps"] = vals["w20_fps"]
         if "tailwind_fps" in vals:
@@ -328,6 +331,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
         controllers.append(entry)
     r["controllers"] = controllers
     r["gust_model"] = m.gust_model
+    if m.gust_components is not None:  # only when given (the hash, as on_path)
+        r["gust_components"] = m.gust_components
     disp = {k: getattr(m.dispersions, k).resolved() for k in DISPERSION_KEYS
             if m.dispersions is not None and getattr(m.dispersions, k) is not None}
     for k in JSBSIM_ONLY:
