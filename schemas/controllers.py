@@ -109,6 +109,7 @@ class AdaptiveParams(Schema):
         "expected": "a checkpoint directory path"}, description="as for dhp")
     allow_model_mismatch: bool = Field(False, description="as for dhp")
     allow_flare_mismatch: bool = Field(False, description="as for dhp")
+    max_rate_dps: float | None = Field(None, gt=0.0, le=1000.0, description="as for dhp")
     forgetting: float = Field(0.98, ge=0.5, le=1.0, description="RLS forgetting factor")
     rls_p0: float = Field(1.0, gt=0.0, le=1e6, description="initial RLS covariance P0 = p0 I "
                           "(scaled units)")
@@ -132,6 +133,10 @@ class AdaptiveParams(Schema):
         ["output", "skip"], description="layers of the critic that adapt")
     adapt_modes: Annotated[list[Mode], AfterValidator(_distinct)] = Field(
         ["glideslope", "flare"], description="modes whose model and networks adapt")
+    step_rule: Literal["gradient", "normalised"] | None = Field(
+        None, description="gradient: w -= lr dL/dw; normalised: each step removes the fraction "
+        "lr of the critic error and of the action's Newton step (stable at any a4 and sample "
+        "time); default normalised for an incremental checkpoint, gradient otherwise")
     next_state: Literal["measured", "model"] = Field(
         "measured", description="DHP targets at the measured next state z_k or at the "
         "identified model's F z + G u")

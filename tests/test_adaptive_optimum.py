@@ -9,6 +9,7 @@ touchdown metrics; a wrong critic or action target moves them by several per cen
 """
 
 import numpy as np
+import pytest
 from _adaptive_util import REPO, optimal_checkpoint
 
 from harness.runner import run
@@ -21,8 +22,14 @@ def _scenario(kind, ckpt, **params):
     return parse_scenario(raw, file="<test>", base_dir=REPO / "scenarios")
 
 
-def test_optimum_stays_put_on_linear_plant(tmp_path):
-    ck = optimal_checkpoint(tmp_path / "opt")
+#: The paper's 1 s design and the incremental (rate-augmented, a4) design at 0.05 s.
+DESIGNS = pytest.mark.parametrize("design", [{"dt_s": 1.0}, {"dt_s": 0.05, "incremental": True}],
+                                  ids=["paper_1s", "incremental_0p05s"])
+
+
+@DESIGNS
+def test_optimum_stays_put_on_linear_plant(tmp_path, design):
+    ck = optimal_checkpoint(tmp_path / "opt", **design)
     ad = run(_scenario("dhp_adaptive", ck), "linear")
     fr = run(_scenario("dhp", ck), "linear")
     assert ad.summary["adapt_state"] == "on", ad.summary["adapt_events"]
@@ -67,3 +74,47 @@ def test_model_targets_keep_the_optimum_in_gusts(tmp_path):
         assert max(_rel(mod["touchdown"], fr).values()) <= 0.01, (seed, _rel(mod["touchdown"], fr))
         mea = run(_gust_scenario("dhp_adaptive", ck, seed), "linear").summary["touchdown"]
         assert _rel(mea, fr)["hdot_td_fps"] > 0.05, (seed, _rel(mea, fr))
+
+
+@DESIGNS
+@pytest.mark.parametrize("mode", ["glideslope", "flare"])
+def test_fixed_point_steps_are_zero(tmp_path, design, mode):
+    """At the LQ fixed point, with the model's own transition as the measured next state,
+    one critic and one action step leave both networks where they are (to the float32 of the
+    checkpoint), in the paper's design and in the incremental one (rate-augmented model,
+    its a4 and its own flare weights); a wrong utility (the glideslope weights in the flare)
+    or augmentation moves them by orders of magnitude more (the flown test above does not
+    see the flare weights: calm air keeps the flare's height error too small)."""
+    from aircraft.model import load_aircraft
+    from harness.controllers.optimal import build_dhp_adaptive
+    from linear_model.dhp.adaptive import augment_model
+
+    ck = optimal_checkpoint(tmp_path / "opt", **design)
+    ac = load_aircraft(REPO / "aircraft/b737_approach.yaml")
+    ctrl = build_dhp_adaptive({"checkpoint": str(ck)}, aircraft=ac, scenario_file="t.yaml")
+    tau = ctrl.model.v_fps * 50.0 / (ctrl.model.v_fps * np.tan(np.radians(2.75)) - 2.5)
+    lq = ctrl._gs_lq if mode == "glideslope" else ctrl._design("flare", tau)
+    m = ctrl._new_mode(mode, lq)
+    F, G = m.rls.F, m.rls.G
+    if ctrl.incremental:
+        F, G = augment_model(F, G, m.scale[-1])
+    rng = np.random.default_rng(4)
+    moved = []
+    for _ in range(5):
+        za = rng.normal(0.0, 0.1, len(m.scale))  # inside the elevator limits
+        if mode == "flare":
+            za[4] = -0.1  # r: the flare command's sink rate (scaled)
+        ua = float(m.action.forward(za)[0][0])
+        za1 = F @ za + G[:, 0] * ua
+        n = len(za) - ctrl.incremental
+        m.prev = {"zp": za[:n], "za": za, "x": za, "ua": ua, "us": 0.0, "gamma": 2.75,
+                  "saturated": False}
+        wc, wa = m.critic.w.copy(), m.action.w.copy()
+        ctrl._adapt(m, za1[:n], za1, za1)
+        moved.append(max(np.linalg.norm(m.critic.w - wc) / np.linalg.norm(wc),
+                         np.linalg.norm(m.action.w - wa) / np.linalg.norm(wa)))
+        m.critic.w[:], m.action.w[:] = wc, wa
+    # measured: paper 1e-8 (gradient rule), incremental 1e-10 (normalised rule); the
+    # incremental flare with the glideslope weights 1e-7 to 1e-6, its augmentation off by
+    # 10 % 1e-5
+    assert max(moved) < (1e-7 if ctrl.step_rule == "gradient" else 1e-9), moved

@@ -162,8 +162,10 @@ def build_dhp(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Contro
 def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) -> Controller:
     """Online (incremental-model) DHP from a checkpoint, see :mod:`linear_model.dhp.adaptive`.
 
-    ``params``: ``checkpoint`` and ``allow_model_mismatch`` as for ``dhp``, plus every key of
-    :class:`schemas.controllers.AdaptiveParams` (optional).
+    ``params``: ``checkpoint``, ``allow_model_mismatch`` and ``max_rate_dps`` as for ``dhp``,
+    plus every key of :class:`schemas.controllers.AdaptiveParams` (optional). A plain or an
+    incremental (``a4``) checkpoint adapts, with its flare weights and state scaling; a speed
+    design is refused.
     """
     from linear_model.dhp.adaptive import AdaptiveDHPController
 
@@ -174,17 +176,22 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
     meta, nets = load(resolve_path(p.checkpoint, kind="checkpoint", file=scenario_file,
                                    key="controller.params.checkpoint"))
     design = meta.get("design") or {}
-    extra = [k for k in ("incremental", "speed") if design.get(k)]
-    if extra:  # the online DHP adapts the eq. 3.7 problem; these add states it does not build
+    if design.get("speed"):  # the 6-state speed flare is not identified online
         raise InputError(scenario_file, f"{PARAMS}.checkpoint",
-                         "a checkpoint of the plain eq. 3.7 design (dhp_adaptive does not adapt "
-                         "incremental or speed designs)", f"{p.checkpoint} ({extra[0]})")
+                         "a checkpoint of the eq. 3.7 design, plain or incremental "
+                         "(dhp_adaptive does not adapt speed designs)", f"{p.checkpoint} (speed)")
     w, e = meta["weights"], aircraft.elevator
+    fw = meta.get("flare_weights")
     ctrl = AdaptiveDHPController(base.model, nets, period_s=base.period_s,
                                  weights=(w["a1"], w["a2"], w["a3"]),
                                  with_gamma=base.with_gamma, options=opts,
                                  de_limits_deg=(e.min_deg - aircraft.trim.elevator_deg,
-                                                e.max_deg - aircraft.trim.elevator_deg))
+                                                e.max_deg - aircraft.trim.elevator_deg),
+                                 rate_weight=w["a4"] if design.get("incremental") else None,
+                                 flare_weights=None if not fw else (fw["a1"], fw["a2"], fw["a3"]),
+                                 scales={m: meta["state_scaling"][m]
+                                         for m in ("glideslope", "flare")},
+                                 max_rate_dps=p.max_rate_dps)
     # The starting design's flare law is the adaptive controller's too.
     for k in ("flare_law", "flare_law_source", "allow_flare_mismatch"):
         setattr(ctrl, k, getattr(base, k))

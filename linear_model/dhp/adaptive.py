@@ -71,7 +71,7 @@ import numpy as np
 from schemas.controllers import ADAPTIVE_OPTIONS, AdaptiveParams
 
 from ..dynamics import LongitudinalModel
-from ..lqr import error_state, flare_problem, glideslope_problem
+from ..lqr import error_state, flare_problem, glideslope_problem, limit_rate
 from ..signals import FLARE, Observation
 from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
 
@@ -236,13 +236,17 @@ class RLSModel:
 
 @dataclass
 class _Mode:
-    """One mode's (glideslope or flare) networks, model and design matrices (scaled)."""
+    """One mode's (glideslope or flare) networks, model and design matrices (scaled).
+
+    ``B`` is the plant's elevator column (what the RLS identifies as ``G``); ``Q``, ``R`` are
+    the DHP utility of the network's state (augmented with the held elevator for an
+    incremental design, ``R`` then weighting the change per sample).
+    """
 
     action: NumpyMLP
     critic: NumpyMLP
     out_scale: np.ndarray
     scale: np.ndarray
-    A: np.ndarray
     B: np.ndarray
     Q: np.ndarray
     R: float
@@ -253,6 +257,30 @@ class _Mode:
     mask_c: np.ndarray = None
     prev: dict = field(default_factory=dict)
     surprises: int = 0  # consecutive samples the model predicted beyond innovation_bound
+
+
+def augment_model(F: np.ndarray, G: np.ndarray, de_scale: float
+                  ) -> tuple[np.ndarray, np.ndarray]:
+    r"""The incremental design's transition from the identified plant part (scaled).
+
+    With the plant ``zs+ = F zs + G es`` (``es = dE/U_SCALE``, the elevator held over the
+    sample) and the held elevator as a state ``ds = dE_prev/de_scale``, the action outputs
+    the change ``vs = v/U_SCALE`` and :func:`linear_model.lqr.rate_augment` in scaled
+    coordinates reads
+
+    .. math:: \begin{bmatrix} zs \\ ds \end{bmatrix}^+ =
+              \begin{bmatrix} F & G\,c \\ 0 & 1 \end{bmatrix}
+              \begin{bmatrix} zs \\ ds \end{bmatrix} +
+              \begin{bmatrix} G \\ 1/c \end{bmatrix} vs,
+              \qquad c = \mathrm{de\_scale}/U\_SCALE .
+
+    The augmentation (the held elevator's row) is exact; only ``F``, ``G`` are identified.
+    """
+    n, c = F.shape[0], de_scale / U_SCALE
+    Fa = np.zeros((n + 1, n + 1))
+    Fa[:n, :n], Fa[:n, n], Fa[n, n] = F, G[:, 0] * c, 1.0
+    Ga = np.append(G[:, 0], 1.0 / c)[:, None]
+    return Fa, Ga
 
 
 class AdaptiveDHPController:
@@ -277,6 +305,18 @@ class AdaptiveDHPController:
         The elevator's perturbation range on the aircraft (deg): the increments the model is
         identified from use the command as the surface limits pass it, so a saturated push-over
         is not mistaken for a weaker elevator.
+    rate_weight : float or None
+        ``a4`` of an incremental checkpoint (per (deg per sample)^2): the networks see the
+        held elevator as a last state and output its change per sample
+        (:func:`augment_model`); None for the paper's design.
+    flare_weights : tuple or None
+        The flare mode's own ``(a1, a2, a3)`` (checkpoint metadata ``flare_weights``).
+    scales : dict or None
+        ``{mode: s}`` of the checkpoint's ``state_scaling`` (default
+        :data:`.problems.GS_SCALE`, :data:`.problems.FLARE_SCALE`).
+    max_rate_dps : float or None
+        Elevator command rate limit (deg/s, :func:`linear_model.lqr.limit_rate`), as for
+        ``dhp``; a rate-limited sample counts as saturated.
     """
 
     name = "dhp_adaptive"
@@ -287,15 +327,24 @@ class AdaptiveDHPController:
 
     def __init__(self, model: LongitudinalModel, nets: dict, *, period_s: float,
                  weights: tuple[float, float, float], with_gamma: bool, options: dict,
-                 de_limits_deg: tuple[float, float] = (-math.inf, math.inf)):
+                 de_limits_deg: tuple[float, float] = (-math.inf, math.inf),
+                 rate_weight: float | None = None,
+                 flare_weights: tuple[float, float, float] | None = None,
+                 scales: dict | None = None, max_rate_dps: float | None = None):
         self.model, self.period_s = model, float(period_s)
         self.us_lo, self.us_hi = (float(v) / U_SCALE for v in de_limits_deg)
         self.weights, self.with_gamma = tuple(weights), with_gamma
+        self.flare_weights = tuple(flare_weights) if flare_weights else self.weights
+        self.rate_weight, self.max_rate_dps = rate_weight, max_rate_dps
+        self.incremental = rate_weight is not None
+        self.step_rule = options.get("step_rule") or ("normalised" if self.incremental
+                                                     else "gradient")
+        sc = scales or {"glideslope": GS_SCALE, "flare": FLARE_SCALE}
+        self.scales = {m: np.asarray(s, float) for m, s in sc.items()}
         self.opt = dict(ADAPTIVE_DEFAULTS, **options)
         self._nets = {m: (NumpyMLP.from_torch(e["action"]), NumpyMLP.from_torch(e["critic"]),
                           e["out_scale"].double().numpy().copy()) for m, e in nets.items()}
-        gs = glideslope_problem(model, self.period_s, self.weights)
-        self._gs_lq = self._scaled(gs, GS_SCALE)
+        self._gs_lq = self._design("glideslope", None)
         self.reset()
 
     # -- set-up ----------------------------------------------------------------------
@@ -305,12 +354,25 @@ class AdaptiveDHPController:
         return (np.linalg.solve(S, p.A @ S), np.linalg.solve(S, p.B) * U_SCALE, S @ p.Q @ S,
                 float(p.R[0, 0]) * U_SCALE ** 2)
 
+    def _design(self, mode: str, tau_x_ft: float | None) -> tuple:
+        """``(A, B)`` of the plant part and ``(Q, R)`` of the network's problem, scaled."""
+        s = self.scales[mode]
+        n = len(s) - self.incremental
+        if mode == "glideslope":
+            prob = lambda a4: glideslope_problem(self.model, self.period_s, self.weights, a4)  # noqa: E731
+        else:
+            prob = lambda a4: flare_problem(self.model, self.period_s, tau_x_ft,  # noqa: E731
+                                            self.flare_weights, a4)
+        A, B, Q, R = self._scaled(prob(None), s[:n])
+        if self.incremental:
+            _, _, Q, R = self._scaled(prob(self.rate_weight), s)
+        return A, B, Q, R
+
     def _new_mode(self, mode: str, lq) -> _Mode:
         action, critic, out_scale = self._nets[mode]
         A, B, Q, R = lq
         o = self.opt
-        m = _Mode(action.copy(), critic.copy(), out_scale, GS_SCALE if mode != FLARE
-                  else FLARE_SCALE, A, B, Q, R,
+        m = _Mode(action.copy(), critic.copy(), out_scale, self.scales[mode], B, Q, R,
                   RLSModel(A, B, forgetting=o["forgetting"], p0=o["rls_p0"],
                            max_step=o["max_model_step"]))
         m.action0, m.critic0 = action, critic
@@ -325,6 +387,7 @@ class AdaptiveDHPController:
         self.updates = 0
         self._extras = (float(ON),) + (0.0,) * (len(self.extra_columns) - 1)
         self._segment = None
+        self._held_s = 0.0  # the elevator commanded last sample, scaled (dE / U_SCALE)
 
     def _mode(self, obs: Observation) -> tuple[str, _Mode]:
         if obs.cmd.mode != FLARE:
@@ -332,8 +395,8 @@ class AdaptiveDHPController:
                 self.modes["glideslope"] = self._new_mode("glideslope", self._gs_lq)
             return "glideslope", self.modes["glideslope"]
         if "flare" not in self.modes:  # the flare law in force fixes the r dynamics
-            p = flare_problem(self.model, self.period_s, obs.cmd.tau_x_ft, self.weights)
-            self.modes["flare"] = self._new_mode("flare", self._scaled(p, FLARE_SCALE))
+            self.modes["flare"] = self._new_mode("flare", self._design("flare",
+                                                                       obs.cmd.tau_x_ft))
         return "flare", self.modes["flare"]
 
     # -- supervisor ------------------------------------------------------------------
@@ -375,39 +438,63 @@ class AdaptiveDHPController:
         return np.append(zs, gamma_feature(gamma_deg)) if self.with_gamma else zs
 
     @staticmethod
+    def _normalise(step: np.ndarray, g_unit: np.ndarray) -> np.ndarray:
+        """The gradient step divided by ``||d lambda/dw||^2`` along the error's direction
+        (``g_unit`` the gradient for a unit error): on the linear layers (output, skip) the
+        critic output then moves by exactly ``-lr`` times its error (normalised LMS)."""
+        return step / max(g_unit @ g_unit, 1e-300)
+
+    @staticmethod
     def _clip(step: np.ndarray, cap: float) -> np.ndarray:
         norm = np.linalg.norm(step)
         return step * (cap / norm) if norm > cap else step
 
-    def _adapt(self, m: _Mode, zs: np.ndarray, x: np.ndarray) -> None:
+    def _adapt(self, m: _Mode, zp: np.ndarray, za: np.ndarray, x: np.ndarray) -> None:
+        """RLS on the plant state ``zp``, then one critic and one action step at the previous
+        sample in the network's state ``za`` (``zp`` plus the held elevator if incremental)."""
         p = m.prev
-        n, o = len(zs), self.opt
+        n, o = len(za), self.opt
         if "dz" in p:
-            ratio = m.rls.update(p["dz"], p["du"], zs - p["zs"])
+            ratio = m.rls.update(p["dz"], p["du"], zp - p["zp"])
             m.surprises = m.surprises + 1 if ratio > self.opt["innovation_bound"] else 0
         if p["saturated"]:  # the action was not what flew: its DHP targets do not apply
             return
         F, G = m.rls.F, m.rls.G
+        if self.incremental:
+            F, G = augment_model(F, G, m.scale[-1])
         # critic step at z_{k-1}: full DHP target with the identified Jacobians
         xa = p["x"]
         ua, hsa = m.action.forward(xa)
         if o["next_state"] == "model":  # the identified model's transition, no disturbance
-            zn = F @ p["zs"] + G[:, 0] * p["us"]
+            zn = F @ p["za"] + G[:, 0] * p["ua"]
             xp = self._inp(zn, p["gamma"])
         else:
-            zn, xp = zs, x
+            zn, xp = za, x
         a_z = m.action.jacobian(hsa)[:, :n]
         lam1 = m.critic.forward(xp)[0] * m.out_scale
-        target = (2.0 * m.Q @ p["zs"] + a_z[0] * (2.0 * m.R * ua[0])
+        target = (2.0 * m.Q @ p["za"] + a_z[0] * (2.0 * m.R * ua[0])
                   + (F + G @ a_z).T @ lam1)
         lam0, hsc = m.critic.forward(xa)
         err = (lam0 * m.out_scale - target) / m.out_scale
         step_c = -o["lr_critic"] * m.mask_c * m.critic.grad(hsc, err)
         # action step at z_{k-1}: dJ/du with the model's next state for the current action
-        z1 = zn + G[:, 0] * (min(max(ua[0], self.us_lo), self.us_hi) - p["us"])
-        lam1p = m.critic.forward(self._inp(z1, p["gamma"]))[0] * m.out_scale
+        # (the paper's design commands the elevator, clipped by the surface; the incremental
+        # one its change, whose limits were checked when it flew: the sample is unsaturated)
+        u1 = ua[0] if self.incremental else min(max(ua[0], self.us_lo), self.us_hi)
+        z1 = zn + G[:, 0] * (u1 - p["ua"])
+        lam1p, hs1 = m.critic.forward(self._inp(z1, p["gamma"]))
+        lam1p = lam1p * m.out_scale
         dJdu = 2.0 * m.R * ua[0] + G[:, 0] @ lam1p
-        step_a = -o["lr_action"] * m.mask_a * m.action.grad(hsa, np.array([dJdu]))
+        if self.step_rule == "normalised":
+            g_a = m.mask_a * m.action.grad(hsa, np.array([1.0]))  # d a / d w
+            step_c = self._normalise(step_c, m.mask_c * m.critic.grad(
+                hsc, err / max(np.linalg.norm(err), 1e-300)))
+            # Newton in u: the curvature of Q(z, u) = U + J(z+), floored at the utility's 2R
+            lam_z = m.critic.jacobian(hs1)[:, :n] * m.out_scale[:, None]
+            h = 2.0 * m.R + max(float(G[:, 0] @ lam_z @ G[:, 0]), 0.0)
+            step_a = -o["lr_action"] * (dJdu / h) * g_a / max(g_a @ g_a, 1e-300)
+        else:
+            step_a = -o["lr_action"] * m.mask_a * m.action.grad(hsa, np.array([dJdu]))
         m.critic.w += self._clip(step_c, o["max_step"] * np.linalg.norm(m.critic0.w))
         m.action.w += self._clip(step_a, o["max_step"] * np.linalg.norm(m.action0.w))
         self.updates += 1
@@ -415,15 +502,17 @@ class AdaptiveDHPController:
     def __call__(self, obs: Observation, dt_s: float) -> float:
         name, m = self._mode(obs)
         s = m.scale
-        zs = error_state(obs, self.model) / s
+        zp = error_state(obs, self.model) / s[:len(s) - self.incremental]
+        # the incremental design's state: the plant part and the held elevator
+        za = np.append(zp, self._held_s * U_SCALE / s[-1]) if self.incremental else zp
         gamma = obs.cmd.gamma_gs_deg
-        x = self._inp(zs, gamma)
+        x = self._inp(za, gamma)
         segment = (name, gamma)
         if segment != self._segment:  # increments across a mode or glideslope switch are void
             m.prev = {}
             self._segment = segment
-        if self.state == ON and "zs" in m.prev and name in self.opt["adapt_modes"]:
-            self._adapt(m, zs, x)
+        if self.state == ON and "zp" in m.prev and name in self.opt["adapt_modes"]:
+            self._adapt(m, zp, za, x)
             self._supervise(m, obs.t_s, x)
         net = m.action0 if self.state == FALLBACK else m.action
         us, hs = net.forward(x)
@@ -433,17 +522,23 @@ class AdaptiveDHPController:
             net = m.action0
             us, hs = net.forward(x)
             us = float(us[0])
+        cmd = self._held_s + us if self.incremental else us  # elevator command, scaled
+        flown = cmd if self.max_rate_dps is None else limit_rate(
+            cmd * U_SCALE, self._held_s * U_SCALE, self.max_rate_dps, self.period_s) / U_SCALE
+        self._held_s = flown
         p = m.prev
-        applied = min(max(us, self.us_lo), self.us_hi)
-        if "zs" in p:
-            m.prev = {"dz": zs - p["zs"], "du": np.array([applied - p["us"]])}
-        m.prev.update(zs=zs, us=applied, x=x, gamma=gamma, saturated=applied != us)
+        applied = min(max(flown, self.us_lo), self.us_hi)  # what the surface flies
+        if "zp" in p:
+            m.prev = {"dz": zp - p["zp"], "du": np.array([applied - p["us"]])}
+        m.prev.update(zp=zp, za=za, us=applied, ua=us, x=x, gamma=gamma,
+                      saturated=applied != cmd)
         self._log(m, net, hs, s, us - float(m.action0.forward(x)[0][0]))
-        return us * U_SCALE
+        return flown * U_SCALE
 
     def _log(self, m: _Mode, net: NumpyMLP, hs, s: np.ndarray, dus: float) -> None:
-        """Identified model entries, the action gain in physical units (design sample) and
-        what the adaptation adds to the command at this state (``dus``, scaled)."""
+        """Identified model entries, the action gain in physical units (design sample; for an
+        incremental design the gain of the change per sample) and what the adaptation adds to
+        the network's output at this state (``dus``, scaled)."""
         G, F = m.rls.G, m.rls.F
         k = -net.jacobian(hs)[0, :len(s)] * U_SCALE / s  # dE = -k z (deg per state unit)
         self._extras = (float(self.state), G[0, 0] * s[0] / U_SCALE, G[1, 0] * s[1] / U_SCALE,
