@@ -1,9 +1,11 @@
 """The sweep that chose the ``dhp_adaptive`` defaults (issue 11), on tuning draws only.
 
     python benchmarks/tune_adaptive.py [--runs 40] [--workers 2] [--out runs/tune_adaptive]
+        [--campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml] [--only NAME ...]
 
-Flies ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` with its campaign seed replaced by
-``TUNE_SEED`` (2026; the committed campaign uses 1997, so no campaign draw is seen here) and
+Flies ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` (or ``--campaign``: the dhp_best one takes
+the ``best_*`` candidates) with its campaign seed replaced by
+``TUNE_SEED`` (2026; the committed campaigns use 1997, so no campaign draw is seen here) and
 ``--runs`` draws, once per candidate option set (frozen flown once, shared), and prints the
 issue's target figures per candidate (:mod:`adaptive_targets`): JSBSim misses, the mean
 JSBSim-minus-linear hdot_TD, and on the linear plant the largest per-draw and the mean-level
@@ -50,6 +52,18 @@ CANDIDATES = {
     "p0_0p01_lr_0p02": {"rls_p0": 0.01, "lr_critic": 0.02, "lr_action": 0.02},
     "lr_0p02": {"lr_critic": 0.02, "lr_action": 0.02},
     "p0_0p1_lr_0p02": {"rls_p0": 0.1, "lr_critic": 0.02, "lr_action": 0.02},
+    # Round 3, dhp_best (incremental, 0.05 s; the campaign's base forgetting 0.999, rls_p0 0.1;
+    # normalised step rule: lr is the fraction of the critic error and of the action's Newton
+    # step removed per 0.05 s sample).
+    "best_default": {},
+    "best_lr_0p05": {"lr_critic": 0.05, "lr_action": 0.05},
+    "best_lr_0p2": {"lr_critic": 0.2, "lr_action": 0.2},
+    "best_flare_lr_0p2": {"adapt_modes": ["flare"], "lr_critic": 0.2, "lr_action": 0.2},
+    "best_all_layers_lr_0p05": {"adapt_action": ["hidden", "output", "skip"],
+                                "adapt_critic": ["hidden", "output", "skip"],
+                                "lr_critic": 0.05, "lr_action": 0.05},
+    "best_model_lr_0p05": {"next_state": "model", "lr_critic": 0.05, "lr_action": 0.05},
+    "best_p0_1_lr_0p05": {"rls_p0": 1.0, "lr_critic": 0.05, "lr_action": 0.05},
 }
 
 
@@ -59,8 +73,10 @@ def main(argv=None) -> int:
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--out", default="runs/tune_adaptive")
     ap.add_argument("--only", nargs="*", help="candidate names to fly (default all)")
+    ap.add_argument("--campaign", type=Path, default=CAMPAIGN)
     a = ap.parse_args(argv)
-    raw = read_yaml(CAMPAIGN, what="campaign")
+    campaign = a.campaign.resolve()
+    raw = read_yaml(campaign, what="campaign")
     raw.update(seed=TUNE_SEED, runs=a.runs, outputs={"plots": False, "report": False})
     base_ad = next(c for c in raw["controllers"] if c["name"] == "dhp_adaptive")
     frozen = next(c for c in raw["controllers"] if c["name"] == "dhp_frozen")
@@ -74,11 +90,12 @@ def main(argv=None) -> int:
     recs: dict = {}
     for c in ctrls:  # one campaign folder per controller: a candidate can be added later
         raw_c = dict(raw, controllers=[c], name=f"tune_{c['name']}")
-        camp = parse_campaign(raw_c, file=str(CAMPAIGN), base_dir=CAMPAIGN.parent)
-        out = Path(a.out) / f"seed{TUNE_SEED}_runs{a.runs}" / c["name"]
+        camp = parse_campaign(raw_c, file=str(campaign), base_dir=campaign.parent)
+        out = Path(a.out) / campaign.stem / f"seed{TUNE_SEED}_runs{a.runs}" / c["name"]
         run_campaign(camp, out, workers=a.workers, quiet=True)
         recs.update(load_records(out))
-    print(f"tuning draws: campaign seed {TUNE_SEED}, {a.runs} runs, both plants")
+    print(f"tuning draws: {campaign.name} at campaign seed {TUNE_SEED}, {a.runs} runs, both "
+          "plants")
     print(f"{'candidate':16s} {'miss fr':>8s} {'miss ad':>8s} {'ratio':>6s} {'dh fr':>7s} "
           f"{'dh ad':>7s} {'ratio':>6s} {'lin hdot %':>10s} {'lin x %':>8s} {'mean hdot %':>11s} "
           f"{'mean x %':>8s}")

@@ -8,8 +8,10 @@ from harness.scenario import load_scenario
 
 
 @pytest.mark.parametrize("plant", ["linear", "jsbsim"])
-def test_adaptive_rerun_bit_identical(repo_root, plant):
-    sc = load_scenario(repo_root / "scenarios/adaptive_fig5_gust.yaml")
+@pytest.mark.parametrize("scenario", ["adaptive_fig5_gust", "adaptive_best_gust"],
+                         ids=["paper_1s", "incremental_dhp_best"])
+def test_adaptive_rerun_bit_identical(repo_root, plant, scenario):
+    sc = load_scenario(repo_root / f"scenarios/{scenario}.yaml")
     a, b = run(sc, plant), run(sc, plant)
     assert a.summary["adapt_updates"] > 10
     assert "adapt_k_e_deg_per_ft" in a.columns

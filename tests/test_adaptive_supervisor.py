@@ -13,6 +13,7 @@ from _adaptive_util import REPO
 from harness import runner
 from harness.runner import run
 from harness.scenario import load_scenario
+from schemas.controllers import DHPParams
 
 
 class SignFlippedElevator:
@@ -28,11 +29,13 @@ class SignFlippedElevator:
         return getattr(self._plant, name)
 
 
-@pytest.fixture
-def scenario():
+@pytest.fixture(params=["adaptive_fig5_gust", "adaptive_best_gust"],
+                ids=["paper_1s", "incremental_dhp_best"])
+def scenario(request):
     """Fig. 5's gusts, started on the glideslope (theta = theta* = -2.75 deg) so that the
-    elevator is not on its limits: a saturated elevator shows the model nothing."""
-    sc = load_scenario(REPO / "scenarios/adaptive_fig5_gust.yaml")
+    elevator is not on its limits: a saturated elevator shows the model nothing. Flown from
+    the paper's 1 s checkpoint and from the incremental dhp_best."""
+    sc = load_scenario(REPO / f"scenarios/{request.param}.yaml")
     return sc.with_overrides(initial={**sc.resolved["initial"], "dtheta_deg": -2.75})
 
 
@@ -72,7 +75,7 @@ def test_fallback_flies_the_frozen_design(scenario):
     tight = scenario.with_overrides(controller={"type": "dhp_adaptive", "params": {
         **c["params"], "gain_bound": 1e-9}})
     frozen = scenario.with_overrides(controller={"type": "dhp", "params": {
-        "checkpoint": c["params"]["checkpoint"]}})
+        k: v for k, v in c["params"].items() if k in DHPParams.model_fields}})
     a, f = run(tight, "linear"), run(frozen, "linear")
     ev = a.summary["adapt_events"]
     assert ev and ev[0]["state"] == "fallback" and "gain_bound" in ev[0]["reason"]

@@ -1,0 +1,15 @@
+# dhp_best (the 0.05 s incremental DHP, configs/dhp_best.yaml) adapting online (README
+# "Online adaptation"), with its flare law, aim point and 60 deg/s command rate limit as in
+# campaigns/adaptive_vs_frozen_best_jsbsim.yaml (and its RLS options, see there), in Fig. 5's
+# light Dryden turbulence.
+# autoland run scenarios/adaptive_best_gust.yaml --plant both
+name: adaptive_best_gust
+description: dhp_best adapting online (IDHP, incremental design), light Dryden turbulence.
+aircraft: b737_approach
+plant: both
+controller:
+  type: dhp_adaptive
+  params: {checkpoint: dhp_best, max_rate_dps: 60.0, forgetting: 0.999, rls_p0: 0.1}
+glideslope: {gamma_deg: 2.75, aim_x_ft: -861.7}
+flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
+gusts: {model: dryden2, seed: 6, w20_fps: 25.0}
