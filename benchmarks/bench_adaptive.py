@@ -1,9 +1,11 @@
 """Cost of online adaptation: time per landing, ``dhp`` (frozen) against ``dhp_adaptive``.
 
-Run: ``.venv/bin/python benchmarks/bench_adaptive.py`` (or ``make bench``). Prints a table.
+Run: ``.venv/bin/python benchmarks/bench_adaptive.py [SCENARIO]`` (or ``make bench``). Prints
+a table.
 
-Both controllers fly ``scenarios/adaptive_fig5_gust.yaml`` (the frozen one as ``type: dhp``
-with the same checkpoint) through the runner, scenario parsing excluded, controller build
+Both controllers fly ``scenarios/adaptive_fig5_gust.yaml`` (or ``SCENARIO``, e.g.
+``scenarios/adaptive_best_gust.yaml`` for the incremental dhp_best; the frozen one as
+``type: dhp`` with the same checkpoint and ``dhp`` params) through the runner, scenario parsing excluded, controller build
 (checkpoint load) included: one landing is ``harness.runner.run``. Runs are interleaved
 (frozen, adaptive, frozen, ...) and each figure is the median of ``REPEATS``; the issue's
 target is adaptive/frozen <= 2 per landing. The last column is the controller's own time per
@@ -22,6 +24,7 @@ sys.path.insert(0, str(ROOT))
 
 from harness import runner  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402
+from schemas.controllers import DHPParams  # noqa: E402
 
 REPEATS = 7
 SCENARIO = ROOT / "scenarios" / "adaptive_fig5_gust.yaml"
@@ -62,10 +65,13 @@ def landing(sc, plant: str) -> tuple[float, float]:
     return total, sum(acc)
 
 
-def main() -> int:
-    ad = load_scenario(SCENARIO)
+def main(argv=None) -> int:
+    argv = sys.argv[1:] if argv is None else argv
+    ad = load_scenario(Path(argv[0]).resolve() if argv else SCENARIO)
+    print(f"scenario: {ad.file}")
     fr = ad.with_overrides(controller={"type": "dhp", "params": {
-        "checkpoint": ad.resolved["controller"]["params"]["checkpoint"]}})
+        k: v for k, v in ad.resolved["controller"]["params"].items()
+        if k in DHPParams.model_fields}})
     print(f"{'plant':8s} {'frozen s/landing':>17s} {'adaptive s/landing':>19s} {'ratio':>6s} "
           f"{'ctrl frozen ms':>15s} {'ctrl adaptive ms':>17s}")
     for plant in ("linear", "jsbsim"):

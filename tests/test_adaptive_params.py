@@ -1,5 +1,7 @@
 """Issue 11: dhp_adaptive params are validated strictly (one-line InputError, exit code 2)."""
 
+import json
+import shutil
 import subprocess
 import sys
 
@@ -35,7 +37,8 @@ def _fly(repo_root, **params):
      "approach"),
     ({"checkpoint": CK, "next_state": "predicted"}, "controller.params.next_state", "predicted"),
     ({"checkpoint": CK, "next_state": 1}, "controller.params.next_state", 1),
-    ({"checkpoint": "dhp_best"}, "controller.params.checkpoint", None),
+    ({"checkpoint": CK, "step_rule": "newton"}, "controller.params.step_rule", "newton"),
+    ({"checkpoint": CK, "max_rate_dps": 0.0}, "controller.params.max_rate_dps", 0.0),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):
@@ -49,6 +52,31 @@ def test_bad_params_refused(repo_root, params, key, found):
 def test_defaults_fly(repo_root):
     r = _fly(repo_root, checkpoint=CK, adapt_action=[], adapt_critic=["hidden"])
     assert r.summary["adapt_state"] == "on"
+
+
+def test_incremental_checkpoint_flies(repo_root):
+    """dhp_best (incremental, 0.05 s) adapts: the normalised step rule by default."""
+    raw = {"name": "p", "controller": {"type": "dhp_adaptive", "params": {
+        "checkpoint": "dhp_best", "max_rate_dps": 60.0}}, "outputs": {"plots": False},
+        "sim": {"t_max_s": 4.0}, "flare": {"h_f_ft": None, "tau_x_ft": 800.0,
+                                           "hdot_td_fps": -1.0}}
+    r = run(parse_scenario(raw, file="s.yaml", base_dir=repo_root / "scenarios"), "linear")
+    # 33 of the 80 samples step the networks: the push-over from the paper's initial state
+    # runs on the 60 deg/s limit, and a rate-limited sample is not the network's action
+    assert r.summary["adapt_state"] == "on" and r.summary["adapt_updates"] >= 15
+
+
+def test_speed_checkpoint_refused(repo_root, tmp_path):
+    """A speed design (6-state flare with the retard) is refused in one line."""
+    src = repo_root / "checkpoints" / CK
+    ck = tmp_path / "speed_ck"
+    shutil.copytree(src, ck)
+    meta = json.loads((ck / "metadata.json").read_text())
+    meta["design"] = {"speed": True, "incremental": False, "retard": None}
+    (ck / "metadata.json").write_text(json.dumps(meta))
+    with pytest.raises(InputError) as exc:
+        _fly(repo_root, checkpoint=str(ck))
+    assert exc.value.key == "controller.params.checkpoint" and "speed" in str(exc.value.found)
 
 
 def test_cli_one_line_exit_2(repo_root, tmp_path):

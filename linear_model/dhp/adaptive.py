@@ -39,7 +39,26 @@ prior does.
 A sample whose command the elevator limits clipped updates the model (with the clipped
 increment) but not the networks: the action that flew was not the network's.
 
-At the LQ fixed point (``lambda = 2 P z``, ``a = -K z``, ``F, G = A, B``) both steps are zero
+Incremental checkpoints (``a4``, :func:`linear_model.lqr.rate_augment`): the networks' state
+is ``[zs; ds]`` with ``ds`` the elevator held over the previous sample (scaled by the
+checkpoint's last ``state_scaling`` entry) and the action outputs its change ``vs``. The RLS
+identifies the plant part exactly as above (``z`` and the elevator the surface flew); the
+critic and action steps use the augmented transition :func:`augment_model` ``(Fa, Ga)`` of
+the identified ``(F, G)``, whose held-elevator row is exact, and the augmented utility
+(``a3`` on the held elevator, ``R = a4`` on the change); the flare uses the checkpoint's
+``flare_weights``. A command the ``max_rate_dps`` limit or the surface limits changed counts
+as clipped.
+
+Step rule. ``gradient`` (the paper design's default) is the plain gradient step above. With
+``a4`` the utility's curvature in the control is about 100 times the paper's (scaled
+``R = a4 U_SCALE^2``) and at 0.05 s the plain step is unstable at the fixed point (it
+oscillates sample to sample, measured); ``normalised`` (the incremental default) divides the
+critic step by ``||d lambda/dw||^2`` along the error and the action step by
+``h ||da/dw||^2``, ``h = 2R + G^T (d lambda/dz) G`` (floored at ``2R``), so that ``lr`` is the
+fraction of the critic's error and of the action's Newton step removed per sample.
+
+At the LQ fixed point (``lambda = 2 P z``, ``a = -K z``, ``F, G = A, B``; augmented for an
+incremental design) both steps are zero
 (Riccati: ``B^T P A = (R + B^T P B) K`` and ``P = Q + K^T R K + (A - BK)^T P (A - BK)``), so
 the adaptation leaves the optimum where it is.
 
