@@ -52,10 +52,11 @@ CANDIDATES = {
     "p0_0p01_lr_0p02": {"rls_p0": 0.01, "lr_critic": 0.02, "lr_action": 0.02},
     "lr_0p02": {"lr_critic": 0.02, "lr_action": 0.02},
     "p0_0p1_lr_0p02": {"rls_p0": 0.1, "lr_critic": 0.02, "lr_action": 0.02},
-    # Round 3, dhp_best (incremental, 0.05 s; the campaign's base forgetting 0.999, rls_p0 0.1;
+    # Round 3, dhp_best (incremental, 0.05 s; the campaign's base forgetting 0.999, rls_p0 0.1,
+    # every candidate names its lr: the campaign's dhp_adaptive has the chosen lr 0.2;
     # normalised step rule: lr is the fraction of the critic error and of the action's Newton
     # step removed per 0.05 s sample).
-    "best_default": {},
+    "best_default": {"lr_critic": 0.01, "lr_action": 0.01},
     "best_lr_0p05": {"lr_critic": 0.05, "lr_action": 0.05},
     "best_lr_0p2": {"lr_critic": 0.2, "lr_action": 0.2},
     "best_flare_lr_0p2": {"adapt_modes": ["flare"], "lr_critic": 0.2, "lr_action": 0.2},
@@ -64,6 +65,10 @@ CANDIDATES = {
                                 "lr_critic": 0.05, "lr_action": 0.05},
     "best_model_lr_0p05": {"next_state": "model", "lr_critic": 0.05, "lr_action": 0.05},
     "best_p0_1_lr_0p05": {"rls_p0": 1.0, "lr_critic": 0.05, "lr_action": 0.05},
+    # round 3b: faster steps (the flare is ~70 samples at 0.05 s)
+    "best_lr_0p5": {"lr_critic": 0.5, "lr_action": 0.5},
+    "best_lr_1p0": {"lr_critic": 1.0, "lr_action": 1.0},
+    "best_critic_1p0_action_0p2": {"lr_critic": 1.0, "lr_action": 0.2},
 }
 
 

@@ -7,7 +7,7 @@
 # The dispersion of pid_jsbsim_small with Dryden gusts. Adaptive options tuned on campaign
 # seed 2026 (benchmarks/tune_adaptive.py --campaign this file), never this file's seed.
 # nice -n 10 autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml --workers 1 --out runs/adaptive_vs_frozen_best_jsbsim
-# python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_best_jsbsim
+# python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_best_jsbsim [--adaptive dhp_adaptive_fast]
 name: adaptive_vs_frozen_best_jsbsim
 description: dhp_best frozen vs online-adaptive (IDHP, incremental), both plants, 500 draws.
 base_scenario: paper_fig4_pid_gust
@@ -22,10 +22,22 @@ controllers:
     glideslope: {aim_x_ft: -861.7}
   # forgetting 0.999 per 0.05 s sample keeps the 1 s default's memory (0.98 per second,
   # ~50 s); rls_p0 0.1: with the default 1 the 0.05 s increments let gusts pull G past its
-  # bound on the linear plant, and F absorbs a sign-flipped elevator unseen (README)
+  # bound on the linear plant, and F absorbs a sign-flipped elevator unseen (README).
+  # lr 0.2 (normalised step rule: a fifth of the critic error and of the action's Newton
+  # step per sample): the fewest JSBSim misses of the round-3 sweep with the linear means
+  # within 3 % (benchmarks/tune_adaptive.py, seed 2026, 120 draws).
   - name: dhp_adaptive
     type: dhp_adaptive
-    params: {checkpoint: dhp_best, max_rate_dps: 60.0, forgetting: 0.999, rls_p0: 0.1}
+    params: {checkpoint: dhp_best, max_rate_dps: 60.0, forgetting: 0.999, rls_p0: 0.1,
+             lr_critic: 0.2, lr_action: 0.2}
+    flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
+    glideslope: {aim_x_ft: -861.7}
+  # lr 1.0 (a full Newton step per sample): the sweep's smallest JSBSim-minus-linear sink
+  # rate, at the price of more misses and of the linear plant's landings (README).
+  - name: dhp_adaptive_fast
+    type: dhp_adaptive
+    params: {checkpoint: dhp_best, max_rate_dps: 60.0, forgetting: 0.999, rls_p0: 0.1,
+             lr_critic: 1.0, lr_action: 1.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
 gust_model: dryden2
