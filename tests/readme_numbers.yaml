@@ -430,6 +430,42 @@ entries:
   - text: "| time per landing (`python benchmarks/bench_adaptive.py`, medians of 7)"
     command: python benchmarks/bench_adaptive.py
     slow: true
+  - text: "| from dhp_best: JSBSim window misses |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: JSBSim misses on hdot_TD / x_TD |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: miss floor: frozen linear / frozen JSBSim misses |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: mean hdot_TD JSBSim - linear (paired) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: JSBSim hdot_TD mean +- std |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: linear misses |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: linear mean x_TD: value, change |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: linear mean hdot_TD: value, change |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: linear mean theta_TD: value, shift / frozen std |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| from dhp_best: time per landing, frozen -> adaptive |"
+    command: python benchmarks/bench_adaptive.py
+    slow: true
+  - text: "| `lr 0.2` (chosen: `dhp_adaptive`) |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| `lr 1.0` (`dhp_adaptive_fast`) |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
   - text: "| `dhp_single_2p75`, measured (default) |"
     command: python benchmarks/diagnose_adaptive.py
     slow: true
