@@ -377,13 +377,14 @@ class AdaptiveDHPController:
         """``(A, B)`` of the plant part and ``(Q, R)`` of the network's problem, scaled."""
         s = self.scales[mode]
         n = len(s) - self.incremental
-        if mode == "glideslope":
-            prob = lambda a4: glideslope_problem(self.model, self.period_s, self.weights, a4)  # noqa: E731
-        else:
-            prob = lambda a4: flare_problem(self.model, self.period_s, tau_x_ft,  # noqa: E731
-                                            self.flare_weights, a4)
+
+        def prob(a4):
+            if mode == "glideslope":
+                return glideslope_problem(self.model, self.period_s, self.weights, a4)
+            return flare_problem(self.model, self.period_s, tau_x_ft, self.flare_weights, a4)
+
         A, B, Q, R = self._scaled(prob(None), s[:n])
-        if self.incremental:
+        if self.incremental:  # the networks' utility: the rate-augmented problem's
             _, _, Q, R = self._scaled(prob(self.rate_weight), s)
         return A, B, Q, R
 
