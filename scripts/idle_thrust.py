@@ -45,25 +45,35 @@ def steady_thrust(ac, throttle: float | None, hold_s: float) -> tuple[float, flo
     return _thrust(f), f["inertia/mass-slugs"], r.throttle_norm
 
 
+def measure(aircraft: str = "b737_approach", hold_s: float = 10.0) -> dict:
+    """The thrust table: ``{"trim_lbf", "mass_slug", "throttle_trim", "column_lbf",
+    "thrust_lbf": {"0.0": lbf, "0.1": ...}, "idle_drop_lbf", "column_drop_lbf", "secant_ratio"}``."""
+    ac = load_aircraft(resolve_path(aircraft, kind="aircraft", file=None, key="--aircraft"))
+    t_trim, m, thr_trim = steady_thrust(ac, None, hold_s)
+    col = ac.derivatives["XdT"] * m  # lbf per unit throttle (both engines)
+    table = {f"{thr:.1f}": steady_thrust(ac, thr, hold_s)[0] for thr in THROTTLES}
+    drop, col_drop = table["0.0"] - t_trim, col * (0.0 - thr_trim)
+    return {"name": ac.name, "trim_lbf": t_trim, "mass_slug": m, "throttle_trim": thr_trim,
+            "column_lbf": col, "thrust_lbf": table, "idle_drop_lbf": drop,
+            "column_drop_lbf": col_drop, "secant_ratio": drop / col_drop}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--aircraft", default="b737_approach")
     ap.add_argument("--hold", type=float, default=10.0)
     a = ap.parse_args(argv)
-    ac = load_aircraft(resolve_path(a.aircraft, kind="aircraft", file=None, key="--aircraft"))
-    t_trim, m, thr_trim = steady_thrust(ac, None, a.hold)
-    col = ac.derivatives["XdT"] * m  # lbf per unit throttle (both engines)
-    print(f"{ac.name}: trim throttle {thr_trim:.4f}, thrust {t_trim:.0f} lbf, mass {m:.0f} "
-          f"slug; linear column XdT m = {col:.0f} lbf per unit throttle")
+    r = measure(a.aircraft, a.hold)
+    print(f"{r['name']}: trim throttle {r['throttle_trim']:.4f}, thrust {r['trim_lbf']:.0f} "
+          f"lbf, mass {r['mass_slug']:.0f} slug; linear column XdT m = {r['column_lbf']:.0f} "
+          "lbf per unit throttle")
     print(f"{'throttle':>8s} {'JSBSim lbf':>11s} {'linear lbf':>11s}")
-    rows = {}
-    for thr in THROTTLES:
-        t, _, _ = steady_thrust(ac, thr, a.hold)
-        rows[thr] = t
-        print(f"{thr:8.2f} {t:11.0f} {t_trim + col * (thr - thr_trim):11.0f}")
-    ratio = (rows[0.0] - t_trim) / (col * (0.0 - thr_trim))
-    print(f"idle: JSBSim {rows[0.0] - t_trim:.0f} lbf from the trim, the column "
-          f"{col * (0.0 - thr_trim):.0f}: secant / tangent = {ratio:.2f}")
+    for key, t in r["thrust_lbf"].items():
+        thr = float(key)
+        lin = r["trim_lbf"] + r["column_lbf"] * (thr - r["throttle_trim"])
+        print(f"{thr:8.2f} {t:11.0f} {lin:11.0f}")
+    print(f"idle: JSBSim {r['idle_drop_lbf']:.0f} lbf from the trim, the column "
+          f"{r['column_drop_lbf']:.0f}: secant / tangent = {r['secant_ratio']:.2f}")
     return 0
 
 

@@ -601,3 +601,38 @@ entries:
   - text: "  | 3 | 30/30 vs 30/30 |"
     command: autoland envelope envelopes/dhp_best_le3deg.yaml
     slow: true
+  # The JSBSim 737's idle thrust (issue 10, "What did not work: the speed-aware flare")
+  - text: "aircraft file's condition per throttle, held 10 s): idle gives 1908 lbf, the level trim 14556,"
+    command: python scripts/idle_thrust.py
+    call: idle_thrust:measure
+    numbers:
+      - {key: thrust_lbf.0.0, printed: "1908", tol: 2}
+      - {key: trim_lbf, printed: "14556", tol: 2}
+  - text: "so going to idle costs 12648 lbf where the linear column (the tangent at the trim,"
+    command: python scripts/idle_thrust.py
+    call: idle_thrust:measure
+    numbers:
+      - {key: idle_drop_lbf, scale: -1, printed: "12648", tol: 2}
+  - text: "`XdT m` = 41457 lbf per unit throttle) predicts 25426; the secant is 0.50 of the tangent:"
+    command: python scripts/idle_thrust.py
+    call: idle_thrust:measure
+    numbers:
+      - {key: column_lbf, printed: "41457", tol: 2}
+      - {key: column_drop_lbf, scale: -1, printed: "25426", tol: 2}
+      - {key: secant_ratio, printed: "0.50"}
+  - text: "the thrust curve flattens toward idle (throttle 0.3: 4962 lbf, 0.1: 2248 lbf)."
+    command: python scripts/idle_thrust.py
+    call: idle_thrust:measure
+    numbers:
+      - {key: thrust_lbf.0.3, printed: "4962", tol: 2}
+      - {key: thrust_lbf.0.1, printed: "2248", tol: 2}
+  # Which gust component drives dhp_best's misses (issue 10); 32 min
+  - text: "| both (the evaluation) | 85 (10.4 %) |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
+    slow: true
+  - text: "| horizontal `ug` only | 82 (10.1 %) |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
+    slow: true
+  - text: "| vertical `wg` only | **5 (1.2 %)** |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
+    slow: true
