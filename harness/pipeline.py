@@ -66,8 +66,19 @@ def run_scenario(scenario, plants: list[str], out_dir: Path, *, report: bool = T
     if report:
         rs.extra_files["report"] = write_report(
             out_dir / "report.html", logs, rs.comparison, title=scenario.name,
-            with_figures=scenario.resolved["outputs"]["plots"])
+            with_figures=scenario.resolved["outputs"]["plots"], written=_drawn(rs))
     return rs
+
+
+def _drawn(rs: RunSet) -> dict[str, str]:
+    """The report's figures already written as PNGs (:func:`harness.outputs.report.figures`):
+    the overlay plots of two logs, or one run's h-x plot (the same plot of the same log)."""
+    if "compare_h_x_png" in rs.extra_files:
+        return {"h_x": rs.extra_files["compare_h_x_png"],
+                "signals": rs.extra_files["compare_signals_png"]}
+    if len(rs.results) == 1 and "h_x_png" in rs.files[rs.results[0].plant]:
+        return {"h_x": rs.files[rs.results[0].plant]["h_x_png"]}
+    return {}
 
 
 def comparison_summary(c: Comparison) -> str:

@@ -54,6 +54,18 @@ def test_run_report_beside_logs(tmp_path):
     p = _check(out / "report.html")
     assert {"Summary", "Criteria verdicts", "Events", "Figures"} <= set(p.h2)
     assert p.tables >= 3 and "pass" in p.classes
+    # the h-x figure is the run's own PNG (read, not drawn again); the signals one is drawn
+    figs = [base64.b64decode(src.split(",", 1)[1]) for src in p.imgs]
+    assert len(figs) == 2 and figs[0] == (out / "pid_calm_linear_h_x.png").read_bytes()
+    assert figs[1] != (out / "pid_calm_linear_elevator.png").read_bytes()
+
+
+def test_run_report_of_two_plants_embeds_the_overlay_pngs(tmp_path):
+    out = tmp_path / "run"
+    assert main(["run", str(REPO / "scenarios" / "pid_calm.yaml"), "--plant", "both",
+                 "--out", str(out), "--no-fail"]) in (0, 1)
+    figs = [base64.b64decode(src.split(",", 1)[1]) for src in _check(out / "report.html").imgs]
+    assert figs == [(out / f"pid_calm_compare_{k}.png").read_bytes() for k in ("h_x", "signals")]
 
 
 def test_compare_report(tmp_path):

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import matplotlib
 
-matplotlib.use("Agg")
+matplotlib.use("Agg")  # before pyplot: no GUI backend is looked for
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
@@ -15,10 +15,23 @@ from linear_model.atomic import write_atomic  # noqa: E402
 
 from harness.verify.criteria import X_TD_WINDOW_FT  # noqa: E402
 
+#: Fixed margins (inches) around the axes: left (y tick labels and label), right, bottom (x
+#: tick labels and label), top (title), and the gap between stacked axes. A layout engine
+#: (constrained or tight) measures every text by drawing the figure once more before the real
+#: draw: that was 40 % of each PNG's time, for margins these fixed ones match.
+_MARGINS_IN = {"left": 0.8, "right": 0.15, "bottom": 0.5, "top": 0.35, "gap": 0.15}
+
+
+def _layout(fig, n_rows: int) -> None:
+    """Place ``n_rows`` stacked axes with :data:`_MARGINS_IN`, whatever the figure size."""
+    w, h = fig.get_size_inches()
+    m = _MARGINS_IN
+    axes_h = (h - m["top"] - m["bottom"] - (n_rows - 1) * m["gap"]) / n_rows
+    fig.subplots_adjust(left=m["left"] / w, right=1.0 - m["right"] / w, bottom=m["bottom"] / h,
+                        top=1.0 - m["top"] / h, hspace=m["gap"] / axes_h)
+
 
 def _save(fig, path: Path) -> None:
-    # Figures use the constrained layout, solved once while saving (tight_layout draws the
-    # figure an extra time: it was a fifth of a plotted `autoland run`).
     write_atomic(path, lambda tmp: fig.savefig(tmp, dpi=110, format="png"))
     plt.close(fig)
 
@@ -26,7 +39,8 @@ def _save(fig, path: Path) -> None:
 def plot_h_x(logs: dict[str, dict[str, np.ndarray]], events: dict[str, list], path: Path,
              title: str) -> None:
     """Height against along-track distance for each plant, the commanded path and events."""
-    fig, ax = plt.subplots(figsize=(8, 4.5), layout="constrained")
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    _layout(fig, 1)
     first = True
     for plant, d in logs.items():
         if first:
@@ -51,7 +65,8 @@ def plot_signals(logs: dict[str, dict[str, np.ndarray]], signals: list[str], pat
                  title: str) -> None:
     """Stacked time histories of ``signals`` for each plant (signals a plant lacks are skipped)."""
     fig, axes = plt.subplots(len(signals), 1, figsize=(8, 2.2 * len(signals)), sharex=True,
-                             squeeze=False, layout="constrained")
+                             squeeze=False)
+    _layout(fig, len(signals))
     for ax, sig in zip(axes[:, 0], signals):
         for plant, d in logs.items():
             if sig in d:

@@ -58,27 +58,49 @@ def _png_uri(data: bytes) -> str:
     return "data:image/png;base64," + base64.b64encode(data).decode("ascii")
 
 
-def figures(logs: list[RunLog], title: str) -> dict[str, bytes]:
-    """PNG bytes of the h-x overlay and the signal overlays."""
-    from harness.outputs.plots import plot_h_x, plot_signals
+#: The report's figures: key, caption. ``written`` (see :func:`figures`) names PNG files that
+#: already hold them.
+FIGURES = (("h_x", "h vs x (commanded path dashed)"),
+           ("signals", "elevator, alpha, theta, airspeed vs t"))
 
-    arrays, events = labelled_logs(logs)
+
+def figures(logs: list[RunLog], title: str, written: dict[str, str] | None = None
+            ) -> dict[str, bytes]:
+    """PNG bytes of the h-x overlay and the signal overlays, by caption.
+
+    ``written``: PNG files already drawn of these logs (``"h_x"``, ``"signals"``: the plots
+    :func:`harness.verify.compare.overlay.write_overlay_plots` or, for one log, the run's
+    ``_h_x.png`` writes), read instead of drawing the figure again (matplotlib's draw and
+    save are most of a plotted run's time).
+    """
+    written = written or {}
+    arrays = events = None
     out = {}
     with tempfile.TemporaryDirectory() as tmp:
-        p = Path(tmp) / "h_x.png"
-        plot_h_x(arrays, events, p, f"{title}: h vs x")
-        out["h vs x (commanded path dashed)"] = p.read_bytes()
-        sigs = overlay_signals(logs)
-        if sigs:
-            p = Path(tmp) / "signals.png"
-            plot_signals(arrays, sigs, p, f"{title}: signals vs t")
-            out["elevator, alpha, theta, airspeed vs t"] = p.read_bytes()
+        for key, caption in FIGURES:
+            sigs = overlay_signals(logs) if key == "signals" else None
+            if key == "signals" and not sigs:
+                continue
+            if key in written:
+                out[caption] = Path(written[key]).read_bytes()
+                continue
+            from harness.outputs.plots import plot_h_x, plot_signals
+
+            if arrays is None:
+                arrays, events = labelled_logs(logs)
+            p = Path(tmp) / f"{key}.png"
+            if key == "h_x":
+                plot_h_x(arrays, events, p, f"{title}: h vs x")
+            else:
+                plot_signals(arrays, sigs, p, f"{title}: signals vs t")
+            out[caption] = p.read_bytes()
     return out
 
 
 def render_report(logs: list[RunLog], comparison: Comparison | None = None, *,
-                  title: str | None = None, with_figures: bool = True) -> str:
-    """The HTML text of the report."""
+                  title: str | None = None, with_figures: bool = True,
+                  written: dict[str, str] | None = None) -> str:
+    """The HTML text of the report (``written``: figures already drawn, see :func:`figures`)."""
     name = title or (logs[0].meta.get("scenario_name") if logs else "report") or "report"
     parts = [f"<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>{_e(name)}</title>"
              f"<style>{_CSS}</style></head><body>", f"<h1>{_e(name)}</h1>"]
@@ -128,7 +150,7 @@ def render_report(logs: list[RunLog], comparison: Comparison | None = None, *,
         parts.append(comparison_html(comparison))
     if with_figures and logs:
         parts.append("<h2>Figures</h2>")
-        for cap, png in figures(logs, name).items():
+        for cap, png in figures(logs, name, written).items():
             parts.append(f"<figure><img alt=\"{_e(cap)}\" src=\"{_png_uri(png)}\">"
                          f"<figcaption>{_e(cap)}</figcaption></figure>")
     parts.append("</body></html>")
@@ -169,9 +191,11 @@ def comparison_html(c: Comparison) -> str:
 
 
 def write_report(path: str | Path, logs: list[RunLog], comparison: Comparison | None = None,
-                 *, title: str | None = None, with_figures: bool = True) -> str:
+                 *, title: str | None = None, with_figures: bool = True,
+                 written: dict[str, str] | None = None) -> str:
     """Write the report atomically; return its path."""
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    write_atomic(p, render_report(logs, comparison, title=title, with_figures=with_figures))
+    write_atomic(p, render_report(logs, comparison, title=title, with_figures=with_figures,
+                                  written=written))
     return str(p)
