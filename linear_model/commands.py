@@ -77,18 +77,22 @@ class FlareLaw:
 
     Parameters
     ----------
-    h_f_ft : float
+    h_f_ft : float or ndarray
         Flare engagement height (ft).
     hdot_td_fps : float
         Touchdown sink rate aimed at (ft/s, negative).
-    gamma_deg : float
+    gamma_deg : float or ndarray
         Glideslope angle in force when the flare engages (deg, positive descending).
     v_fps : float
         Reference airspeed V (ft/s).
-    x_f_ft : float
+    x_f_ft : float or ndarray
         Along-track position where the flare engaged (ft).
     tau_x_ft : float or None
         Distance constant; ``None`` gives the tangent-to-glideslope value.
+
+    With arrays (one value per aircraft, as the batched :class:`CommandGenerator` engages a
+    period's flares) ``sink_fps``, ``tau_ft`` and ``k`` are arrays, elementwise the floats of
+    one aircraft.
     """
 
     h_f_ft: float
@@ -101,13 +105,14 @@ class FlareLaw:
     def __post_init__(self):
         if not self.hdot_td_fps < 0:
             raise ValueError(f"hdot_td_fps must be < 0 (a sink rate), got {self.hdot_td_fps}")
-        if self.sink_fps + self.hdot_td_fps <= 0:
+        if np.any(self.sink_fps + self.hdot_td_fps <= 0):
             raise ValueError("the glideslope sink rate V tan(gamma) must exceed -hdot_td_fps")
 
     @property
-    def sink_fps(self) -> float:
+    def sink_fps(self):
         """Glideslope sink rate ``V tan(gamma)`` (ft/s, positive)."""
-        return float(self.v_fps * np.tan(np.radians(self.gamma_deg)))
+        s = self.v_fps * np.tan(np.radians(self.gamma_deg))
+        return float(s) if np.ndim(s) == 0 else s
 
     @property
     def tau_ft(self) -> float:
@@ -177,21 +182,11 @@ class CommandGenerator:
         self._pending = sorted(self.schedule, key=lambda c: -c.h_ft)
         self._next = np.zeros(n, dtype=int)  # index of each aircraft's next schedule entry
         self._in_flare = np.zeros(n, dtype=bool)
-        self._laws: list[FlareLaw | None] = [None] * n
         # the flare laws in force as arrays (placeholders where not in the flare)
         self._k, self._sink, self._x_f = np.zeros(n), np.zeros(n), np.zeros(n)
         self._tau = np.full(n, np.inf)
         self._events = [[] for _ in range(n)]
         self.events = self._events[0] if self._scalar else self._events
-
-    @property
-    def flare(self) -> FlareLaw | None:
-        """The flare law in force (scalar generator; ``flare_laws`` for a batch)."""
-        return self._laws[0]
-
-    @property
-    def flare_laws(self) -> list[FlareLaw | None]:
-        return self._laws
 
     def flare_height_ft(self, gamma_deg):
         """Engagement height: ``h_f_ft``, or the tangent height for ``tau_x_ft`` if it is None."""
@@ -225,14 +220,15 @@ class CommandGenerator:
         if self.flare_enabled and any_free:
             h_f = self.flare_height_ft(self._gamma)
             engage = free & (h <= h_f)
-            for i in (np.flatnonzero(engage) if np.count_nonzero(engage) else ()):
-                law = FlareLaw(float(h_f[i]), self.hdot_td_fps, float(self._gamma[i]),
-                               self.v_fps, x_f_ft=float(x[i]), tau_x_ft=self.tau_x_ft)
-                self._laws[i] = law
-                self._k[i], self._sink[i], self._tau[i] = law.k, law.sink_fps, law.tau_ft
-                self._x_f[i] = law.x_f_ft
-                self._in_flare[i] = True
-                self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
+            if np.count_nonzero(engage):  # the period's flares, one law of arrays
+                idx = np.flatnonzero(engage)
+                law = FlareLaw(h_f[idx], self.hdot_td_fps, self._gamma[idx], self.v_fps,
+                               x_f_ft=x[idx], tau_x_ft=self.tau_x_ft)
+                self._k[idx], self._sink[idx], self._tau[idx] = law.k, law.sink_fps, law.tau_ft
+                self._x_f[idx] = law.x_f_ft
+                self._in_flare[idx] = True
+                for i in idx:
+                    self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
         fl = self._in_flare
         n_fl = np.count_nonzero(fl)
         if n_fl < n:
@@ -260,7 +256,6 @@ class CommandGenerator:
         for name in ("_gamma", "_tan", "_x_a", "_h_a", "_next", "_in_flare", "_k", "_sink",
                      "_x_f", "_tau"):
             setattr(self, name, getattr(self, name)[idx])
-        self._laws = [self._laws[i] for i in idx]
         self._events = [self._events[i] for i in idx]
         self.events = self._events
         self.n = len(idx)

@@ -117,6 +117,17 @@ def dryden_parameters(h_ft: np.ndarray, w20_fps: float) -> tuple[np.ndarray, ...
     return sigma_u, sigma_w, h / base**1.2, h.copy()
 
 
+def _streams(seed: int) -> tuple[np.random.Generator, np.random.Generator]:
+    """The u and w noise generators of a run: the two children of ``SeedSequence(seed)``.
+
+    Built as ``SeedSequence(seed, spawn_key=(i,))``, which is what ``spawn(2)`` returns
+    without making the parent first (a third of the cost of a batch's 2 x N generators).
+    """
+    s = int(seed)
+    return (np.random.default_rng(np.random.SeedSequence(s, spawn_key=(0,))),
+            np.random.default_rng(np.random.SeedSequence(s, spawn_key=(1,))))
+
+
 def _check(seed, w20_fps, v_fps, dt_s, h_ft, model, wind_fps) -> np.ndarray:
     if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
         raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
@@ -288,7 +299,7 @@ def dryden_series(*, seed: int, w20_fps: float, v_fps: float, dt_s: float, h_ft:
                                                h[:, None], model))
     else:
         _check_dryden1(model, T, V, L_w, hc)
-        rng_u, rng_w = (np.random.default_rng(s) for s in np.random.SeedSequence(int(seed)).spawn(2))
+        rng_u, rng_w = _streams(seed)
         Uu = T * V / L_u  # T / tau_u
         Uw = T * V / L_w  # T / tau_w
         nu = rng_u.standard_normal(n)
@@ -339,11 +350,10 @@ class DrydenBatch:
         self.n, self.N, self.model, self.block = n, N, model, block
         self.V, self.T, self.h, self.w20 = V, T, h, np.asarray(w20, dtype=float)
         self.kc = _last_change(h)
-        self._rngs = [tuple(np.random.default_rng(q)
-                            for q in np.random.SeedSequence(int(seed)).spawn(2))
-                      for seed in seeds]
+        self._rngs = [_streams(seed) for seed in seeds]
         self.ug, self.wg = np.empty((n, N)), np.empty((n, N))
         self._done = 0  # rows filled
+        self._read = 0  # the last row asked for (rows before it are not read again)
 
     def _coefficients(self, a: int, b: int) -> tuple[np.ndarray, ...]:
         """Recursion coefficients of rows a..b-1 (rows past ``kc`` share row kc's)."""
@@ -410,11 +420,19 @@ class DrydenBatch:
         self._done = b
 
     def select(self, idx: np.ndarray) -> None:
-        """Keep only runs ``idx`` (their streams and recursion states go on unchanged)."""
+        """Keep only runs ``idx`` (their streams and recursion states go on unchanged).
+
+        Of the rows drawn, those from the last one :meth:`row` gave on are kept (the runner
+        asks for rows in order): copying the whole series was most of a campaign batch's
+        cost of dropping its landed aircraft. :meth:`all` is for a batch that never selects.
+        """
         self.N = len(idx)
         self.h, self.w20 = self.h[:, idx], np.broadcast_to(self.w20, (len(self._rngs),))[idx]
         self._rngs = [self._rngs[i] for i in idx]
-        self.ug, self.wg = self.ug[:, idx], self.wg[:, idx]
+        ug, wg = np.empty((self.n, self.N)), np.empty((self.n, self.N))
+        a, b = self._read, self._done
+        ug[a:b], wg[a:b] = self.ug[a:b, idx], self.wg[a:b, idx]
+        self.ug, self.wg = ug, wg
         for name in ("_u", "_w", "_a1", "_a2"):
             v = getattr(self, name, None)
             if isinstance(v, np.ndarray):
@@ -424,6 +442,7 @@ class DrydenBatch:
         """``(ug_fps, wg_fps)`` of sample k for every run (arrays of N, read-only views)."""
         if k >= self._done:
             self._fill(k + 1)
+        self._read = k
         return self.ug[k], self.wg[k]
 
     def all(self) -> tuple[np.ndarray, np.ndarray]:
@@ -484,8 +503,15 @@ def dryden_batch(*, seeds, w20_fps, v_fps: float, dt_s: float, h_ft: np.ndarray,
     seeds = list(seeds)
     if len(seeds) != N:
         raise ValueError(f"seeds: one per run ({N}), got {len(seeds)}")
-    for i in range(N):
-        _check(seeds[i], float(w20[i]), v_fps, dt_s, h[:1, i], model, float(winds[i]))
+    _check(seeds[0], float(w20[0]), v_fps, dt_s, h[:1, 0], model, float(winds[0]))
+    # the first run with a bad value, checked as _check would run by run (the same message)
+    bad_seed = next((i for i, s in enumerate(seeds) if isinstance(s, bool)
+                     or not isinstance(s, (int, np.integer)) or s < 0), N)
+    bad_value = np.flatnonzero(~np.isfinite(w20) | (w20 < 0.0) | ~np.isfinite(winds))
+    first = min(bad_seed, int(bad_value[0]) if bad_value.size else N)
+    if first < N:
+        _check(seeds[first], float(w20[first]), v_fps, dt_s, h[:1, first], model,
+               float(winds[first]))
     if not np.all(np.isfinite(h)):
         raise ValueError(f"h_ft must be finite, found {int(np.sum(~np.isfinite(h)))} NaN/inf")
     if model == "none":
