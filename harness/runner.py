@@ -21,6 +21,7 @@ the plant's first) and a controller its own summary entries (``info()``).
 
 from __future__ import annotations
 
+import gc
 import json
 import math
 from dataclasses import dataclass, field, replace
@@ -323,7 +324,23 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
 
     ``log=False`` keeps no log rows (campaigns need only the summaries); the summaries are
     the same either way. JSBSim flies one aircraft per batch.
+
+    Python's cyclic garbage collector is paused while the batch flies (and switched back on
+    as it was): the loop makes no reference cycles, its garbage goes by reference counting,
+    but the summaries it keeps trigger full collections, and each of those walks every
+    object the caller holds: two of them took 0.45 s of the 4 s of 10,000 PID landings
+    beside a campaign's 10,000 parsed scenarios (``benchmarks/bench_batch.py``, measured).
     """
+    paused = gc.isenabled()
+    gc.disable()
+    try:
+        return _run_batch(scenarios, plant_name, log)
+    finally:
+        if paused:
+            gc.enable()
+
+
+def _run_batch(scenarios: list[Scenario], plant_name: str, log: bool) -> list[RunResult]:
     sc0 = scenarios[0]
     flown = _flown(sc0.resolved)
     for s in scenarios[1:]:

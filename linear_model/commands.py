@@ -182,6 +182,9 @@ class CommandGenerator:
         self._pending = sorted(self.schedule, key=lambda c: -c.h_ft)
         self._next = np.zeros(n, dtype=int)  # index of each aircraft's next schedule entry
         self._in_flare = np.zeros(n, dtype=bool)
+        # each aircraft's mode as the Command carries it, changed where a flare engages (a
+        # string np.where per period cost as much as the rest of the command)
+        self._mode = np.full(n, GLIDESLOPE, dtype=f"<U{max(len(FLARE), len(GLIDESLOPE))}")
         # the flare laws in force as arrays (placeholders where not in the flare)
         self._k, self._sink, self._x_f = np.zeros(n), np.zeros(n), np.zeros(n)
         self._tau = np.full(n, np.inf)
@@ -227,6 +230,7 @@ class CommandGenerator:
                 self._k[idx], self._sink[idx], self._tau[idx] = law.k, law.sink_fps, law.tau_ft
                 self._x_f[idx] = law.x_f_ft
                 self._in_flare[idx] = True
+                self._mode[idx] = FLARE
                 for i in idx:
                     self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
         fl = self._in_flare
@@ -249,12 +253,12 @@ class CommandGenerator:
         if self._scalar:
             return Command(float(h_cmd[0]), float(hdot_cmd[0]), FLARE if fl[0] else GLIDESLOPE,
                            float(self._gamma[0]), float(tau[0]))
-        return Command(h_cmd, hdot_cmd, np.where(fl, FLARE, GLIDESLOPE), self._gamma.copy(), tau)
+        return Command(h_cmd, hdot_cmd, self._mode.copy(), self._gamma.copy(), tau)
 
     def select(self, idx: np.ndarray) -> None:
         """Keep only aircraft ``idx`` of a batch (the runner drops the ones that are done)."""
-        for name in ("_gamma", "_tan", "_x_a", "_h_a", "_next", "_in_flare", "_k", "_sink",
-                     "_x_f", "_tau"):
+        for name in ("_gamma", "_tan", "_x_a", "_h_a", "_next", "_in_flare", "_mode", "_k",
+                     "_sink", "_x_f", "_tau"):
             setattr(self, name, getattr(self, name)[idx])
         self._events = [self._events[i] for i in idx]
         self.events = self._events

@@ -427,12 +427,17 @@ class DrydenBatch:
         cost of dropping its landed aircraft. :meth:`all` is for a batch that never selects.
         """
         self.N = len(idx)
-        self.h, self.w20 = self.h[:, idx], np.broadcast_to(self.w20, (len(self._rngs),))[idx]
+        self.w20 = np.broadcast_to(self.w20, (len(self._rngs),))[idx]
         self._rngs = [self._rngs[i] for i in idx]
-        ug, wg = np.empty((self.n, self.N)), np.empty((self.n, self.N))
         a, b = self._read, self._done
+        ug, wg = np.empty((self.n, self.N)), np.empty((self.n, self.N))
         ug[a:b], wg[a:b] = self.ug[a:b, idx], self.wg[a:b, idx]
         self.ug, self.wg = ug, wg
+        # the heights the coefficients of rows b.. read (rows past kc read row kc)
+        c = min(b, self.kc)
+        h = np.empty((self.n, self.N))
+        h[c:] = self.h[c:, idx]
+        self.h = h
         for name in ("_u", "_w", "_a1", "_a2"):
             v = getattr(self, name, None)
             if isinstance(v, np.ndarray):
