@@ -433,10 +433,10 @@ class DrydenBatch:
         ug, wg = np.empty((self.n, self.N)), np.empty((self.n, self.N))
         ug[a:b], wg[a:b] = self.ug[a:b, idx], self.wg[a:b, idx]
         self.ug, self.wg = ug, wg
-        # the heights the coefficients of rows b.. read (rows past kc read row kc)
+        # the heights the coefficients of rows b.. read: c..kc (rows past kc read row kc)
         c = min(b, self.kc)
         h = np.empty((self.n, self.N))
-        h[c:] = self.h[c:, idx]
+        h[c:self.kc + 1] = self.h[c:self.kc + 1, idx]
         self.h = h
         for name in ("_u", "_w", "_a1", "_a2"):
             v = getattr(self, name, None)
