@@ -326,10 +326,12 @@ def run_batch(scenarios: list[Scenario], plant_name: str, *, log: bool = True
     the same either way. JSBSim flies one aircraft per batch.
 
     Python's cyclic garbage collector is paused while the batch flies (and switched back on
-    as it was): the loop makes no reference cycles, its garbage goes by reference counting,
-    but the summaries it keeps trigger full collections, and each of those walks every
-    object the caller holds: two of them took 0.45 s of the 4 s of 10,000 PID landings
-    beside a campaign's 10,000 parsed scenarios (``benchmarks/bench_batch.py``, measured).
+    as it was): its garbage goes by reference counting (``gc.collect()`` after linear
+    batches of 500 PID, LQR and DHP runs found no cycle; a JSBSim run leaves 37 objects in
+    cycles, collected once the collector is back on), but the summaries it keeps trigger
+    full collections, and each of those walks every object the caller holds: two of them
+    took 0.45 s of the 4 s of 10,000 PID landings beside a campaign's 10,000 parsed
+    scenarios (``benchmarks/bench_batch.py``, measured).
     """
     paused = gc.isenabled()
     gc.disable()

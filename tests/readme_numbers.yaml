@@ -355,6 +355,27 @@ entries:
   - text: "4.83 / 4.83, LQR 5.22 / 6.27 -> 5.01 / 6.05, DHP 5.44 / 5.43 -> 5.12 / 5.12, the whole"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
+  - text: "| 10,000 gusty linear landings, PID | 5.31"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, LQR | 6.07"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, DHP | 5.43"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| the whole campaign, 10,000 PID runs | 17.97"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.81"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| one JSBSim landing, with plots (median of 5) | 2.39"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "What remains in a PID batch (3.7 s of CPU, `time.thread_time` around the parts): the Dryden"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
   - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
     command: python benchmarks/bench_batch.py --campaign
     slow: true

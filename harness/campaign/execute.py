@@ -80,12 +80,11 @@ def _fill_record(rec: dict, s: dict) -> dict:
     return rec
 
 
-#: Linear runs per batch. Each period costs a fixed number of numpy calls whatever the batch
-#: size, so fewer, larger batches fly faster: 10,000 PID landings took about 8 % less CPU
-#: time in batches of 5000 than of 2500 (and 3 % less again in one of 10,000), for about
-#: 100 MB more peak memory (the nominal heights and the gust rows drawn are
-#: n_steps x CHUNK floats each; measured with ``benchmarks/bench_batch.py``'s flights).
-CHUNK = 5000
+#: Linear runs per batch (memory: the gust arrays are 2 x n_steps x CHUNK floats). Not a
+#: speed knob: 5000 flew 10,000 PID landings in about 8 % less CPU time, but the DHP's
+#: batched network evaluation (torch) rounds an aircraft's products by its place in the
+#: batch, and 5 of 3000 DHP records changed in their last digits (measured).
+CHUNK = 2500
 
 
 def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHUNK) -> None:
