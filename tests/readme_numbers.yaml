@@ -355,25 +355,28 @@ entries:
   - text: "4.83 / 4.83, LQR 5.22 / 6.27 -> 5.01 / 6.05, DHP 5.44 / 5.43 -> 5.12 / 5.12, the whole"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, PID | 5.31"
+  - text: "then the flights alone (the benchmark's `fly`: 10,000 landings of one controller in one"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, LQR | 6.07"
+  - text: "| 10,000 gusty linear landings, PID | 5.32"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, DHP | 5.43"
+  - text: "| 10,000 gusty linear landings, LQR | 6.24"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| the whole campaign, 10,000 PID runs | 17.97"
+  - text: "| 10,000 gusty linear landings, DHP | 5.42"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.81"
+  - text: "| the whole campaign, 10,000 PID runs | 16.65"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| one JSBSim landing, with plots (median of 5) | 2.39"
+  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.83"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "What remains in a PID batch (3.7 s of CPU, `time.thread_time` around the parts): the Dryden"
+  - text: "| one JSBSim landing, with plots (median of 5) | 2.49"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "What remains in a PID batch (4.2 s of CPU, `time.thread_time` around the parts): the Dryden"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
   - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
