@@ -14,24 +14,42 @@ from linear_model.dynamics import model_for_aircraft
 from harness.plants import BatchEvents, BatchState, Contact, InitialState, PlantEvent, PlantState
 
 
-def _matvec(M: np.ndarray, X: np.ndarray) -> np.ndarray:
+class _MatVec:
     """``M @ X`` for X of shape (n, N), summed column by column in a fixed order.
 
     Elementwise on purpose: BLAS may sum in an order that depends on N, and the batch must
     give each aircraft the bits it gets alone. Zero columns are skipped, unit columns added.
+    Which columns are which is worked out once per matrix (it was a third of each product's
+    time, every period).
     """
-    out = None
-    for j in range(M.shape[1]):
-        col = M[:, j]
-        if not col.any():
-            continue
-        if out is None:
-            out = col[:, None] * X[j]
-        elif M.shape[0] == M.shape[1] and col[j] == 1.0 and np.count_nonzero(col) == 1:
-            out[j] = out[j] + X[j]
-        else:
-            out = out + col[:, None] * X[j]
-    return np.zeros((M.shape[0], X.shape[1])) if out is None else out
+
+    def __init__(self, M: np.ndarray):
+        self.rows = M.shape[0]
+        self.terms: list[tuple[int, np.ndarray | None]] = []  # (column, its (n, 1) or None)
+        for j in range(M.shape[1]):
+            col = M[:, j]
+            if not col.any():
+                continue
+            unit = (self.terms and M.shape[0] == M.shape[1] and col[j] == 1.0
+                    and np.count_nonzero(col) == 1)
+            self.terms.append((j, None if unit else col[:, None]))
+
+    def __call__(self, X: np.ndarray) -> np.ndarray:
+        if not self.terms:
+            return np.zeros((self.rows, X.shape[1]))
+        (j0, c0), *rest = self.terms
+        out = c0 * X[j0]
+        for j, col in rest:
+            if col is None:
+                out[j] = out[j] + X[j]
+            else:
+                out = out + col * X[j]
+        return out
+
+
+def _matvec(M: np.ndarray, X: np.ndarray) -> np.ndarray:
+    """``M @ X`` of :class:`_MatVec`, for a matrix used once."""
+    return _MatVec(M)(X)
 
 
 #: Below this height (ft) every RK4 step is taken (touchdown search); above it a period whose
@@ -65,6 +83,7 @@ class LinearBatchPlant:
         self._maps: dict[tuple, tuple[np.ndarray, ...]] = {}
         m = self.model
         self._ix, self._ih = m.n - 2, m.n - 1
+        self._A_xh = _MatVec(m.A[self._ix:self._ih + 1])  # the x and h rows
 
     def reset(self, initials: list[InitialState]) -> BatchState:
         self._X = np.array([[i.dalpha_deg, i.q_dps, i.dtheta_deg, i.x_ft, i.h_ft]
@@ -83,7 +102,7 @@ class LinearBatchPlant:
     def _rates(self, X: np.ndarray, de: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Ground speed and sink rate: the x and h rows of the derivative (no gust terms)."""
         m, ix, ih = self.model, self._ix, self._ih
-        d = _matvec(m.A[ix:ih + 1], X) + m.B[ix:ih + 1, :1] * de + self._cw[ix:ih + 1]
+        d = self._A_xh(X) + m.B[ix:ih + 1, :1] * de + self._cw[ix:ih + 1]
         return d[0], d[1]
 
     def _make_state(self) -> BatchState:
@@ -93,7 +112,8 @@ class LinearBatchPlant:
                           X[4].copy(), hdot, xdot, self._de.copy())
 
     def _rk4(self, h: float, n_sub: int):
-        """RK4 step maps at h and their composition over n_sub steps (inputs held)."""
+        """RK4 step maps at h and their composition over n_sub steps (inputs held), the
+        matrices as :class:`_MatVec` products."""
         key = (h, n_sub)
         if key not in self._maps:
             M, N = self.model.rk4_maps(h)
@@ -101,7 +121,8 @@ class LinearBatchPlant:
             for _ in range(n_sub):
                 Mp, Np = M @ Mp, M @ Np + N
             m = self.model
-            self._maps[key] = (M, N, Mp, Np @ m.B[:, :1], Np @ m.G, _matvec(Np, self._cw))
+            self._maps[key] = (_MatVec(M), _MatVec(N), _MatVec(Mp), Np @ m.B[:, :1], Np @ m.G,
+                               _matvec(Np, self._cw))
         return self._maps[key]
 
     def advance(self, de_deg, ug_fps, wg_fps, duration_s: float, live) -> BatchEvents:
@@ -122,7 +143,7 @@ class LinearBatchPlant:
         ih = self._ih
         ev = BatchEvents()
         with np.errstate(all="ignore"):
-            Xp = _matvec(Mp, X) + NpB * de + NpG[:, :1] * ug_fps + NpG[:, 1:2] * wg_fps + Npc
+            Xp = Mp(X) + NpB * de + NpG[:, :1] * ug_fps + NpG[:, 1:2] * wg_fps + Npc
             near = live & ((Xp[ih] <= 0.0) | (X[ih] < NEAR_GROUND_FT))
             t_end = t
             for _ in range(n_sub):
@@ -134,10 +155,10 @@ class LinearBatchPlant:
                 Xs, ts = self._X[:, idx], self._t[idx]
                 F = (m.B[:, :1] * de[idx] + m.G[:, :1] * ug_fps[idx] + m.G[:, 1:2] * wg_fps[idx]
                      + self._cw[:, idx])
-                NF = _matvec(N, F)
+                NF = N(F)
                 act = np.ones(idx.size, dtype=bool)
                 for _ in range(n_sub):
-                    X1 = _matvec(M, Xs) + NF
+                    X1 = M(Xs) + NF
                     td = act & (X1[ih] <= 0.0) & (Xs[ih] > 0.0)
                     X1 = np.where(act, X1, Xs)
                     t0, ts = ts, np.where(act, ts + h, ts)
