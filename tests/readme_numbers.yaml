@@ -358,25 +358,25 @@ entries:
   - text: "then the flights alone (the benchmark's `fly`: 10,000 landings of one controller in one"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, PID | 5.32"
+  - text: "| 10,000 gusty linear landings, PID | 5.80"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, LQR | 6.24"
+  - text: "| 10,000 gusty linear landings, LQR | 5.34"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| 10,000 gusty linear landings, DHP | 5.42"
+  - text: "| 10,000 gusty linear landings, DHP | 5.64"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| the whole campaign, 10,000 PID runs | 16.65"
+  - text: "| the whole campaign, 10,000 PID runs | 17.41"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.83"
+  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.78"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "| one JSBSim landing, with plots (median of 5) | 2.49"
+  - text: "| one JSBSim landing, with plots (median of 5) | 2.52"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
-  - text: "What remains in a PID batch (4.2 s of CPU, `time.thread_time` around the parts): the Dryden"
+  - text: "What remains in a PID batch (4.5 s of CPU in this profiled run, `time.thread_time` around the"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
   - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
