@@ -355,6 +355,30 @@ entries:
   - text: "4.83 / 4.83, LQR 5.22 / 6.27 -> 5.01 / 6.05, DHP 5.44 / 5.43 -> 5.12 / 5.12, the whole"
     command: python benchmarks/bench_batch.py --campaign
     slow: true
+  - text: "then the flights alone (the benchmark's `fly`: 10,000 landings of one controller in one"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, PID | 5.80"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, LQR | 5.34"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| 10,000 gusty linear landings, DHP | 5.64"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| the whole campaign, 10,000 PID runs | 17.41"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| one JSBSim landing, `--no-plots` (median of 5) | 0.78"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "| one JSBSim landing, with plots (median of 5) | 2.52"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
+  - text: "What remains in a PID batch (4.5 s of CPU in this profiled run, `time.thread_time` around the"
+    command: python benchmarks/bench_batch.py --campaign
+    slow: true
   - text: "After the JSBSim loop cuts (`python benchmarks/bench_batch.py --campaign`, one run before"
     command: python benchmarks/bench_batch.py --campaign
     slow: true

@@ -80,7 +80,10 @@ def _fill_record(rec: dict, s: dict) -> dict:
     return rec
 
 
-#: Linear runs per batch (memory: the gust arrays are 2 x n_steps x CHUNK floats).
+#: Linear runs per batch (memory: the gust arrays are 2 x n_steps x CHUNK floats). Not a
+#: speed knob: 5000 flew 10,000 PID landings in about 8 % less CPU time, but the DHP's
+#: batched network evaluation (torch) rounds an aircraft's products by its place in the
+#: batch, and 5 of 3000 DHP records changed in their last digits (measured).
 CHUNK = 2500
 
 
