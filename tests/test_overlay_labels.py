@@ -24,3 +24,12 @@ def test_one_plant_two_controllers_named_by_controller():
 def test_identical_logs_still_distinct():
     assert log_labels([_log("jsbsim", "pid"), _log("jsbsim", "pid")]) == \
         ["jsbsim pid", "jsbsim pid #2"]
+
+
+def test_report_heads_name_the_controllers():
+    from harness.outputs.report import render_report
+
+    logs = [_log("jsbsim", "dhp", "dhp_best"), _log("jsbsim", "dhp_adaptive", "dhp_best")]
+    html = render_report(logs, title="t", with_figures=False)
+    assert "<h3>jsbsim dhp dhp_best</h3>" in html
+    assert "<h3>jsbsim dhp_adaptive dhp_best</h3>" in html

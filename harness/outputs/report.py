@@ -18,7 +18,7 @@ from pathlib import Path
 from linear_model.atomic import write_atomic
 
 from harness.verify.compare.align import log_events
-from harness.verify.compare.overlay import labelled_logs, overlay_signals, plant_label
+from harness.verify.compare.overlay import labelled_logs, log_labels, overlay_signals
 from harness.verify.compare.result import Comparison
 from harness.outputs.log import RunLog
 
@@ -109,7 +109,8 @@ def render_report(logs: list[RunLog], comparison: Comparison | None = None, *,
         parts.append(f"<p>{_e(desc)}</p>")
 
     # summary
-    head = ["", *[plant_label(lg, k) for k, lg in enumerate(logs)]]
+    labels = log_labels(logs)
+    head = ["", *labels]
     sums = [lg.meta.get("summary") or {} for lg in logs]
     rows = [["log", *[_e(lg.path) for lg in logs]],
             ["scenario hash", *[_e(str(lg.meta.get("scenario_hash", "-"))[:12]) for lg in logs]],
@@ -128,21 +129,21 @@ def render_report(logs: list[RunLog], comparison: Comparison | None = None, *,
 
     # criteria
     parts.append("<h2>Criteria verdicts</h2>")
-    for lg, s in zip(logs, sums):
+    for lab, s in zip(labels, sums):
         crit = s.get("criteria") or {}
         rws, cl = [], []
         for m, v in crit.items():
             rws.append([_e(m), _n(v.get("value")), _n(v.get("lo"), "g"), _n(v.get("hi"), "g"),
                         "pass" if v.get("pass") else "FAIL"])
             cl.append("pass" if v.get("pass") else "fail")
-        parts.append(f"<h3>{_e(plant_label(lg, 0))}</h3>")
+        parts.append(f"<h3>{_e(lab)}</h3>")
         parts.append(_table(["criterion", "value", "lo", "hi", "verdict"], rws, cl))
 
     # events
     rws = []
-    for k, lg in enumerate(logs):
+    for lab, lg in zip(labels, logs):
         for ev in log_events(lg):
-            rws.append([_e(plant_label(lg, k)), _e(ev["event"]), _n(ev["t_s"], ".2f"),
+            rws.append([_e(lab), _e(ev["event"]), _n(ev["t_s"], ".2f"),
                         _n(ev["x_ft"], ".0f"), _n(ev["h_ft"], ".1f")])
     parts += ["<h2>Events</h2>", _table(["plant", "event", "t s", "x ft", "h ft"], rws)]
 
