@@ -660,3 +660,6 @@ entries:
   - text: "| vertical `wg` only | **5 (1.2 %)** |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
+  - text: "vertical gust alone it misses 0.5 % on JSBSim (upper bound 1.2 %), with the horizontal gust"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
+    slow: true
