@@ -125,7 +125,12 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
     if r["gusts"]["components"] == "uw":  # resolved only when given: earlier hashes hold
         del r["gusts"]["components"]
     r["name"] = r["name"] or Path(file).stem
-    validate(JSBSimOptions, r["jsbsim"], file=file, key="jsbsim")  # kept as given: the hash
+    opts = validate(JSBSimOptions, r["jsbsim"], file=file, key="jsbsim")  # kept as given
+    if r["gusts"].get("components", "uw") != "uw" and opts.turbulence == "milspec":
+        # JSBSim's own turbulence has no components to drop: it would be ignored on that plant
+        raise InputError(file, "gusts.components", "uw with jsbsim.turbulence: milspec (the "
+                         "components split the harness's Dryden series only)",
+                         r["gusts"]["components"])
     ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)
     if not ac_path.is_file():
         raise InputError(file, "aircraft", "an existing aircraft file", str(ac_path))

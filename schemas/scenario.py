@@ -96,7 +96,7 @@ class Gusts(Schema):
                            "moderate 50, severe 75")
     components: GustComponents = Field("uw", description="flown: uw both, u horizontal "
                                        "only, w vertical only (the other zero; the series "
-                                       "drawn are the same)")
+                                       "drawn are the same; not with jsbsim milspec)")
 
 
 class Wind(Schema):

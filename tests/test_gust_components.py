@@ -52,3 +52,12 @@ def test_bad_component_one_line(tmp_path):
         _scenario(tmp_path, components="v")
     msg = str(e.value)
     assert "gusts.components" in msg and "\n" not in msg
+
+
+def test_components_refused_with_jsbsim_milspec(tmp_path):
+    raw = dict(BASE, gusts=dict(BASE["gusts"], components="u"), jsbsim={"turbulence": "milspec"})
+    p = tmp_path / "gc_milspec.yaml"
+    p.write_text(yaml.safe_dump(raw))
+    with pytest.raises(InputError) as e:
+        load_scenario(p)
+    assert "gusts.components" in str(e.value) and "milspec" in str(e.value)
