@@ -193,6 +193,11 @@ class JSBSimOptions(Schema):
     flare_retard: bool = Field(True, description="ramp the throttle to idle when the flare "
                                "starts")
     retard_time_s: float = Field(RETARD_TIME_S, ge=0.0, le=60.0, description="ramp duration")
+    flare_speed: Literal["hold", "ground_effect"] = Field("hold", description="without the "
+                                                         "retard: hold V_ref, or V_ref/sqrt(the "
+                                                         "ground-effect lift factor)")
+    ground_effect: bool = Field(True, description="false: the aircraft's ground-effect "
+                                "tables read 1 (diagnostic: the linear model has none)")
     speedbrake: Literal["auto", "on", "off"] = Field("auto", description="speedbrake mode")
     speedbrake_margin_fps: float = Field(5.0, ge=0.0, le=100.0, description="overspeed at idle "
                                          "that deploys it in auto")
@@ -217,3 +222,12 @@ class JSBSimOptions(Schema):
                                     "loaded CG before the trim")
     cg_delta_in: float = Field(0.0, ge=-40.0, le=40.0, description="CG shift aft before the "
                                "trim, a weightless couple")
+
+    @model_validator(mode="after")
+    def _flare_speed(self):
+        if self.flare_speed != "hold" and self.flare_retard:
+            raise fail("hold while flare_retard is true (the speed schedule replaces the "
+                       "retard: set flare_retard: false)", key="flare_speed")
+        if self.flare_speed != "hold" and not self.autothrottle:
+            raise fail("hold without the autothrottle", key="flare_speed")
+        return self

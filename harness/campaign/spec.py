@@ -15,12 +15,14 @@ A campaign YAML::
                                                # checkpoint/schedule paths: relative to the
                                                # campaign file (anchored for each run)
                                                # sim: per-controller overrides of the base's sim
-      - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400}}
-                                               # flare, glideslope.aim_x_ft: the design's own
+      - {name: best, type: dhp, params: {...}, flare: {h_f_ft: 40}, glideslope: {aim_x_ft: -400},
+         jsbsim: {flare_retard: false, flare_speed: ground_effect}}
+                                               # flare, glideslope.aim_x_ft, jsbsim: the design's own
                                                # (with on_path: a controller may carry its own
                                                # on_path: {x_td_cmd_ft} instead)
     gust_model: dryden2                        # optional: override the base's gusts.model
     gust_components: u                         # optional: override the base's gusts.components
+    jsbsim: {ground_effect: false}             # optional: override keys of the base's jsbsim:
     dispersions:                               # every key optional
       w20_fps:      {dist: uniform, lo: 0, hi: 30}
       tailwind_fps: {dist: normal, mean: 0, std: 4, lo: -10, hi: 10}   # + = tailwind
@@ -180,9 +182,10 @@ class Campaign:
                      cell: dict | None = None) -> tuple[dict, int, dict]:
         """The resolved-scenario mapping of one run (not yet re-validated).
 
-        Order: the base, the controller and its ``sim`` overrides, the cell's dotted scenario
-        keys, the draws (a cell's dispersion-key values replace them), ``on_path`` placement
-        (it needs the final angle and flare law), then the initial-state offsets.
+        Order: the base, the controller and its ``sim`` overrides, the campaign's and then the
+        controller's ``jsbsim`` keys, the cell's dotted scenario keys, the draws (a cell's dispersion-key values
+        replace them), ``on_path`` placement (it needs the final angle and flare law), then the
+        initial-state offsets.
         """
         gust_seed, vals = self.draws(index)
         cell = cell or {}
@@ -195,6 +198,11 @@ class Campaign:
         raw["sim"].update(copy.deepcopy(controller.get("sim") or {}))
         raw["flare"].update(copy.deepcopy(controller.get("flare") or {}))
         raw["glideslope"].update(copy.deepcopy(controller.get("glideslope") or {}))
+        # the campaign's jsbsim keys, then the controller's (its thrust procedure), before a
+        # cell's dotted jsbsim keys
+        for over in (self.resolved.get("jsbsim"), controller.get("jsbsim")):
+            if over:
+                raw["jsbsim"] = dict(raw.get("jsbsim") or {}, **over)
         raw["golden"] = None
         raw["checks"] = {}
         raw["outputs"] = {"plots": False}
@@ -320,8 +328,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
                   else v for p, v in copy.deepcopy(craw.get("params") or {}).items()}
         entry = {"name": c.name or c.type, "type": c.type, "params": params,
                  "sim": copy.deepcopy(craw.get("sim") or {})}
-        for k in ("flare", "glideslope"):  # the flare law and the aim point of a design
-            if craw.get(k):
+        for k in ("flare", "glideslope", "jsbsim"):  # a design's flare law, aim point and
+            if craw.get(k):                            # thrust procedure
                 entry[k] = copy.deepcopy(craw[k])
         if getattr(c, "only", None) is not None:  # an envelope's (null: every cell)
             entry["only"] = parse_only(c.only, axis_list, file=file,
@@ -333,6 +341,8 @@ def parse_campaign(raw: Any, *, file: str, base_dir: Path, stem: str = "campaign
     r["gust_model"] = m.gust_model
     if m.gust_components is not None:  # only when given (the hash, as on_path)
         r["gust_components"] = m.gust_components
+    if m.jsbsim is not None:  # the keys as given (validated above), only when given
+        r["jsbsim"] = copy.deepcopy(raw["jsbsim"])
     disp = {k: getattr(m.dispersions, k).resolved() for k in DISPERSION_KEYS
             if m.dispersions is not None and getattr(m.dispersions, k) is not None}
     for k in JSBSIM_ONLY:

@@ -16,6 +16,13 @@ Decisions (see ``/work/shared/reference/FACTS.md`` section 5 for the measurement
   ``jsbsim.FGLogger`` keeps warnings and errors (collected in :data:`LOG`) off stdout.
 * **Fresh.** :func:`make_fdm` returns a new ``FGFDMExec`` each call (about 3 ms): a reused
   one after ``reset_to_initial_conditions`` is not bit-identical and loses flaps and trim.
+* **Ground effect off (diagnostic).** ``ground_effect=False`` loads a second private copy
+  in which the aircraft's ground-effect tables (:data:`GROUND_EFFECT_FUNCTIONS`: the 737's
+  ``aero/function/kCLge`` and ``kCDge``, the c172x's ``ground-effect-factor-lift``/``-drag``;
+  factors on lift and induced drag against the wing's
+  height over span) read 1 at every height. Above the tables' last breakpoint (h/b >= 1.1,
+  about 104 ft for the 737) the two models are the same; below it the copy flies as the
+  linear design model does, without the ground cushion.
 * **Height reference.** The project's ``h_ft`` is the CG height AGL minus
   :func:`cg_height_on_gear_ft`, so ``h_ft = 0`` is "wheels on the ground" on both plants.
 """
@@ -112,8 +119,16 @@ class TrimResult:
     qdot_rps2: float
 
 
-_ROOTS: dict[str, Path] = {}
+_ROOTS: dict[tuple[str, bool], Path] = {}
 _TMP: Path | None = None
+
+#: The ``<function>`` names that hold an aircraft's ground-effect factors (JSBSim's 737 and
+#: the aircraft that follow its naming; the c172x's names).
+GROUND_EFFECT_FUNCTIONS = ("aero/function/kCLge", "aero/function/kCDge",
+                           "aero/function/ground-effect-factor-lift",
+                           "aero/function/ground-effect-factor-drag")
+#: Of those, the factors on lift (what ``jsbsim.flare_speed: ground_effect`` reads).
+GROUND_EFFECT_LIFT = ("aero/function/kCLge", "aero/function/ground-effect-factor-lift")
 
 
 BALLAST_MASSES = 3
@@ -140,15 +155,44 @@ def _add_ballast(root: ET.Element) -> None:
             ET.SubElement(loc, k).text = v
 
 
-def _sanitize_xml(src: Path, dst: Path) -> int:
-    """Copy an aircraft XML without its top-level I/O blocks, with ballast point masses added;
-    return how many I/O blocks were removed."""
+def _ground_effect_tables(root: ET.Element) -> list[ET.Element]:
+    """The ``<tableData>`` of each :data:`GROUND_EFFECT_FUNCTIONS` function in ``root``."""
+    return [td for fn in root.iter("function") if fn.get("name") in GROUND_EFFECT_FUNCTIONS
+            for td in fn.iter("tableData")]
+
+
+def ground_effect_functions(model_name: str) -> list[str]:
+    """The ground-effect functions (:data:`GROUND_EFFECT_FUNCTIONS`) the stock model has."""
+    src = Path(jsbsim.get_default_root_dir()) / "aircraft" / model_name / f"{model_name}.xml"
+    return [fn.get("name") for fn in ET.parse(src).getroot().iter("function")
+            if fn.get("name") in GROUND_EFFECT_FUNCTIONS]
+
+
+def _flatten(td: ET.Element) -> None:
+    """Set a one-variable table's values to 1, keeping its breakpoints."""
+    rows = [line.split() for line in (td.text or "").strip().splitlines() if line.strip()]
+    if not rows or any(len(r) != 2 for r in rows):
+        raise ValueError("a ground-effect table is not a one-variable table")
+    td.text = "\n" + "\n".join(f"{r[0]}\t1.0" for r in rows) + "\n"
+
+
+def _sanitize_xml(src: Path, dst: Path, *, ground_effect: bool = True) -> int:
+    """Copy an aircraft XML without its top-level I/O blocks, with ballast point masses added
+    (and with its ground-effect tables set to 1 when ``ground_effect`` is False); return how
+    many I/O blocks were removed."""
     tree = ET.parse(src)
     root = tree.getroot()
     io = [el for el in root if el.tag in _IO_TAGS]
     for el in io:
         root.remove(el)
     _add_ballast(root)
+    if not ground_effect:
+        tables = _ground_effect_tables(root)
+        if not tables:
+            raise ValueError(f"{src.name} has none of the ground-effect functions "
+                             f"{list(GROUND_EFFECT_FUNCTIONS)}")
+        for td in tables:
+            _flatten(td)
     tree.write(dst, encoding="utf-8", xml_declaration=True)
     return len(io)
 
@@ -186,40 +230,49 @@ def stock_io_blocks(model_name: str) -> int:
     return sum(1 for el in ET.parse(src).getroot() if el.tag in _IO_TAGS)
 
 
-def sanitized_root(model_name: str) -> Path:
-    """Root dir holding an I/O-free copy of ``model_name`` (built once per process).
+def sanitized_root(model_name: str, *, ground_effect: bool = True) -> Path:
+    """Root dir holding an I/O-free copy of ``model_name`` (built once per process and
+    variant; ``ground_effect=False``: the copy without ground effect, in its own root).
 
     Raises
     ------
     FileNotFoundError
         ``model_name`` is not one of the aircraft shipped with the jsbsim wheel.
+    ValueError
+        ``ground_effect=False`` and the model has no :data:`GROUND_EFFECT_FUNCTIONS`.
     """
     global _TMP
-    if model_name in _ROOTS:
-        return _ROOTS[model_name]
+    key = (model_name, bool(ground_effect))
+    if key in _ROOTS:
+        return _ROOTS[key]
     stock = Path(jsbsim.get_default_root_dir())
     src = stock / "aircraft" / model_name
     if not (src / f"{model_name}.xml").is_file():
         raise FileNotFoundError(f"no JSBSim aircraft {model_name!r} under {stock / 'aircraft'}")
+    if not ground_effect and not ground_effect_functions(model_name):
+        raise ValueError(f"JSBSim aircraft {model_name!r} has none of the ground-effect "
+                         f"functions {list(GROUND_EFFECT_FUNCTIONS)}")
     if _TMP is None:
         _TMP = Path(tempfile.mkdtemp(prefix="autoland-jsbsim-"))
         atexit.register(shutil.rmtree, _TMP, True)
-        for sub in ("engine", "systems"):
-            if (stock / sub).is_dir():
-                shutil.copytree(stock / sub, _TMP / sub)
-    dst = _TMP / "aircraft" / model_name
+    root = _TMP if ground_effect else _TMP / "no-ground-effect"
+    for sub in ("engine", "systems"):
+        if (stock / sub).is_dir() and not (root / sub).exists():
+            shutil.copytree(stock / sub, root / sub)
+    dst = root / "aircraft" / model_name
     shutil.copytree(src, dst)
     # Every XML in the aircraft dir: init files are harmless, but an included file could
     # carry I/O blocks too; only <fdm_config> roots have them.
     for xml in dst.glob("*.xml"):
         if ET.parse(xml).getroot().tag == "fdm_config":
-            _sanitize_xml(src / xml.name, xml)
-    _ROOTS[model_name] = _TMP
-    return _TMP
+            _sanitize_xml(src / xml.name, xml, ground_effect=ground_effect
+                          or xml.name != f"{model_name}.xml")
+    _ROOTS[key] = root
+    return root
 
 
-def make_fdm(model_name: str, *, dt_s: float | None = None, workdir: Path | None = None
-             ) -> jsbsim.FGFDMExec:
+def make_fdm(model_name: str, *, dt_s: float | None = None, workdir: Path | None = None,
+             ground_effect: bool = True) -> jsbsim.FGFDMExec:
     """A fresh, silent, offline ``FGFDMExec`` with ``model_name`` loaded.
 
     Parameters
@@ -231,9 +284,11 @@ def make_fdm(model_name: str, *, dt_s: float | None = None, workdir: Path | None
     workdir : Path or None
         Unused by JSBSim reads; accepted so callers can pass a run directory. JSBSim writes
         nothing here because the sanitized model has no ``<output>`` blocks.
+    ground_effect : bool
+        False: the copy whose ground-effect tables read 1 (:func:`sanitized_root`).
     """
     _install_logger()
-    root = sanitized_root(model_name)
+    root = sanitized_root(model_name, ground_effect=ground_effect)
     fdm = jsbsim.FGFDMExec(str(root), None)
     fdm.set_debug_level(0)
     if not fdm.load_model(model_name):

@@ -114,6 +114,15 @@ def build_jsbsim_plant(aircraft: Aircraft, options: dict | None, *, wind_fps: fl
     if not aircraft.jsbsim or "model" not in aircraft.jsbsim:
         raise InputError(aircraft.path, "jsbsim.model", "a JSBSim aircraft name (plant: jsbsim)",
                          "missing")
+    ge = fdm_mod.ground_effect_functions(str(aircraft.jsbsim["model"]))
+    if not opts["ground_effect"] and not ge:
+        raise InputError(scenario_file, "jsbsim.ground_effect", "true for an aircraft without "
+                         f"the ground-effect functions {list(fdm_mod.GROUND_EFFECT_FUNCTIONS)}",
+                         f"false ({aircraft.jsbsim['model']})")
+    if opts["flare_speed"] == "ground_effect" and not set(ge) & set(fdm_mod.GROUND_EFFECT_LIFT):
+        raise InputError(scenario_file, "jsbsim.flare_speed", "hold for an aircraft without a "
+                         f"ground-effect lift factor {list(fdm_mod.GROUND_EFFECT_LIFT)}",
+                         f"ground_effect ({aircraft.jsbsim['model']})")
     wind = float(wind_fps)  # its bounds: the scenario's wind.tailwind_fps
     if abs(wind) >= aircraft.condition.vt_fps:
         raise InputError(scenario_file, "wind", f"|wind| < {aircraft.condition.vt_fps} ft/s", wind)
@@ -206,7 +215,8 @@ class JSBSimPlant:
     def _load(self) -> None:
         """A fresh ``FGFDMExec`` of the model, with the dispersed weight and CG if any."""
         o = self.options
-        fdm = fdm_mod.make_fdm(self.model_name, dt_s=self.dt_s)
+        fdm = fdm_mod.make_fdm(self.model_name, dt_s=self.dt_s,
+                               ground_effect=o["ground_effect"])
         self.fdm = fdm
         self._pm = fdm.get_property_manager()
         if o["weight_delta_lbs"] or o["cg_delta_in"]:
@@ -302,6 +312,10 @@ class JSBSimPlant:
         self.at = Autothrottle(self.v_ref_fps, self.throttle0, kp=o["at_kp_per_fps"],
                                ki=o["at_ki_per_fps_s"], retard_time_s=o["retard_time_s"])
         self._at_on = o["autothrottle"]
+        self._ge_lift = None  # flare_speed: ground_effect reads the lift factor
+        if o["flare_speed"] == "ground_effect":
+            name = next(n for n in fdm_mod.GROUND_EFFECT_LIFT if self._pm.hasNode(n))
+            self._ge_lift = self._node(name).get_double_value
         self.sb = Speedbrake(o["speedbrake"], self.v_ref_fps,
                              self.aircraft.condition.speedbrake_norm,
                              margin_fps=o["speedbrake_margin_fps"])
@@ -334,8 +348,10 @@ class JSBSimPlant:
     def set_mode(self, mode: str) -> None:
         """Tell the plant the command mode (``"glideslope"`` or ``"flare"``).
 
-        Entering the flare starts the throttle retard (option ``flare_retard``) and stops
-        speedbrake deployment; returning to the glideslope resumes the speed hold.
+        Entering the flare starts the throttle retard (option ``flare_retard``; without it
+        the speed hold goes on, at ``V_ref / sqrt(k_ge)`` with ``flare_speed: ground_effect``,
+        ``k_ge`` the aircraft's ground-effect lift factor) and stops speedbrake deployment;
+        returning to the glideslope resumes the speed hold.
         """
         if mode == FLARE:
             if not self._flare:
@@ -355,6 +371,10 @@ class JSBSimPlant:
     def _speed_update(self) -> None:
         at = self.at
         vt = self._vt()
+        if self._ge_lift is not None and self._flare and not self._touched:
+            # the lift at a given alpha ~ k_ge V^2: V_ref/sqrt(k_ge) keeps it what the design
+            # model (no ground effect, speed held) assumes
+            at.v_ref = self.v_ref_fps / math.sqrt(self._ge_lift())
         if self._at_on or at.retarding:
             c = at.update(vt, self._at_dt)
             for n in self._thr_nodes:
