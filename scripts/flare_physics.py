@@ -4,8 +4,10 @@ The linear model holds the airspeed (the paper drops u: "thrust holds speed") an
 ground effect. On JSBSim the flare retard bleeds the airspeed (lift down) while the wing's
 ground effect (the 737's ``kCLge``: lift x 1.03 at 35 ft, x 1.13 at 10 ft) pushes it up. This
 flies the same landings four times on JSBSim, with each of the two switched off
-(``jsbsim.flare_retard: false``, ``jsbsim.ground_effect: false``) and with both, beside the
-linear plant:
+(``jsbsim.flare_retard: false``, ``jsbsim.ground_effect: false``) and with both, and once with
+the speed hold at ``V_ref / sqrt(k_ge)`` in place of the retard (``flare_speed:
+ground_effect``, which keeps ``k_ge V^2``, the lift at a given alpha, at its trim value),
+beside the linear plant:
 
 * ``--calm``: the calm landing of ``scenarios/dhp_best_calm.yaml`` (seconds; the README's
   calm table, re-checked by the suite through :func:`calm`);
@@ -47,6 +49,8 @@ VARIANTS = {
     "no_retard": {"flare_retard": False},
     "no_ground_effect": {"ground_effect": False},
     "neither": {"flare_retard": False, "ground_effect": False},
+    # the thrust procedure that restores the design model's lift (jsbsim.flare_speed)
+    "ge_speed": {"flare_retard": False, "flare_speed": "ground_effect"},
 }
 
 

@@ -147,6 +147,19 @@ for fa1 in (1.0, 2.0):
             glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)})
 
 
+# round 9 (scripts/flare_physics.py: the 737's ground effect and the retard's speed bleed are
+# two large effects the design model has neither of, and they only roughly cancel): the flare's
+# thrust procedure, the retard against the speed hold at V_ref/sqrt(k_ge) (jsbsim.flare_speed:
+# ground_effect, which keeps k_ge V^2 at its trim value), with the round-8 choice and its
+# neighbours in sink-rate target and flare height weight
+GE_SPEED = {"flare_retard": False, "flare_speed": "ground_effect"}
+for fa1 in (1.0, 2.0):
+    for hd in (-1.0, -1.3):
+        add(f"r9_fa1_{fa1:g}_hd{hd}_ge", type="lqr", params=dict(R6, flare_weights={"a1": fa1}),
+            flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": hd},
+            glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)}, jsbsim=GE_SPEED)
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)

@@ -663,3 +663,43 @@ entries:
   - text: "vertical gust alone it misses 0.5 % on JSBSim (upper bound 1.2 %), with the horizontal gust"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
+  - text: "| linear (no ground effect, speed held) | landed | 373.6 | -1.00 | 235.6 |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: linear.x_td_ft, printed: "373.6"}
+      - {key: linear.hdot_td_fps, printed: "-1.00"}
+      - {key: linear.airspeed_td_fps, printed: "235.6"}
+  - text: "| JSBSim as flown (retard, ground effect) | landed | 244.6 | -1.61 | 219.2 |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: jsbsim.as_is.x_td_ft, printed: "244.6"}
+      - {key: jsbsim.as_is.hdot_td_fps, printed: "-1.61"}
+      - {key: jsbsim.as_is.airspeed_td_fps, printed: "219.2"}
+  - text: "| JSBSim, speed held (no retard) | failed: no touchdown in 90 s | | | |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: jsbsim.no_retard.outcome, printed: "failed"}
+  - text: "| JSBSim, no ground effect | out of window | -245.1 | -3.33 | 222.0 |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: jsbsim.no_ground_effect.x_td_ft, printed: "-245.1"}
+      - {key: jsbsim.no_ground_effect.hdot_td_fps, printed: "-3.33"}
+      - {key: jsbsim.no_ground_effect.airspeed_td_fps, printed: "222.0"}
+  - text: "| JSBSim, neither | landed | 196.8 | -1.22 | 232.9 |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: jsbsim.neither.x_td_ft, printed: "196.8"}
+      - {key: jsbsim.neither.hdot_td_fps, printed: "-1.22"}
+      - {key: jsbsim.neither.airspeed_td_fps, printed: "232.9"}
+  - text: "| JSBSim, speed held at `V_ref/sqrt(k_ge)` (`flare_speed: ground_effect`) | landed | 439.4 | -1.06 | 222.1 |"
+    command: python scripts/flare_physics.py --calm
+    call: flare_physics:calm
+    numbers:
+      - {key: jsbsim.ge_speed.x_td_ft, printed: "439.4"}
+      - {key: jsbsim.ge_speed.hdot_td_fps, printed: "-1.06"}
+      - {key: jsbsim.ge_speed.airspeed_td_fps, printed: "222.1"}

@@ -68,3 +68,21 @@ def test_schedule_needs_the_speed_hold_in_the_flare(keys):
     with pytest.raises(InputError) as e:
         parse_scenario(_raw(**keys), file=str(CALM), base_dir=CALM.parent)
     assert e.value.key == "jsbsim.flare_speed" and "\n" not in str(e.value)
+
+
+def test_a_designs_thrust_procedure_is_its_own_in_a_campaign():
+    import copy
+
+    from harness.campaign.spec import parse_campaign
+
+    f = REPO / "campaigns" / "designs_jsbsim_1000.yaml"
+    raw = yaml.safe_load(f.read_text())
+    raw["jsbsim"] = {"retard_time_s": 6.0, "flare_speed": "hold"}  # campaign-wide keys
+    camp = parse_campaign(copy.deepcopy(raw), file=str(f), base_dir=f.parent)
+    by = {c["name"]: c for c in camp.controllers}
+    best = camp.scenario_for(3, by["dhp_best"], "jsbsim")[0]["jsbsim"]
+    pid = camp.scenario_for(3, by["pid"], "jsbsim")[0]["jsbsim"]
+    assert best["flare_speed"] == "ground_effect" and best["flare_retard"] is False
+    assert pid["flare_speed"] == "hold" and "flare_retard" not in pid
+    assert best["retard_time_s"] == pid["retard_time_s"] == 6.0  # the campaign's, under both
+    assert best["weight_delta_lbs"] == pid["weight_delta_lbs"]  # the same draw
