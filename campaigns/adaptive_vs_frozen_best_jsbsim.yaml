@@ -2,8 +2,9 @@
 # dhp_best.yaml) flown frozen (type dhp) and with online adaptation (type dhp_adaptive,
 # README "Online adaptation") on the same 500 dispersed draws, both plants: the issue-11
 # campaign from the better starting design (campaigns/adaptive_vs_frozen_jsbsim.yaml is the
-# same from the paper's 1 s design, kept for the record). Both fly dhp_best's flare law and
-# aim point and its 60 deg/s command rate limit, as in campaigns/designs_jsbsim_1000.yaml.
+# same from the paper's 1 s design, kept for the record). All fly dhp_best's flare law, aim
+# point, 60 deg/s command rate limit and (since stop 18) its thrust procedure in the flare
+# (no retard; the speed hold at V_ref/sqrt(k_ge)), as in campaigns/designs_jsbsim_1000.yaml.
 # The dispersion of pid_jsbsim_small with Dryden gusts. Adaptive options tuned on campaign
 # seed 2026 (benchmarks/tune_adaptive.py --campaign this file), never this file's seed.
 # nice -n 10 autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml --workers 1 --out runs/adaptive_vs_frozen_best_jsbsim
@@ -20,6 +21,7 @@ controllers:
     params: {checkpoint: dhp_best, max_rate_dps: 60.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect}
   # forgetting 0.999 per 0.05 s sample keeps the 1 s default's memory (0.98 per second,
   # ~50 s); rls_p0 0.1: with the default 1 the 0.05 s increments let gusts pull G past its
   # bound on the linear plant, and F absorbs a sign-flipped elevator unseen (README).
@@ -32,6 +34,7 @@ controllers:
              lr_critic: 0.2, lr_action: 0.2}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect}
   # lr 1.0 (a full Newton step per sample): the sweep's smallest JSBSim-minus-linear sink
   # rate, at the price of more misses and of the linear plant's landings (README).
   - name: dhp_adaptive_fast
@@ -40,6 +43,7 @@ controllers:
              lr_critic: 1.0, lr_action: 1.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

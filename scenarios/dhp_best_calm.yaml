@@ -1,6 +1,7 @@
-# dhp_best in calm air at 2.75 deg: what the JSBSim 737 does in its flare that the linear
-# design model does not (README "Why the 737 lands harder than the design"; the same landing
-# without the flare retard and without ground effect: python scripts/flare_physics.py --calm).
+# dhp_best in calm air at 2.75 deg with the JSBSim plant's default flare retard: what the 737
+# does in its flare that the linear design model does not (README "What the 737 does in the
+# flare"; the same landing without the retard, without ground effect, and with dhp_best's own
+# thrust procedure, flare_speed: ground_effect: python scripts/flare_physics.py --calm).
 name: dhp_best_calm
 description: dhp_best, 2.75 deg, calm air, its own flare law and aim point.
 aircraft: b737_approach

@@ -3,8 +3,8 @@
 The linear model holds the airspeed (the paper drops u: "thrust holds speed") and has no
 ground effect. On JSBSim the flare retard bleeds the airspeed (lift down) while the wing's
 ground effect (the 737's ``kCLge``: lift x 1.03 at 35 ft, x 1.13 at 10 ft) pushes it up. This
-flies the same landings four times on JSBSim, with each of the two switched off
-(``jsbsim.flare_retard: false``, ``jsbsim.ground_effect: false``) and with both, and once with
+flies the same landings on JSBSim as they are, with each of the two switched off
+(``jsbsim.flare_retard: false``, ``jsbsim.ground_effect: false``), with both, and with
 the speed hold at ``V_ref / sqrt(k_ge)`` in place of the retard (``flare_speed:
 ground_effect``, which keeps ``k_ge V^2``, the lift at a given alpha, at its trim value),
 beside the linear plant:
@@ -12,9 +12,9 @@ beside the linear plant:
 * ``--calm``: the calm landing of ``scenarios/dhp_best_calm.yaml`` (seconds; the README's
   calm table, re-checked by the suite through :func:`calm`);
 * otherwise the first ``--runs`` draws of ``campaigns/designs_jsbsim_1000.yaml`` (its seed
-  and dispersions, controllers ``--only``), one campaign per variant with the campaign key
-  ``jsbsim:``; misses with the 95 % Clopper-Pearson upper bound, hdot_TD and x_TD mean and
-  spread, airspeed at touchdown.
+  and dispersions, controllers ``--only`` without their own ``jsbsim:`` keys), one campaign
+  per variant with the campaign key ``jsbsim:``; misses with the 95 % Clopper-Pearson upper
+  bound, hdot_TD and x_TD mean and spread, airspeed at touchdown.
 
     python scripts/flare_physics.py --calm
     python scripts/flare_physics.py [--runs 1000] [--only dhp_best] [--workers 1]
@@ -103,7 +103,9 @@ def dispersed(runs: int, only: list[str], workers: int, out: Path) -> list[tuple
         plants = ["jsbsim", "linear"] if vi == 0 else ["jsbsim"]
         raw.update(name=f"flare_physics_{vi}", runs=runs, plants=plants,
                    outputs={"plots": False, "report": False})
-        raw["controllers"] = [c for c in raw["controllers"] if c["name"] in only]
+        # each controller flies the variant's procedure, not its own thrust procedure
+        raw["controllers"] = [{k: v for k, v in c.items() if k != "jsbsim"}
+                              for c in raw["controllers"] if c["name"] in only]
         if keys:
             raw["jsbsim"] = dict(keys)
         camp = parse_campaign(raw, file=str(EVAL), base_dir=EVAL.parent)

@@ -400,8 +400,20 @@ entries:
   - text: "| dhp_paper | linear | 57.8 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
-  - text: "| dhp_best | JSBSim | **8.5 %"
+  - text: "| dhp_best | JSBSim | **6.6 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "| dhp_best with the retard (stop 17) | JSBSim | 8.5 %"
+    command: python scripts/flare_physics.py --runs 1000
+    slow: true
+  - text: "| JSBSim as flown (retard) | 85 (10.4 %)"
+    command: python scripts/flare_physics.py --runs 1000
+    slow: true
+  - text: "| JSBSim, neither | 67 (8.4 %)"
+    command: python scripts/flare_physics.py --runs 1000
+    slow: true
+  - text: "| **`r9_fa1_2_hdm1p0_ge`**"
+    command: python scripts/tune_designs.py
     slow: true
   - text: "| dhp_best | linear | **3.0 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
@@ -651,7 +663,7 @@ entries:
       - {key: thrust_lbf.0.3, printed: "4962", tol: 2}
       - {key: thrust_lbf.0.1, printed: "2248", tol: 2}
   # Which gust component drives dhp_best's misses (issue 10); 32 min
-  - text: "| both (the evaluation) | 85 (10.4 %) |"
+  - text: "| both (the stop-17 evaluation, with the retard) | 85 (10.4 %) |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
   - text: "| horizontal `ug` only | 82 (10.1 %) |"
@@ -660,8 +672,11 @@ entries:
   - text: "| vertical `wg` only | **5 (1.2 %)** |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
-  - text: "vertical gust alone it misses 0.5 % on JSBSim (upper bound 1.2 %), with the horizontal gust"
-    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
+  - text: "1000 JSBSim landings (upper bound 8.3 %; PID 56.4 %): short of the 5 % asked on the"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  - text: "the misses fall from 85 to 66 of 1000. What is left is strong turbulence (57 of the 66 at"
+    command: python scripts/flare_physics.py
     slow: true
   - text: "| linear (no ground effect, speed held) | landed | 373.6 | -1.00 | 235.6 |"
     command: python scripts/flare_physics.py --calm
