@@ -718,3 +718,12 @@ entries:
       - {key: jsbsim.ge_speed.x_td_ft, printed: "439.4"}
       - {key: jsbsim.ge_speed.hdot_td_fps, printed: "-1.06"}
       - {key: jsbsim.ge_speed.airspeed_td_fps, printed: "222.1"}
+  - text: "| from dhp_best with its thrust procedure (stop 18): JSBSim window misses |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
+  - text: "| from dhp_best with its thrust procedure (stop 18): mean hdot_TD JSBSim - linear (paired) |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
+  - text: "| from dhp_best with its thrust procedure (stop 18): JSBSim hdot_TD mean +- std |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
