@@ -160,6 +160,14 @@ for fa1 in (1.0, 2.0):
             glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)}, jsbsim=GE_SPEED)
 
 
+# round 10 (round 9: with the speed schedule the sink-rate target moves JSBSim as it moves the
+# linear plant, and 8 of the 9 JSBSim misses are hdot_TD < -3 ft/s): a shallower target
+for hd in (-0.8, -0.6):
+    add(f"r10_fa1_2_hd{hd}_ge", type="lqr", params=dict(R6, flare_weights={"a1": 2.0}),
+        flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": hd},
+        glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)}, jsbsim=GE_SPEED)
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)

@@ -727,3 +727,9 @@ entries:
   - text: "| from dhp_best with its thrust procedure (stop 18): JSBSim hdot_TD mean +- std |"
     command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
     slow: true
+  - text: "| `r10_fa1_2_hdm0p8_ge` (round 10: -0.8 ft/s) |"
+    command: python scripts/tune_designs.py
+    slow: true
+  - text: "| `r10_fa1_2_hdm0p6_ge` (round 10: -0.6 ft/s) |"
+    command: python scripts/tune_designs.py
+    slow: true
