@@ -183,9 +183,9 @@ class Campaign:
         """The resolved-scenario mapping of one run (not yet re-validated).
 
         Order: the base, the controller and its ``sim`` overrides, the campaign's and then the
-        controller's ``jsbsim`` keys, the cell's dotted scenario keys, the draws (a cell's dispersion-key values
-        replace them), ``on_path`` placement (it needs the final angle and flare law), then the
-        initial-state offsets.
+        controller's ``jsbsim`` keys, the cell's dotted scenario keys, the draws (a cell's
+        dispersion-key values replace them), ``on_path`` placement (it needs the final angle
+        and flare law), then the initial-state offsets.
         """
         gust_seed, vals = self.draws(index)
         cell = cell or {}

@@ -30,6 +30,7 @@ Decisions (see ``/work/shared/reference/FACTS.md`` section 5 for the measurement
 from __future__ import annotations
 
 import atexit
+import functools
 import math
 import os
 import shutil
@@ -161,11 +162,13 @@ def _ground_effect_tables(root: ET.Element) -> list[ET.Element]:
             for td in fn.iter("tableData")]
 
 
-def ground_effect_functions(model_name: str) -> list[str]:
-    """The ground-effect functions (:data:`GROUND_EFFECT_FUNCTIONS`) the stock model has."""
+@functools.lru_cache(maxsize=None)
+def ground_effect_functions(model_name: str) -> tuple[str, ...]:
+    """The ground-effect functions (:data:`GROUND_EFFECT_FUNCTIONS`) the stock model has
+    (read once per process: every JSBSim plant asks)."""
     src = Path(jsbsim.get_default_root_dir()) / "aircraft" / model_name / f"{model_name}.xml"
-    return [fn.get("name") for fn in ET.parse(src).getroot().iter("function")
-            if fn.get("name") in GROUND_EFFECT_FUNCTIONS]
+    return tuple(fn.get("name") for fn in ET.parse(src).getroot().iter("function")
+                 if fn.get("name") in GROUND_EFFECT_FUNCTIONS)
 
 
 def _flatten(td: ET.Element) -> None:

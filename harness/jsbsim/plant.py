@@ -40,6 +40,10 @@ Frames, references and signs (the contract is :mod:`linear_model.signals`):
   give the scenario no harness gusts then, or they add.
 * **Speed** is held by :class:`harness.jsbsim.autothrottle.Autothrottle` (PI on true airspeed, both
   engines), retarded to idle when the runner calls ``set_mode("flare")`` and at touchdown;
+  with ``flare_retard: false`` the speed hold goes on in the flare, at ``V_ref`` or, with
+  ``flare_speed: ground_effect``, at ``V_ref / sqrt(k_ge)`` (``k_ge`` the model's
+  ground-effect lift factor, read each autothrottle period: the lift at a given alpha,
+  ``k_ge V^2``, stays at its trim value, as the linear design model assumes);
   speedbrake per :class:`harness.jsbsim.autothrottle.Speedbrake`.
 * **Touchdown** is the first step with a main-gear unit's ``WOW`` (units classified by
   :func:`harness.jsbsim.touchdown.classify_gear`); the runner keeps calling :meth:`advance`
