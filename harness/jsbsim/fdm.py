@@ -189,12 +189,8 @@ def _sanitize_xml(src: Path, dst: Path, *, ground_effect: bool = True) -> int:
     for el in io:
         root.remove(el)
     _add_ballast(root)
-    if not ground_effect:
-        tables = _ground_effect_tables(root)
-        if not tables:
-            raise ValueError(f"{src.name} has none of the ground-effect functions "
-                             f"{list(GROUND_EFFECT_FUNCTIONS)}")
-        for td in tables:
+    if not ground_effect:  # sanitized_root has checked that the model has such tables
+        for td in _ground_effect_tables(root):
             _flatten(td)
     tree.write(dst, encoding="utf-8", xml_declaration=True)
     return len(io)
@@ -268,8 +264,7 @@ def sanitized_root(model_name: str, *, ground_effect: bool = True) -> Path:
     # carry I/O blocks too; only <fdm_config> roots have them.
     for xml in dst.glob("*.xml"):
         if ET.parse(xml).getroot().tag == "fdm_config":
-            _sanitize_xml(src / xml.name, xml, ground_effect=ground_effect
-                          or xml.name != f"{model_name}.xml")
+            _sanitize_xml(src / xml.name, xml, ground_effect=ground_effect)
     _ROOTS[key] = root
     return root
 
