@@ -29,9 +29,9 @@ Decisions (see ``/work/shared/reference/FACTS.md`` section 5 for the measurement
 
 from __future__ import annotations
 
-import atexit
 import functools
 import math
+import multiprocessing.util
 import os
 import shutil
 import tempfile
@@ -253,7 +253,11 @@ def sanitized_root(model_name: str, *, ground_effect: bool = True) -> Path:
                          f"functions {list(GROUND_EFFECT_FUNCTIONS)}")
     if _TMP is None:
         _TMP = Path(tempfile.mkdtemp(prefix="autoland-jsbsim-"))
-        atexit.register(shutil.rmtree, _TMP, True)
+        # Not atexit: a campaign's worker processes leave through os._exit, which skips it
+        # (each left its copy in /tmp). multiprocessing runs these finalizers there too, and
+        # only in the process that made the directory (a forked child inherits the entry).
+        multiprocessing.util.Finalize(None, shutil.rmtree, args=(str(_TMP), True),
+                                      exitpriority=0)
     root = _TMP if ground_effect else _TMP / "no-ground-effect"
     for sub in ("engine", "systems"):
         if (stock / sub).is_dir() and not (root / sub).exists():
