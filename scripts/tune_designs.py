@@ -168,6 +168,15 @@ for hd in (-0.8, -0.6):
         glideslope={"aim_x_ft": round(aim_for(800.0, hd, 350.0), 1)}, jsbsim=GE_SPEED)
 
 
+# round 11 (round 10 and the evaluation: the misses are the hdot_TD spread in strong
+# turbulence, the horizontal gust's lift on both plants): the flare's sink-rate weight
+for fa1, fa2 in ((2.0, 2.0), (2.0, 4.0), (2.0, 8.0), (4.0, 4.0)):
+    add(f"r11_fa1_{fa1:g}_fa2_{fa2:g}_ge", type="lqr",
+        params=dict(R6, flare_weights={"a1": fa1, "a2": fa2}),
+        flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.0},
+        glideslope={"aim_x_ft": round(aim_for(800.0, -1.0, 350.0), 1)}, jsbsim=GE_SPEED)
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)

@@ -733,3 +733,64 @@ entries:
   - text: "| `r10_fa1_2_hdm0p6_ge` (round 10: -0.6 ft/s) |"
     command: python scripts/tune_designs.py
     slow: true
+  - text: "| nominal (the aircraft file, the linear plant's limit) | -6.85 | 10.34 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: nominal.trim_deg, printed: "-6.85"}
+      - {key: nominal.nose_up_travel_deg, printed: "10.34"}
+      - {key: nominal.file_travel_deg, printed: "10.34"}
+  - text: "| +8000 lbs, CG 12 in forward | -15.06 | 2.13 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: heavy_forward.trim_deg, printed: "-15.06"}
+      - {key: heavy_forward.nose_up_travel_deg, printed: "2.13"}
+  - text: "| -8000 lbs, CG 12 in forward | -10.66 | 6.53 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: light_forward.trim_deg, printed: "-10.66"}
+      - {key: light_forward.nose_up_travel_deg, printed: "6.53"}
+  - text: "| +8000 lbs, CG 12 in aft | -2.22 | 14.97 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: heavy_aft.trim_deg, printed: "-2.22"}
+      - {key: heavy_aft.nose_up_travel_deg, printed: "14.97"}
+  - text: "| -8000 lbs, CG 12 in aft | 0.42 | 17.61 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: light_aft.trim_deg, printed: "0.42"}
+      - {key: light_aft.nose_up_travel_deg, printed: "17.61"}
+  - text: "| < 5 | 18 |"
+    command: python scripts/elevator_authority.py --records DIR
+    slow: true
+  - text: "| 5-7 | 76 |"
+    command: python scripts/elevator_authority.py --records DIR
+    slow: true
+  - text: "| 7-9 | 222 |"
+    command: python scripts/elevator_authority.py --records DIR
+    slow: true
+  - text: "| 9-11 | 292 |"
+    command: python scripts/elevator_authority.py --records DIR
+    slow: true
+  - text: "| >= 11 | 392 |"
+    command: python scripts/elevator_authority.py --records DIR
+    slow: true
+  - text: "| `r9_fa1_2_hdm1p0_ge` (the chosen design, flare a2 = 1) | 300 |"
+    command: python scripts/tune_designs.py
+    slow: true
+  - text: "| `r11_fa1_2_fa2_4_ge` (flare a2 4) | 300 |"
+    command: python scripts/tune_designs.py
+    slow: true
+  - text: "| `r11_fa1_2_fa2_8_ge` (flare a2 8) | 300 |"
+    command: python scripts/tune_designs.py
+    slow: true
+  - text: "| `r11_fa1_2_fa2_2_ge` (flare a2 2) | 150 |"
+    command: python scripts/tune_designs.py
+    slow: true
+  - text: "| `r11_fa1_4_fa2_4_ge` (flare a1 4, a2 4) | 150 |"
+    command: python scripts/tune_designs.py
+    slow: true
