@@ -7,6 +7,7 @@ own mass, as an autopilot would); the linear plant keeps the aircraft file's tri
 
     python scripts/elevator_authority.py                  # the travel at the dispersion's corners
     python scripts/elevator_authority.py --records DIR    # misses by travel, a campaign's records
+    python scripts/elevator_authority.py --envelope       # the travel on envelopes/dhp_best_cg.yaml
 
 ``--records``: a finished ``campaigns/designs_jsbsim_1000.yaml`` output directory. Every JSBSim
 draw of ``--controller`` (default ``dhp_best``) is trimmed again (a fresh FDM, no flight) and
@@ -31,6 +32,7 @@ from harness.runner import make_plant  # noqa: E402
 from harness.scenario import parse_scenario  # noqa: E402
 
 BASE = REPO / "scenarios" / "dhp_best_calm.yaml"
+ENVELOPE = REPO / "envelopes" / "dhp_best_cg.yaml"
 #: Nose-up travel bins (deg) of the --records table.
 TRAVEL_BINS = (0.0, 5.0, 7.0, 9.0, 11.0, 20.0)
 W20_STRONG_FPS = 20.0
@@ -71,6 +73,25 @@ def corners() -> dict:
     return out
 
 
+def envelope_grid() -> dict:
+    """The nose-up travel (deg) at every weight and CG of ``envelopes/dhp_best_cg.yaml``'s
+    axes: ``{"<weight>": {"<cg>": travel}}`` (keys formatted with ``:g``)."""
+    import yaml
+
+    env = yaml.safe_load(ENVELOPE.read_text())
+    axes = env["axes"]
+    base_file = ENVELOPE.parent / env["base_scenario"]
+    base = yaml.safe_load(base_file.read_text())
+    out: dict = {}
+    for w in axes["weight_delta_lbs"]:
+        for cg in axes["cg_delta_in"]:
+            raw = dict(base, plant="jsbsim", jsbsim=dict(base.get("jsbsim") or {},
+                                                         weight_delta_lbs=w, cg_delta_in=cg))
+            sc = parse_scenario(raw, file=str(base_file), base_dir=base_file.parent)
+            out.setdefault(f"{w:g}", {})[f"{cg:g}"] = nose_up_travel(sc)["nose_up_travel_deg"]
+    return out
+
+
 def records_table(out_dir: Path, controller: str) -> list[dict]:
     recs = [json.loads(p.read_text()) for p in sorted((out_dir / "runs").glob("*.json"))]
     camp = json.loads((out_dir / "campaign.json").read_text())
@@ -96,7 +117,16 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--records", type=Path)
     ap.add_argument("--controller", default="dhp_best")
+    ap.add_argument("--envelope", action="store_true")
     a = ap.parse_args(argv)
+    if a.envelope:
+        grid = envelope_grid()
+        cgs = list(next(iter(grid.values())))
+        print("nose-up travel deg; rows weight_delta_lbs, columns cg_delta_in")
+        print(f"{'':8s}" + "".join(f"{c:>8s}" for c in cgs))
+        for w, row in grid.items():
+            print(f"{w:8s}" + "".join(f"{row[c]:8.2f}" for c in cgs))
+        return 0
     if a.records is None:
         print(f"{'mass':14s} {'trim deg':>8s} {'nose-up travel deg':>18s}")
         for tag, t in corners().items():

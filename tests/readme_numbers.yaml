@@ -794,3 +794,73 @@ entries:
   - text: "| `r11_fa1_4_fa2_4_ge` (flare a1 4, a2 4) | 150 |"
     command: python scripts/tune_designs.py
     slow: true
+  - text: "| +0, -12 | 4.36 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.-12", printed: "4.36"}
+  - text: "| +0, -8 | 6.36 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.-8", printed: "6.36"}
+  - text: "| +0, -4 | 8.35 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.-4", printed: "8.35"}
+  - text: "| +0, +0 | 10.34 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.0", printed: "10.34"}
+  - text: "| +0, +4 | 12.33 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.4", printed: "12.33"}
+  - text: "| +0, +8 | 14.33 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.8", printed: "14.33"}
+  - text: "| +0, +12 | 16.32 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "0.12", printed: "16.32"}
+  - text: "| +8000, -12 | 2.13 | 30/0 elevator limit |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.-12", printed: "2.13"}
+  - text: "| +8000, -8 | 4.27 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.-8", printed: "4.27"}
+  - text: "| +8000, -4 | 6.41 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.-4", printed: "6.41"}
+  - text: "| +8000, +0 | 8.54 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.0", printed: "8.54"}
+  - text: "| +8000, +4 | 10.69 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.4", printed: "10.69"}
+  - text: "| +8000, +8 | 12.83 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.8", printed: "12.83"}
+  - text: "| +8000, +12 | 14.97 | 30/30 holds |"
+    command: python scripts/elevator_authority.py --envelope
+    call: elevator_authority:envelope_grid
+    numbers:
+      - {key: "8000.12", printed: "14.97"}
