@@ -864,3 +864,15 @@ entries:
     call: elevator_authority:envelope_grid
     numbers:
       - {key: "8000.12", printed: "14.97"}
+  - text: "| 12 in forward, calm | 30 / 0 | 30 / 0 |"
+    command: autoland envelope envelopes/adaptive_mass_corner.yaml
+    slow: true
+  - text: "| 12 in forward, W20 20 ft/s | 30 / 2 | 28 / 5 |"
+    command: autoland envelope envelopes/adaptive_mass_corner.yaml
+    slow: true
+  - text: "| 8 in forward, calm | 30 / 30 | 30 / 30 |"
+    command: autoland envelope envelopes/adaptive_mass_corner.yaml
+    slow: true
+  - text: "| 8 in forward, W20 20 ft/s | 30 / 20 | 28 / 20 |"
+    command: autoland envelope envelopes/adaptive_mass_corner.yaml
+    slow: true

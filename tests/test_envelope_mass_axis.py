@@ -71,3 +71,19 @@ def test_committed_plan():
         if j.controller == "dhp_best":
             assert s["jsbsim"]["flare_speed"] == "ground_effect"
             assert s["jsbsim"]["flare_retard"] is False
+
+
+def test_adaptive_corner_flies_the_campaigns_controllers():
+    """envelopes/adaptive_mass_corner.yaml compares the issue-11 campaign's dhp_adaptive with
+    the frozen checkpoint: the same parameters, flare law and thrust procedure as there."""
+    env = yaml.safe_load((REPO / "envelopes" / "adaptive_mass_corner.yaml").read_text())
+    camp = yaml.safe_load((REPO / "campaigns" / "adaptive_vs_frozen_best_jsbsim.yaml")
+                          .read_text())
+    mine = {c["name"]: c for c in env["controllers"]}
+    theirs = {c["name"]: c for c in camp["controllers"]}
+    for a, b in (("dhp_adaptive", "dhp_adaptive"), ("dhp_best", "dhp_frozen")):
+        for key in ("type", "params", "flare", "jsbsim"):
+            assert mine[a][key] == theirs[b][key], (a, key)
+    plan = load_envelope(REPO / "envelopes" / "adaptive_mass_corner.yaml", seeds=2)
+    assert {(j.axes["weight_delta_lbs"], j.axes["cg_delta_in"]) for j in plan.jobs()} == {
+        (8000.0, -12.0), (8000.0, -8.0)}
