@@ -27,26 +27,25 @@ def _use_inherited_root(q) -> None:
     q.put(str(fdm.sanitized_root("737")))
 
 
-@pytest.mark.parametrize("method", ["fork", "spawn"])
-def test_worker_removes_its_own_copy(method):
+def _root_seen_by_child(method: str, target) -> Path:
+    """Run ``target`` in a child process of start ``method``; the root it reports."""
     ctx = mp.get_context(method)
     q = ctx.Queue()
-    p = ctx.Process(target=_make_root, args=(q,))
+    p = ctx.Process(target=target, args=(q,))
     p.start()
     root = Path(q.get(timeout=60))
     p.join(60)
     assert p.exitcode == 0
+    return root
+
+
+@pytest.mark.parametrize("method", ["fork", "spawn"])
+def test_worker_removes_its_own_copy(method):
+    root = _root_seen_by_child(method, _make_root)
     assert root.name != "" and not root.exists(), f"worker left {root}"
 
 
 def test_forked_worker_keeps_the_parents_copy():
     parent_root = fdm.sanitized_root("737")
-    ctx = mp.get_context("fork")
-    q = ctx.Queue()
-    p = ctx.Process(target=_use_inherited_root, args=(q,))
-    p.start()
-    child_root = Path(q.get(timeout=60))
-    p.join(60)
-    assert p.exitcode == 0
-    assert child_root == parent_root
+    assert _root_seen_by_child("fork", _use_inherited_root) == parent_root
     assert (parent_root / "aircraft" / "737" / "737.xml").is_file()
