@@ -31,7 +31,6 @@ from harness.campaign.stats import clopper_pearson  # noqa: E402
 from harness.runner import make_plant  # noqa: E402
 from harness.scenario import parse_scenario  # noqa: E402
 
-BASE = REPO / "scenarios" / "dhp_best_calm.yaml"
 ENVELOPE = REPO / "envelopes" / "dhp_best_cg.yaml"
 #: Nose-up travel bins (deg) of the --records table.
 TRAVEL_BINS = (0.0, 5.0, 7.0, 9.0, 11.0, 20.0)
@@ -56,21 +55,25 @@ def nose_up_travel(scenario) -> dict:
             "file_travel_deg": ac.trim.elevator_deg - ac.elevator.min_deg}
 
 
+def travel_at(weight_delta_lbs: float, cg_delta_in: float) -> dict:
+    """:func:`nose_up_travel` at a mass, on the base scenario of ``envelopes/dhp_best_cg.yaml``
+    (the trim depends on the aircraft file and the mass only)."""
+    import yaml
+
+    base_file = ENVELOPE.parent / yaml.safe_load(ENVELOPE.read_text())["base_scenario"]
+    base = yaml.safe_load(base_file.read_text())
+    raw = dict(base, plant="jsbsim", jsbsim=dict(base.get("jsbsim") or {},
+                                                 weight_delta_lbs=weight_delta_lbs,
+                                                 cg_delta_in=cg_delta_in))
+    return nose_up_travel(parse_scenario(raw, file=str(base_file), base_dir=base_file.parent))
+
+
 def corners() -> dict:
     """The travel at the nominal mass and at the corners of the evaluation's mass dispersion
     (weight +-8000 lbs, CG +-12 in, the limits of ``campaigns/designs_jsbsim_1000.yaml``)."""
-    import yaml
-
-    base = yaml.safe_load(BASE.read_text())
-    out = {}
-    for tag, w, cg in (("nominal", 0.0, 0.0), ("heavy_forward", 8000.0, -12.0),
-                       ("heavy_aft", 8000.0, 12.0), ("light_forward", -8000.0, -12.0),
-                       ("light_aft", -8000.0, 12.0)):
-        raw = dict(base, jsbsim=dict(base.get("jsbsim") or {}, weight_delta_lbs=w,
-                                     cg_delta_in=cg))
-        sc = parse_scenario(raw, file=str(BASE), base_dir=BASE.parent)
-        out[tag] = nose_up_travel(sc)
-    return out
+    return {tag: travel_at(w, cg) for tag, w, cg in (
+        ("nominal", 0.0, 0.0), ("heavy_forward", 8000.0, -12.0), ("heavy_aft", 8000.0, 12.0),
+        ("light_forward", -8000.0, -12.0), ("light_aft", -8000.0, 12.0))}
 
 
 def envelope_grid() -> dict:
@@ -78,24 +81,15 @@ def envelope_grid() -> dict:
     axes: ``{"<weight>": {"<cg>": travel}}`` (keys formatted with ``:g``)."""
     import yaml
 
-    env = yaml.safe_load(ENVELOPE.read_text())
-    axes = env["axes"]
-    base_file = ENVELOPE.parent / env["base_scenario"]
-    base = yaml.safe_load(base_file.read_text())
-    out: dict = {}
-    for w in axes["weight_delta_lbs"]:
-        for cg in axes["cg_delta_in"]:
-            raw = dict(base, plant="jsbsim", jsbsim=dict(base.get("jsbsim") or {},
-                                                         weight_delta_lbs=w, cg_delta_in=cg))
-            sc = parse_scenario(raw, file=str(base_file), base_dir=base_file.parent)
-            out.setdefault(f"{w:g}", {})[f"{cg:g}"] = nose_up_travel(sc)["nose_up_travel_deg"]
-    return out
+    axes = yaml.safe_load(ENVELOPE.read_text())["axes"]
+    return {f"{w:g}": {f"{cg:g}": travel_at(w, cg)["nose_up_travel_deg"]
+                       for cg in axes["cg_delta_in"]} for w in axes["weight_delta_lbs"]}
 
 
 def records_table(out_dir: Path, controller: str) -> list[dict]:
     recs = [json.loads(p.read_text()) for p in sorted((out_dir / "runs").glob("*.json"))]
     camp = json.loads((out_dir / "campaign.json").read_text())
-    base_dir = Path(camp.get("base_dir", REPO / "campaigns"))
+    base_dir = (REPO / camp["campaign_file"]).parent
     lin = {r["index"]: r for r in recs if r["controller"] == controller and r["plant"] == "linear"}
     rows = []
     js = [r for r in recs if r["controller"] == controller and r["plant"] == "jsbsim"]
