@@ -47,11 +47,13 @@ def nose_up_travel(scenario) -> dict:
     plant = make_plant("jsbsim", scenario)
     try:
         plant.reset(scenario.initial_state())
-        trim = plant.trim_result.elevator_deg
+        info = plant.info()
     finally:
         plant.close()
     ac = scenario.aircraft
-    return {"trim_deg": trim, "nose_up_travel_deg": trim - ac.elevator.min_deg,
+    # the plant's own perturbation limits around its trim (the runs' findings use the same)
+    return {"trim_deg": info["trim"]["elevator_deg"],
+            "nose_up_travel_deg": -info["elevator_limits_deg"][0],
             "file_travel_deg": ac.trim.elevator_deg - ac.elevator.min_deg}
 
 

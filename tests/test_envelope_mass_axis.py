@@ -87,3 +87,16 @@ def test_adaptive_corner_flies_the_campaigns_controllers():
     plan = load_envelope(REPO / "envelopes" / "adaptive_mass_corner.yaml", seeds=2)
     assert {(j.axes["weight_delta_lbs"], j.axes["cg_delta_in"]) for j in plan.jobs()} == {
         (8000.0, -12.0), (8000.0, -8.0)}
+
+
+def test_each_run_records_what_the_trim_left(runs):
+    """``nonlinear_findings.elevator_nose_up_travel_deg`` (the plant's own limit around its
+    trim) is the travel of ``scripts/elevator_authority.py``; below 5 deg a note says why."""
+    for i in range(SEEDS):
+        fwd = runs[(-12.0, "jsbsim", i)]["nonlinear_findings"]
+        aft = runs[(12.0, "jsbsim", i)]["nonlinear_findings"]
+        assert fwd["elevator_nose_up_travel_deg"] == pytest.approx(4.36, abs=0.005)
+        assert aft["elevator_nose_up_travel_deg"] == pytest.approx(16.32, abs=0.005)
+        assert any("trim leaves 4.4 deg" in n for n in fwd["notes"])
+        assert not any("trim leaves" in n for n in aft["notes"])
+        assert runs[(-12.0, "linear", i)]["nonlinear_findings"] == {}

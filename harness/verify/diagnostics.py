@@ -29,6 +29,9 @@ MAX_THROTTLE_NORM = 1.0 - 1e-3
 SPEEDBRAKE_DEPLOYED_NORM = 0.1
 #: Airspeed deviations (ft/s) worth a note.
 NOTE_SPEED_FPS = 3.0
+#: Nose-up elevator travel left by the trim (deg) below which a run gets a note: in every
+#: mass-axis envelope cell with less, dhp_best breaks at W20 20 ft/s (README "The mass axis").
+NOTE_TRAVEL_DEG = 5.0
 
 
 def _col(result, name: str) -> np.ndarray | None:
@@ -178,12 +181,21 @@ def nonlinear_findings(result) -> dict[str, Any]:
                                        if epos is not None else None)
     out["elevator_pos_min_deg"] = float(epos[air].min()) if epos is not None else None
     out["elevator_pos_max_deg"] = float(epos[air].max()) if epos is not None else None
+    lim = (getattr(result, "plant_info", None) or {}).get("elevator_limits_deg")
+    # The plant's perturbation limits around its own trim: what the trim leaves of the
+    # surface's nose-up travel (the 737 model trims on the elevator itself).
+    out["elevator_nose_up_travel_deg"] = -float(lim[0]) if lim else None
     out["notes"] = _notes(out)
     return out
 
 
 def _notes(f: dict[str, Any]) -> list[str]:
     notes: list[str] = []
+    travel = f.get("elevator_nose_up_travel_deg")
+    if travel is not None and travel < NOTE_TRAVEL_DEG:
+        notes.append(f"the trim leaves {travel:.1f} deg of nose-up elevator: the surface also "
+                     f"trims (no stabiliser), and a forward CG or a heavy aircraft takes "
+                     f"travel the flare needs")
     exc = f["airspeed_max_excess_fps"]
     idle_gs = f.get("throttle_idle_time_glideslope_s") or 0.0
     if exc >= NOTE_SPEED_FPS:
