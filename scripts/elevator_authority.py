@@ -129,7 +129,15 @@ def main(argv=None) -> int:
             print(f"{tag:14s} {t['trim_deg']:8.2f} {t['nose_up_travel_deg']:18.2f}")
         print(f"aircraft file (the linear plant's limit): {t['file_travel_deg']:.2f} deg")
         return 0
+    if not (a.records / "campaign.json").is_file():
+        print(f"{a.records}: --records: expected a campaign output directory (campaign.json, "
+              f"runs/), found no campaign.json", file=sys.stderr)
+        return 2
     rows = records_table(a.records, a.controller)
+    if not rows:
+        print(f"{a.records}: --controller: expected a controller with JSBSim runs there, found "
+              f"none named {a.controller!r}", file=sys.stderr)
+        return 2
     tr = np.array([r["nose_up_travel_deg"] for r in rows])
     w20 = np.array([r["w20_fps"] for r in rows])
     miss = np.array([r["miss"] for r in rows])
