@@ -125,9 +125,11 @@ def main(argv=None) -> int:
         return 0
     if a.records is None:
         print(f"{'mass':14s} {'trim deg':>8s} {'nose-up travel deg':>18s}")
-        for tag, t in corners().items():
+        c = corners()
+        for tag, t in c.items():
             print(f"{tag:14s} {t['trim_deg']:8.2f} {t['nose_up_travel_deg']:18.2f}")
-        print(f"aircraft file (the linear plant's limit): {t['file_travel_deg']:.2f} deg")
+        print(f"aircraft file (the linear plant's limit): "
+              f"{c['nominal']['file_travel_deg']:.2f} deg")
         return 0
     if not (a.records / "campaign.json").is_file():
         print(f"{a.records}: --records: expected a campaign output directory (campaign.json, "
