@@ -21,7 +21,7 @@ controllers:
     params: {checkpoint: dhp_best, max_rate_dps: 60.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
-    jsbsim: {flare_retard: false, flare_speed: ground_effect}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}
   # forgetting 0.999 per 0.05 s sample keeps the 1 s default's memory (0.98 per second,
   # ~50 s); rls_p0 0.1: with the default 1 the 0.05 s increments let gusts pull G past its
   # bound on the linear plant, and F absorbs a sign-flipped elevator unseen (README).
@@ -34,7 +34,7 @@ controllers:
              lr_critic: 0.2, lr_action: 0.2}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
-    jsbsim: {flare_retard: false, flare_speed: ground_effect}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}
   # lr 1.0 (a full Newton step per sample): the sweep's smallest JSBSim-minus-linear sink
   # rate, at the price of more misses and of the linear plant's landings (README).
   - name: dhp_adaptive_fast
@@ -43,7 +43,7 @@ controllers:
              lr_critic: 1.0, lr_action: 1.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
-    jsbsim: {flare_retard: false, flare_speed: ground_effect}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

@@ -18,13 +18,15 @@ controllers:
   # commands limited to the surface's 60 deg/s (3 deg per 0.05 s period); its thrust
   # procedure in the flare: no retard, the autothrottle holds V_ref/sqrt(k_ge) (the 737's
   # ground-effect lift factor), so the lift at a given alpha is the design model's (round 9
-  # of scripts/tune_designs.py, on seed 31337; README "What the 737 does in the flare")
+  # of scripts/tune_designs.py, on seed 31337; README "What the 737 does in the flare"); and
+  # the flight spoilers take off the airspeed gust's lift excess in the flare (round 12,
+  # jsbsim.lift_dump; the linear plant has no spoilers)
   - name: dhp_best
     type: dhp
     params: {checkpoint: dhp_best, max_rate_dps: 60.0}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
-    jsbsim: {flare_retard: false, flare_speed: ground_effect}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

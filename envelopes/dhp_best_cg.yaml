@@ -20,7 +20,7 @@ controllers:
   - {name: pid, type: pid}
   - {name: dhp_best, type: dhp, params: {checkpoint: dhp_best, max_rate_dps: 60.0},
      flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}, on_path: {x_td_cmd_ft: 350.0},
-     jsbsim: {flare_retard: false, flare_speed: ground_effect}}
+     jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}}
 dispersions:
   dh0_ft: {dist: normal, mean: 0.0, std: 5.0, lo: -15.0, hi: 15.0}
   dw0_fps: {dist: normal, mean: 0.0, std: 1.0, lo: -3.0, hi: 3.0}

@@ -29,7 +29,7 @@ controllers:
   # V_ref/sqrt(k_ge), README "What the 737 does in the flare"), all part of the design.
   - {name: dhp_best, type: dhp, params: {checkpoint: dhp_best, max_rate_dps: 60.0},
      flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}, on_path: {x_td_cmd_ft: 350.0},
-     jsbsim: {flare_retard: false, flare_speed: ground_effect}}
+     jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}}
 # Within every cell: a small spread of the initial state, so the calm column is not 30 copies
 # of one run (the same draws in every cell and on both plants).
 dispersions:

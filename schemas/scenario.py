@@ -201,6 +201,11 @@ class JSBSimOptions(Schema):
     speedbrake: Literal["auto", "on", "off"] = Field("auto", description="speedbrake mode")
     speedbrake_margin_fps: float = Field(5.0, ge=0.0, le=100.0, description="overspeed at idle "
                                          "that deploys it in auto")
+    lift_dump: Literal["off", "flare", "always"] = Field("off", description="flight spoilers "
+                                                         "take off the airspeed gust's lift "
+                                                         "excess (harness.jsbsim.lift_dump)")
+    lift_dump_tau_s: float = Field(3.0, gt=0.0, le=60.0, description="low-pass time constant "
+                                   "of the lift reference")
     ground_spoilers: bool = Field(False, description="deploy at main-gear contact")
     turbulence: Literal["harness", "milspec"] = Field("harness", description="the runner's "
                                                       "ug, wg, or JSBSim's (added)")

@@ -177,6 +177,17 @@ for fa1, fa2 in ((2.0, 2.0), (2.0, 4.0), (2.0, 8.0), (4.0, 4.0)):
         glideslope={"aim_x_ft": round(aim_for(800.0, -1.0, 350.0), 1)}, jsbsim=GE_SPEED)
 
 
+# round 12 (round 11 and the evaluation: 61 of the 66 JSBSim misses are hdot_TD < -3 ft/s, the
+# horizontal gust's lift that the elevator cannot follow): the flight spoilers take off the
+# gust's lift excess (jsbsim.lift_dump, harness/jsbsim/lift_dump.py), in the flare or always,
+# with three low-pass time constants; the design itself is the chosen round-9 one
+for phase, tau in (("flare", 3.0), ("always", 3.0), ("flare", 1.5), ("flare", 6.0)):
+    add(f"r12_dump_{phase}_tau{tau:g}", type="lqr", params=dict(R6, flare_weights={"a1": 2.0}),
+        flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.0},
+        glideslope={"aim_x_ft": round(aim_for(800.0, -1.0, 350.0), 1)},
+        jsbsim=dict(GE_SPEED, lift_dump=phase, lift_dump_tau_s=tau))
+
+
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
     raw = copy.deepcopy(raw)

@@ -68,6 +68,7 @@ from schemas.scenario import JSBSimOptions
 
 from harness.jsbsim import fdm as fdm_mod
 from harness.jsbsim.autothrottle import Autothrottle, Speedbrake
+from harness.jsbsim.lift_dump import SPOILER_LIFT, LiftDump
 from harness.jsbsim.columns import EXTRA_COLUMNS
 from harness.jsbsim.initial import initial_conditions, place
 from harness.jsbsim.touchdown import GearLayout, TouchdownRecord, classify_gear
@@ -127,6 +128,10 @@ def build_jsbsim_plant(aircraft: Aircraft, options: dict | None, *, wind_fps: fl
         raise InputError(scenario_file, "jsbsim.flare_speed", "hold for an aircraft without a "
                          f"ground-effect lift factor {list(fdm_mod.GROUND_EFFECT_LIFT)}",
                          f"ground_effect ({aircraft.jsbsim['model']})")
+    if opts["lift_dump"] != "off" and str(aircraft.jsbsim["model"]) not in SPOILER_LIFT:
+        raise InputError(scenario_file, "jsbsim.lift_dump", "off for a JSBSim model without a "
+                         f"spoiler lift map (known: {sorted(SPOILER_LIFT)})",
+                         f"{opts['lift_dump']} ({aircraft.jsbsim['model']})")
     wind = float(wind_fps)  # its bounds: the scenario's wind.tailwind_fps
     if abs(wind) >= aircraft.condition.vt_fps:
         raise InputError(scenario_file, "wind", f"|wind| < {aircraft.condition.vt_fps} ft/s", wind)
@@ -316,13 +321,14 @@ class JSBSimPlant:
         self.at = Autothrottle(self.v_ref_fps, self.throttle0, kp=o["at_kp_per_fps"],
                                ki=o["at_ki_per_fps_s"], retard_time_s=o["retard_time_s"])
         self._at_on = o["autothrottle"]
-        self._ge_lift = None  # flare_speed: ground_effect reads the lift factor
-        if o["flare_speed"] == "ground_effect":
-            name = next(n for n in fdm_mod.GROUND_EFFECT_LIFT if self._pm.hasNode(n))
-            self._ge_lift = self._node(name).get_double_value
+        ge = next((n for n in fdm_mod.GROUND_EFFECT_LIFT if self._pm.hasNode(n)), None)
+        self._k_ge = self._node(ge).get_double_value if ge else (lambda: 1.0)
+        self._speed_schedule = o["flare_speed"] == "ground_effect"
         self.sb = Speedbrake(o["speedbrake"], self.v_ref_fps,
                              self.aircraft.condition.speedbrake_norm,
                              margin_fps=o["speedbrake_margin_fps"])
+        self.dump = LiftDump(self.model_name, o["lift_dump"], o["lift_dump_tau_s"],
+                             self._k_ge() * self.v_ref_fps ** 2)
         self._sb_last = self.sb.cmd
         self._sb_cmd.set_double_value(self.sb.cmd)
 
@@ -375,15 +381,19 @@ class JSBSimPlant:
     def _speed_update(self) -> None:
         at = self.at
         vt = self._vt()
-        if self._ge_lift is not None and self._flare and not self._touched:
+        k_ge = self._k_ge()
+        if self._speed_schedule and self._flare and not self._touched:
             # the lift at a given alpha ~ k_ge V^2: V_ref/sqrt(k_ge) keeps it what the design
             # model (no ground effect, speed held) assumes
-            at.v_ref = self.v_ref_fps / math.sqrt(self._ge_lift())
+            at.v_ref = self.v_ref_fps / math.sqrt(k_ge)
         if self._at_on or at.retarding:
             c = at.update(vt, self._at_dt)
             for n in self._thr_nodes:
                 n.set_double_value(c)
         sb = self.sb.update(vt, at.at_idle_s, self._flare or self._touched)
+        if self.dump.phase != "off":
+            sb = max(sb, self.dump.update(k_ge * vt * vt, self._at_dt, flare=self._flare,
+                                          touched=self._touched))
         if sb != self._sb_last:
             self._sb_cmd.set_double_value(sb)
             self._sb_last = sb

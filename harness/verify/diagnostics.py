@@ -24,8 +24,9 @@ import numpy as np
 IDLE_THROTTLE_NORM = 1e-3
 #: Throttle command at or above this is "at full thrust".
 MAX_THROTTLE_NORM = 1.0 - 1e-3
-#: Speedbrake position at or above this is "deployed" (the 737 model's lift and drag
-#: increments switch on at 0.1: it is all or nothing).
+#: Speedbrake position beyond this is "deployed": the 737 model's lift loss grows over 0..0.1
+#: and stays, so a deployment passes it at once, while the lift dump
+#: (:mod:`harness.jsbsim.lift_dump`) works inside it.
 SPEEDBRAKE_DEPLOYED_NORM = 0.1
 #: Airspeed deviations (ft/s) worth a note.
 NOTE_SPEED_FPS = 3.0
@@ -153,14 +154,14 @@ def nonlinear_findings(result) -> dict[str, Any]:
     out["thrust_td_lbs"] = at_td(thrust)
 
     if sb is not None:
-        dep = (sb >= SPEEDBRAKE_DEPLOYED_NORM) & air
+        dep = (sb > SPEEDBRAKE_DEPLOYED_NORM) & air
         out["speedbrake_deployed"] = bool(dep.any())
         out["t_speedbrake_first_deployed_s"] = float(t[dep][0]) if dep.any() else None
         out["h_speedbrake_first_deployed_ft"] = (float(h[dep][0]) if dep.any() and h is not None
                                                  else None)
         out["speedbrake_deployed_time_s"] = float(dep.sum()) * period
         out["speedbrake_at_start_norm"] = float(sb[0])
-        out["speedbrake_out_at_flare"] = (bool(sb[flare][0] >= SPEEDBRAKE_DEPLOYED_NORM)
+        out["speedbrake_out_at_flare"] = (bool(sb[flare][0] > SPEEDBRAKE_DEPLOYED_NORM)
                                           if flare.any() else None)
     else:
         out["speedbrake_out_at_flare"] = None
@@ -169,6 +170,14 @@ def nonlinear_findings(result) -> dict[str, Any]:
         out["h_speedbrake_first_deployed_ft"] = None
         out["speedbrake_deployed_time_s"] = None
         out["speedbrake_at_start_norm"] = None
+    dump_on = (result.scenario.resolved.get("jsbsim") or {}).get("lift_dump", "off") != "off"
+    if sb is not None and dump_on:
+        d = air & (sb > sb[0]) & (sb <= SPEEDBRAKE_DEPLOYED_NORM)
+        out["lift_dump_time_s"] = float(d.sum()) * period
+        out["lift_dump_max_norm"] = float(sb[d].max()) if d.any() else 0.0
+    else:
+        out["lift_dump_time_s"] = None
+        out["lift_dump_max_norm"] = None
 
     n_air = max(int(air.sum()), 1)
     out["elevator_sat_fraction"] = (float((esat[air] > 0.5).sum()) / n_air
@@ -209,7 +218,7 @@ def _notes(f: dict[str, Any]) -> list[str]:
                          f"{f['t_airspeed_max_s']:.1f} s) with thrust still in hand: the "
                          f"autothrottle lags the disturbance (gust or pitch change)")
     if f.get("speedbrake_deployed"):
-        if f["speedbrake_at_start_norm"] >= SPEEDBRAKE_DEPLOYED_NORM:
+        if f["speedbrake_at_start_norm"] > SPEEDBRAKE_DEPLOYED_NORM:
             notes.append("speedbrake out from the start (trim condition or speedbrake: on): "
                          "15 % less lift and extra drag the linear model may not have")
         else:
@@ -222,6 +231,10 @@ def _notes(f: dict[str, Any]) -> list[str]:
         if f.get("speedbrake_out_at_flare"):
             notes.append("speedbrake still out when the flare starts: the flare has 15 % less "
                          "lift than the linear model assumes")
+    if f.get("lift_dump_time_s"):
+        notes.append(f"flight spoilers took off the gust's lift excess for "
+                     f"{f['lift_dump_time_s']:.1f} s (largest position {f['lift_dump_max_norm']:.3f}"
+                     f" of the 0.1 lift span); the linear plant has no spoilers")
     deficit = f["airspeed_max_deficit_fps"]
     if deficit >= NOTE_SPEED_FPS:
         notes.append(f"airspeed fell {deficit:.1f} ft/s below reference (t = "
