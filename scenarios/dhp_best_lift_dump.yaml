@@ -16,8 +16,8 @@ flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
 gusts: {model: dryden2, seed: 11, w20_fps: 25.0}
 jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}
 # Limits: the values measured by `autoland run scenarios/dhp_best_lift_dump.yaml`, +- x_TD 25 ft,
-# hdot_TD 0.15 ft/s (without the spoilers JSBSim lands at x 224 ft, -2.92 ft/s: tests/test_lift_dump.py
-# flies seeds 100-115 both ways).
+# hdot_TD 0.15 ft/s (tests/test_lift_dump.py flies gust seeds 100-115 with and without the
+# spoilers).
 checks:
   plants: [linear, jsbsim]
   linear:

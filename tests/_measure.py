@@ -148,3 +148,30 @@ def pid_tuning_seeds() -> dict:
 def dhp_seeds_1_20() -> dict:
     """The single-trajectory DHP over gust seeds 1..20 (Fig. 5's seed 6 was picked from them)."""
     return _seed_set("scenarios/paper_fig5_dhp_single_gust.yaml", range(1, 21))
+
+
+#: W20 25 ft/s gust seeds of scenarios/dhp_best_lift_dump.yaml that no tuning used
+#: (scripts/tune_designs.py draws from its own campaign seed, 31337).
+LIFT_DUMP_SEEDS = range(100, 116)
+
+
+@functools.lru_cache(maxsize=None)
+def lift_dump_seeds() -> dict:
+    """``dhp_best_lift_dump`` on JSBSim over :data:`LIFT_DUMP_SEEDS`, with the spoilers
+    (``flare``) and without (``off``): the sink rates and their mean, std and hardest."""
+    import statistics
+
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    base = load_scenario(REPO / "scenarios" / "dhp_best_lift_dump.yaml")
+    out = {}
+    for dump in ("flare", "off"):
+        hd = []
+        for s in LIFT_DUMP_SEEDS:
+            sc = base.with_overrides(gusts=dict(base.resolved["gusts"], seed=s),
+                                     jsbsim=dict(base.resolved["jsbsim"], lift_dump=dump))
+            hd.append(run(sc, "jsbsim").summary["touchdown"]["hdot_td_fps"])
+        out[dump] = {"hdot_td_fps": hd, "mean": statistics.mean(hd),
+                     "std": statistics.pstdev(hd), "hardest": min(hd)}
+    return out

@@ -400,9 +400,44 @@ entries:
   - text: "| dhp_paper | linear | 57.8 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
-  - text: "| dhp_best | JSBSim | **6.6 %"
+  - text: "| dhp_best | JSBSim | **3.3 %"
     command: autoland campaign campaigns/designs_jsbsim_1000.yaml
     slow: true
+  - text: "| dhp_best without the spoilers (stop 18) | JSBSim | 6.6 %"
+    command: autoland campaign campaigns/designs_jsbsim_1000.yaml
+    slow: true
+  # Round 12: the flight spoilers against the gust's lift (jsbsim.lift_dump)
+  - text: "| `r9_fa1_2_hdm1p0_ge` (no spoilers) | 7.5 %"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
+    slow: true
+  - text: "| **`r12_dump_flare_tau3`**"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
+    slow: true
+  - text: "| `r12_dump_always_tau3`"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
+    slow: true
+  - text: "| `r12_dump_flare_tau1p5`"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
+    slow: true
+  - text: "| `r12_dump_flare_tau6`"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
+    slow: true
+  - text: "W20 25 ft/s, gust seed 11) lands on JSBSim at x 149 ft, -2.38 ft/s with the spoilers. Over"
+    command: autoland run scenarios/dhp_best_lift_dump.yaml
+    run: scenarios/dhp_best_lift_dump.yaml
+    numbers:
+      - {plant: jsbsim, metric: x_td_ft, printed: "149"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-2.38"}
+  - text: "sink rate -1.44 +- 0.54 ft/s with the spoilers against -1.47 +- 0.77 without, hardest -3.20 against -3.29."
+    command: tests/test_lift_dump.py
+    call: _measure:lift_dump_seeds
+    numbers:
+      - {key: flare.mean, printed: "-1.44"}
+      - {key: flare.std, printed: "0.54"}
+      - {key: off.mean, printed: "-1.47"}
+      - {key: off.std, printed: "0.77"}
+      - {key: flare.hardest, printed: "-3.20"}
+      - {key: off.hardest, printed: "-3.29"}
   - text: "| dhp_best with the retard (stop 17) | JSBSim | 8.5 %"
     command: python scripts/flare_physics.py --runs 1000
     slow: true

@@ -8,13 +8,13 @@ seed set no tuning used.
 """
 
 import dataclasses
-import statistics
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
 
+import _measure
 from harness.jsbsim.lift_dump import SPOILER_LIFT, LiftDump
 from harness.runner import run
 from harness.scenario import parse_scenario
@@ -114,20 +114,14 @@ def test_same_seed_same_log():
     assert _fly().rows == _fly().rows
 
 
-#: W20 25 ft/s gust seeds no tuning used (scripts/tune_designs.py draws from seed 31337).
-SEEDS = range(100, 116)
-
-
 @pytest.mark.jsbsim
 def test_spoilers_narrow_the_touchdown_sink_rate_in_turbulence():
-    """Over the committed seeds: the sink-rate spread shrinks and the hardest touchdown is
-    no harder (measured: std 0.54 against 0.77 ft/s, hardest -3.20 against -3.29 ft/s)."""
-    hd = {}
-    for dump in ("flare", "off"):
-        hd[dump] = [_fly(gusts__seed=s, jsbsim__lift_dump=dump).summary["touchdown"]
-                    ["hdot_td_fps"] for s in SEEDS]
-    assert statistics.pstdev(hd["flare"]) < 0.85 * statistics.pstdev(hd["off"])
-    assert min(hd["flare"]) >= min(hd["off"])
+    """Over the committed seeds (``_measure.LIFT_DUMP_SEEDS``, W20 25 ft/s, used by no
+    tuning): the sink-rate spread shrinks and the hardest touchdown is no harder (measured:
+    std 0.54 against 0.77 ft/s, hardest -3.20 against -3.29 ft/s; README round 12)."""
+    m = _measure.lift_dump_seeds()
+    assert m["flare"]["std"] < 0.85 * m["off"]["std"]
+    assert m["flare"]["hardest"] >= m["off"]["hardest"]
 
 
 @pytest.mark.jsbsim
