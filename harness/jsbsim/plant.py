@@ -44,7 +44,9 @@ Frames, references and signs (the contract is :mod:`linear_model.signals`):
   ``flare_speed: ground_effect``, at ``V_ref / sqrt(k_ge)`` (``k_ge`` the model's
   ground-effect lift factor, read each autothrottle period: the lift at a given alpha,
   ``k_ge V^2``, stays at its trim value, as the linear design model assumes);
-  speedbrake per :class:`harness.jsbsim.autothrottle.Speedbrake`.
+  speedbrake per :class:`harness.jsbsim.autothrottle.Speedbrake`; with ``lift_dump`` the same
+  surface also takes off the airspeed gust's lift excess (:mod:`harness.jsbsim.lift_dump`),
+  the plant commanding the larger of the two.
 * **Touchdown** is the first step with a main-gear unit's ``WOW`` (units classified by
   :func:`harness.jsbsim.touchdown.classify_gear`); the runner keeps calling :meth:`advance`
   for the rollout, during which bounces and gear loads are recorded
