@@ -762,6 +762,15 @@ entries:
   - text: "| from dhp_best with its thrust procedure (stop 18): JSBSim hdot_TD mean +- std |"
     command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
     slow: true
+  - text: "| from dhp_best with its spoilers too (stop 20): JSBSim window misses |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
+  - text: "| from dhp_best with its spoilers too (stop 20): mean hdot_TD JSBSim - linear (paired) |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
+  - text: "| from dhp_best with its spoilers too (stop 20): JSBSim hdot_TD mean +- std |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_best_jsbsim.yaml
+    slow: true
   - text: "| `r10_fa1_2_hdm0p8_ge` (round 10: -0.8 ft/s) |"
     command: python scripts/tune_designs.py
     slow: true
