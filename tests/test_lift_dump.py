@@ -141,3 +141,20 @@ def test_an_unknown_phase_is_refused_with_the_key():
         parse_scenario(_raw(jsbsim__lift_dump="sometimes"), file=str(SCENARIO),
                        base_dir=SCENARIO.parent)
     assert e.value.key == "jsbsim.lift_dump" and "\n" not in str(e.value)
+
+
+def test_a_dump_at_its_span_is_not_a_speedbrake_deployment():
+    """The diagnostics tell the dump (inside the 0.1 lift span) from a deployment (beyond)."""
+    from test_diagnostics import _result
+
+    from harness.verify.diagnostics import nonlinear_findings
+
+    r = _result(steep=False)
+    i_sb, i_mode = r.columns.index("speedbrake_norm"), r.columns.index("mode")
+    r.rows = [row[:i_sb] + ((SPAN if row[i_mode] == "flare" else 0.0),) + row[i_sb + 1:]
+              for row in r.rows]
+    r.scenario.resolved["jsbsim"] = {"lift_dump": "flare"}
+    f = nonlinear_findings(r)
+    assert f["speedbrake_deployed"] is False
+    assert f["lift_dump_time_s"] == pytest.approx(4.0)  # flare 15 s .. contact 19 s
+    assert f["lift_dump_max_norm"] == SPAN
