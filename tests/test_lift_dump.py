@@ -32,8 +32,8 @@ def test_law_is_one_sided_and_inside_the_lift_span():
     d = LiftDump("737", "always", 3.0, L0)
     lift = 1.03 * L0
     p = d.update(lift, 0.05, flare=False, touched=False)
-    assert p == pytest.approx((1.0 - d.lift_lp / lift) / K_SB)
-    assert lift * (1.0 - K_SB * p) == pytest.approx(d.lift_lp)  # the excess is taken off
+    assert p == pytest.approx((1.0 - d.lift_lp_ft2ps2 / lift) / K_SB)
+    assert lift * (1.0 - K_SB * p) == pytest.approx(d.lift_lp_ft2ps2)  # the excess is taken off
     d = LiftDump("737", "always", 3.0, L0)
     assert d.update(2.0 * L0, 0.05, flare=False, touched=False) == SPAN  # clipped at the span
 

@@ -50,33 +50,35 @@ class LiftDump:
         When the spoilers may act: never, in the flare, or from t = 0 (never after touchdown).
     tau_s : float
         Time constant of the lift reference's low-pass (s).
-    lift0 : float
+    lift0_ft2ps2 : float
         The trim's ``k_ge V^2`` (ft^2/s^2), the low-pass's initial value.
     """
 
-    __slots__ = ("phase", "tau", "k_sb", "span", "lift_lp", "cmd")
+    __slots__ = ("phase", "tau_s", "k_sb", "span", "lift_lp_ft2ps2", "cmd")
 
-    def __init__(self, model: str, phase: str, tau_s: float, lift0: float):
+    def __init__(self, model: str, phase: str, tau_s: float, lift0_ft2ps2: float):
         if phase not in PHASES:
             raise ValueError(f"lift_dump phase {phase!r}: expected one of {PHASES}")
         if phase != "off" and model not in SPOILER_LIFT:
             raise ValueError(f"no spoiler lift map for JSBSim model {model!r} "
                              f"(known: {sorted(SPOILER_LIFT)})")
         self.phase = phase
-        self.tau = float(tau_s)
+        self.tau_s = float(tau_s)
         self.k_sb, self.span = SPOILER_LIFT.get(model, (1.0, 0.0))
-        self.lift_lp = float(lift0)
+        self.lift_lp_ft2ps2 = float(lift0_ft2ps2)
         self.cmd = 0.0
 
-    def update(self, lift: float, dt_s: float, *, flare: bool, touched: bool) -> float:
+    def update(self, lift_ft2ps2: float, dt_s: float, *, flare: bool, touched: bool) -> float:
         """Advance the low-pass by ``dt_s`` (s) and return the spoiler command (0..span).
 
-        ``lift`` is ``k_ge V^2`` now (ft^2/s^2).
+        ``lift_ft2ps2`` is ``k_ge V^2`` now (ft^2/s^2).
         """
-        self.lift_lp += min(dt_s / self.tau, 1.0) * (lift - self.lift_lp)
+        lp = self.lift_lp_ft2ps2 + min(dt_s / self.tau_s, 1.0) * (lift_ft2ps2
+                                                                 - self.lift_lp_ft2ps2)
+        self.lift_lp_ft2ps2 = lp
         on = not touched and (self.phase == "always" or (self.phase == "flare" and flare))
-        if not on or lift <= self.lift_lp:
+        if not on or lift_ft2ps2 <= lp:
             self.cmd = 0.0
         else:
-            self.cmd = min((1.0 - self.lift_lp / lift) / self.k_sb, self.span)
+            self.cmd = min((1.0 - lp / lift_ft2ps2) / self.k_sb, self.span)
         return self.cmd
