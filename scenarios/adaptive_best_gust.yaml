@@ -14,3 +14,6 @@ controller:
 glideslope: {gamma_deg: 2.75, aim_x_ft: -861.7}
 flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
 gusts: {model: dryden2, seed: 6, w20_fps: 25.0}
+# dhp_best's flare procedure on JSBSim, as in the campaign (README "Designs beyond the paper",
+# rounds 9 and 12); the linear plant has neither
+jsbsim: {flare_retard: false, flare_speed: ground_effect, lift_dump: flare}

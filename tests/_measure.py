@@ -175,3 +175,23 @@ def lift_dump_seeds() -> dict:
         out[dump] = {"hdot_td_fps": hd, "mean": statistics.mean(hd),
                      "std": statistics.pstdev(hd), "hardest": min(hd)}
     return out
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_best_quiet() -> dict:
+    """Supervisor events of ``scenarios/adaptive_best_gust.yaml`` (unfaulted) over gust seeds
+    1..12 per plant: how many runs had one, and the first event's seed, time and state."""
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    sc = load_scenario(REPO / "scenarios" / "adaptive_best_gust.yaml")
+    out = {}
+    for plant in ("linear", "jsbsim"):
+        hits = []
+        for s in range(1, 13):
+            ev = run(sc.with_overrides(gusts=dict(sc.resolved["gusts"], seed=s)),
+                     plant).summary.get("adapt_events") or []
+            if ev:
+                hits.append({"seed": s, "t_s": ev[0]["t_s"], "state": ev[0]["state"]})
+        out[plant] = {"runs_with_event": len(hits), "first": hits[0] if hits else None}
+    return out

@@ -920,3 +920,16 @@ entries:
   - text: "| 8 in forward, W20 20 ft/s | 30 / 20 | 28 / 20 |"
     command: autoland envelope envelopes/adaptive_mass_corner.yaml
     slow: true
+  # Online adaptation from dhp_best: the supervisor on unfaulted flights (stop 20)
+  - text: "1-12 (`tests/_measure.py: adaptive_best_quiet`, 10 s, re-checked by the suite): 0 runs with an"
+    command: tests/_measure.py adaptive_best_quiet
+    call: _measure:adaptive_best_quiet
+    numbers:
+      - {key: linear.runs_with_event, printed: "0"}
+  - text: "event on the linear plant and 1 on JSBSim (seed 4, frozen at 27.65 s, in the flare, by the"
+    command: tests/_measure.py adaptive_best_quiet
+    call: _measure:adaptive_best_quiet
+    numbers:
+      - {key: jsbsim.runs_with_event, printed: "1"}
+      - {key: jsbsim.first.seed, printed: "4"}
+      - {key: jsbsim.first.t_s, printed: "27.65"}
