@@ -285,12 +285,14 @@ def _section_model(tp: Any) -> type[BaseModel] | None:
 def rows(model: type[BaseModel], prefix: str = "",
          stop: tuple = ()) -> list[tuple[str, str, str, str]]:
     """``(key, expected, default, meaning)`` of every key of ``model``, sections expanded
-    (except the models in ``stop``, which have a table of their own)."""
+    (except the models in ``stop``, which have a table of their own, and the models they
+    extend: the keys of ``JSBSimKeys`` are in ``JSBSimOptions``' table)."""
     out = []
     for name, info in model.model_fields.items():
         key = f"{prefix}{name}"
         sub = _section_model(info.annotation)
-        if sub is not None and sub not in stop and not (info.json_schema_extra or {}).get(
+        own = sub is not None and any(issubclass(m, sub) for m in stop)
+        if sub is not None and not own and not (info.json_schema_extra or {}).get(
                 "expected"):
             opt = _is_union(_unwrap(info.annotation)[0])
             out.append((key, "a mapping" + (" or null" if opt else ""),

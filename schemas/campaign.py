@@ -15,7 +15,7 @@ from typing import Annotated, Any, Literal
 from pydantic import AfterValidator, Field, create_model, model_validator
 
 from ._base import Schema, fail
-from .scenario import Flare, GustComponents, GustModel, JSBSimOptions, Sim, plant_list
+from .scenario import Flare, GustComponents, GustModel, JSBSimKeys, Sim, plant_list
 
 MAX_RUNS = 1_000_000
 #: Dispersion keys in draw order (do not reorder: it changes every campaign's draws).
@@ -122,8 +122,8 @@ class CampaignController(Schema):
     flare: FlareOverride | None = Field(None, description="the design's flare law")
     glideslope: GlideslopeOverride | None = Field(None, description="the design's aim point")
     on_path: OnPath | None = Field(None, description="the design's commanded touchdown")
-    jsbsim: JSBSimOptions | None = Field(None, description="the design's own jsbsim: keys "
-                                         "(its thrust procedure), over the campaign's")
+    jsbsim: JSBSimKeys | None = Field(None, description="the design's own jsbsim: keys "
+                                      "(its thrust procedure), over the campaign's")
 
 
 def _distinct_names(cs: list) -> list:
@@ -156,8 +156,8 @@ class CampaignCommon(Schema):
     gust_model: GustModel | None = Field(None, description="override the base's gusts.model")
     gust_components: GustComponents | None = Field(None, description="override the base's "
                                                    "gusts.components")
-    jsbsim: JSBSimOptions | None = Field(None, description="override keys of the base's "
-                                         "jsbsim: options (the keys given)")
+    jsbsim: JSBSimKeys | None = Field(None, description="override keys of the base's "
+                                      "jsbsim: options (the keys given)")
     dispersions: Dispersions | None = Field(None, description="per key a distribution")
     on_path: OnPath | None = Field(None, description="place each run on its own glideslope")
     outputs: Outputs | None = Field(None, description="figures and report")

@@ -176,8 +176,9 @@ _SECTIONS = {"controller", "initial", "glideslope", "flare", "gusts", "wind", "s
              "outputs", "jsbsim", "compare", "checks"}
 
 
-class JSBSimOptions(Schema):
-    """The scenario's ``jsbsim:`` mapping (:mod:`harness.jsbsim.plant`)."""
+class JSBSimKeys(Schema):
+    """The ``jsbsim:`` keys, each checked alone: a campaign's or a controller's overrides,
+    which only the merged mapping (:class:`JSBSimOptions`) must make consistent."""
 
     dt_s: float | None = Field(None, gt=0.0, le=0.05, description="JSBSim integration step; "
                                "null: the aircraft file's, else 1/120 s")
@@ -227,6 +228,11 @@ class JSBSimOptions(Schema):
                                     "loaded CG before the trim")
     cg_delta_in: float = Field(0.0, ge=-40.0, le=40.0, description="CG shift aft before the "
                                "trim, a weightless couple")
+
+
+
+class JSBSimOptions(JSBSimKeys):
+    """The scenario's ``jsbsim:`` mapping (:mod:`harness.jsbsim.plant`)."""
 
     @model_validator(mode="after")
     def _flare_speed(self):

@@ -86,3 +86,27 @@ def test_a_designs_thrust_procedure_is_its_own_in_a_campaign():
     assert pid["flare_speed"] == "hold" and "flare_retard" not in pid
     assert best["retard_time_s"] == pid["retard_time_s"] == 6.0  # the campaign's, under both
     assert best["weight_delta_lbs"] == pid["weight_delta_lbs"]  # the same draw
+
+
+def test_a_campaign_checks_the_merged_jsbsim_keys_not_each_mapping_alone():
+    """The speed schedule's condition (``flare_retard: false``) may come from the campaign's
+    keys and the schedule from the controller's: the merge is what JSBSim flies, so the merge
+    is what is checked (each mapping alone used to be, and this campaign was refused)."""
+    import copy
+
+    from harness.campaign.spec import parse_campaign
+
+    f = REPO / "campaigns" / "designs_jsbsim_1000.yaml"
+    raw = yaml.safe_load(f.read_text())
+    raw["jsbsim"] = {"flare_retard": False}
+    (best,) = [c for c in raw["controllers"] if c["name"] == "dhp_best"]
+    best["jsbsim"] = {"flare_speed": "ground_effect", "lift_dump": "flare"}
+    camp = parse_campaign(copy.deepcopy(raw), file=str(f), base_dir=f.parent)
+    by = {c["name"]: c for c in camp.controllers}
+    flown = camp.scenario_for(0, by["dhp_best"], "jsbsim")[0]["jsbsim"]
+    assert flown["flare_retard"] is False and flown["flare_speed"] == "ground_effect"
+    raw.pop("jsbsim")  # now the merge holds the schedule with the retard: refused, one line
+    with pytest.raises(InputError) as e:
+        parse_campaign(copy.deepcopy(raw), file=str(f), base_dir=f.parent)
+    assert "controllers[2]" in e.value.key and "jsbsim.flare_speed" in e.value.key
+    assert "\n" not in str(e.value)

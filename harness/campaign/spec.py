@@ -447,6 +447,13 @@ def validate_up_front(camp: Campaign) -> None:
                                     scenario_file=file)
             hold_steps(ctrl, sc.resolved["sim"]["controller_period_s"], file)
             check_flare_law(ctrl, sc.resolved["flare"], file)
+            if "jsbsim" in camp.resolved["plants"]:
+                # each mapping's keys were checked alone; the one JSBSim flies is the merge
+                # (base, campaign, controller), which must also be consistent
+                from harness.jsbsim.plant import resolve_jsbsim_options
+
+                resolve_jsbsim_options(camp.scenario_for(0, c, "jsbsim", mine[0])[0]["jsbsim"],
+                                       scenario_file=file)
         except InputError as exc:
             raise InputError(file, f"controllers[{n}]: {exc.key}", exc.expected,
                              exc.found) from None
