@@ -230,7 +230,6 @@ class JSBSimKeys(Schema):
                                "trim, a weightless couple")
 
 
-
 class JSBSimOptions(JSBSimKeys):
     """The scenario's ``jsbsim:`` mapping (:mod:`harness.jsbsim.plant`)."""
 
