@@ -186,6 +186,10 @@ for phase, tau in (("flare", 3.0), ("always", 3.0), ("flare", 1.5), ("flare", 6.
         flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.0},
         glideslope={"aim_x_ft": round(aim_for(800.0, -1.0, 350.0), 1)},
         jsbsim=dict(GE_SPEED, lift_dump=phase, lift_dump_tau_s=tau))
+# and the PID (its own flare law and the plant's retard) with and without the same spoilers:
+# how much of the gain is the plant's system rather than the design
+add("r12_pid", type="pid")
+add("r12_pid_dump", type="pid", jsbsim={"lift_dump": "flare"})
 
 
 def campaign(cands: dict, runs: int, plants: list[str]):

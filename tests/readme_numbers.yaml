@@ -422,6 +422,12 @@ entries:
   - text: "| `r12_dump_flare_tau6`"
     command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r9_fa1_2_hdm1p0_ge
     slow: true
+  - text: "| `r12_pid` (the PID"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r12_pid r12_pid_dump
+    slow: true
+  - text: "| `r12_pid_dump`"
+    command: python scripts/tune_designs.py --runs 400 --plants jsbsim --only r12_pid r12_pid_dump
+    slow: true
   - text: "W20 25 ft/s, gust seed 11) lands on JSBSim at x 149 ft, -2.38 ft/s with the spoilers. Over"
     command: autoland run scenarios/dhp_best_lift_dump.yaml
     run: scenarios/dhp_best_lift_dump.yaml
