@@ -20,14 +20,16 @@ from typing import Any
 
 import numpy as np
 
+from harness.jsbsim.lift_dump import SPOILER_LIFT
+
 #: Throttle command at or below this is "at idle" (the autothrottle's idle is 0.0).
 IDLE_THROTTLE_NORM = 1e-3
 #: Throttle command at or above this is "at full thrust".
 MAX_THROTTLE_NORM = 1.0 - 1e-3
-#: Speedbrake position beyond this is "deployed": the 737 model's lift loss grows over 0..0.1
-#: and stays, so a deployment passes it at once, while the lift dump
-#: (:mod:`harness.jsbsim.lift_dump`) works inside it.
-SPEEDBRAKE_DEPLOYED_NORM = 0.1
+#: Speedbrake position beyond this is "deployed": the 737 model's lift loss grows over its
+#: spoiler lift span (0..0.1) and stays, so a deployment passes it at once, while the lift
+#: dump (:mod:`harness.jsbsim.lift_dump`) works inside it.
+SPEEDBRAKE_DEPLOYED_NORM = SPOILER_LIFT["737"][1]
 #: Airspeed deviations (ft/s) worth a note.
 NOTE_SPEED_FPS = 3.0
 #: Nose-up elevator travel left by the trim (deg) below which a run gets a note: in every
@@ -234,7 +236,8 @@ def _notes(f: dict[str, Any]) -> list[str]:
     if f.get("lift_dump_time_s"):
         notes.append(f"flight spoilers took off the gust's lift excess for "
                      f"{f['lift_dump_time_s']:.1f} s (largest position {f['lift_dump_max_norm']:.3f}"
-                     f" of the 0.1 lift span); the linear plant has no spoilers")
+                     f" of the {SPEEDBRAKE_DEPLOYED_NORM:g} lift span); the linear plant has "
+                     f"no spoilers")
     deficit = f["airspeed_max_deficit_fps"]
     if deficit >= NOTE_SPEED_FPS:
         notes.append(f"airspeed fell {deficit:.1f} ft/s below reference (t = "
