@@ -6,9 +6,11 @@ components, with the horizontal one only (``gust_components: u``) and with the v
 only (``w``). The kept component is the same series in each (``gusts.components``), so the
 three rows differ only in what was zeroed. Prints per controller, plant and component: window
 misses (with the 95 % Clopper-Pearson upper bound), the misses on hdot_TD, hdot_TD mean and
-standard deviation.
+standard deviation. ``--plant-defaults`` flies the controllers without their ``jsbsim:`` keys
+(the plant's flare retard, no spoilers): the campaign's ``dhp_best`` entry as it was at stop 17.
 
     python scripts/gust_components.py [--runs 300] [--plants jsbsim linear] [--only dhp_best]
+        [--plant-defaults]
 """
 
 from __future__ import annotations
@@ -41,6 +43,8 @@ def main(argv=None) -> int:
     ap.add_argument("--only", nargs="+", default=["dhp_best"])
     ap.add_argument("--workers", type=int, default=1)
     ap.add_argument("--out")
+    ap.add_argument("--plant-defaults", action="store_true",
+                    help="drop the controllers' jsbsim: keys (the plant's retard, no spoilers)")
     a = ap.parse_args(argv)
     out = Path(a.out) if a.out else Path(tempfile.mkdtemp(prefix="gust_components_"))
     base = yaml.safe_load(EVAL.read_text())
@@ -50,6 +54,9 @@ def main(argv=None) -> int:
         raw.update(name=f"gust_components_{comp}", runs=a.runs, plants=a.plants,
                    outputs={"plots": False, "report": False})
         raw["controllers"] = [c for c in raw["controllers"] if c["name"] in a.only]
+        if a.plant_defaults:
+            raw["controllers"] = [{k: v for k, v in c.items() if k != "jsbsim"}
+                                  for c in raw["controllers"]]
         if comp != "uw":
             raw["gust_components"] = comp
         camp = parse_campaign(raw, file=str(EVAL), base_dir=EVAL.parent)
@@ -64,7 +71,8 @@ def main(argv=None) -> int:
                                                     .get("hdot_td_fps", {}).get("pass", True)))
                 hd = np.array([r["touchdown"]["hdot_td_fps"] for r in rs if r["touchdown"]])
                 rows.append((name, pl, comp, len(rs), miss, hd_miss, hd))
-    print(f"{EVAL.name} seed {base['seed']}, run indices 0..{a.runs - 1}; records in {out}")
+    how = "without the controllers' jsbsim: keys" if a.plant_defaults else "as the file flies them"
+    print(f"{EVAL.name} seed {base['seed']}, run indices 0..{a.runs - 1}, {how}; records in {out}")
     print(f"{'controller':12s} {'plant':7s} {'gusts':5s} {'misses':>13s} {'95% upper':>9s} "
           f"{'on hdot':>7s} {'hdot mean':>9s} {'std':>5s}")
     for name, pl, comp, n, miss, hd_miss, hd in rows:

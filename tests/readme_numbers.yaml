@@ -669,13 +669,13 @@ entries:
   - text: "| `r8_fa1_2_hdm0p7`"
     command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_2_hdm0p7
     slow: true
-  - text: "  | 2.5 | 30/30 vs 30/30 |"
+  - text: "  | 2.5 | 100/100 vs 100/100 |"
     command: autoland envelope envelopes/dhp_best_le3deg.yaml
     slow: true
-  - text: "  | 2.75 | 30/30 vs 30/30 |"
+  - text: "  | 2.75 | 100/100 vs 100/100 |"
     command: autoland envelope envelopes/dhp_best_le3deg.yaml
     slow: true
-  - text: "  | 3 | 30/30 vs 30/30 |"
+  - text: "  | 3 | 100/100 vs 100/100 |"
     command: autoland envelope envelopes/dhp_best_le3deg.yaml
     slow: true
   # The JSBSim 737's idle thrust (issue 10, "What did not work: the speed-aware flare")
