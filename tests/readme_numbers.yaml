@@ -704,13 +704,22 @@ entries:
       - {key: thrust_lbf.0.3, printed: "4962", tol: 2}
       - {key: thrust_lbf.0.1, printed: "2248", tol: 2}
   # Which gust component drives dhp_best's misses (issue 10); 32 min
-  - text: "| both (the stop-17 evaluation, with the retard) | 85 (10.4 %) |"
+  - text: "| both (the stop-17 evaluation) | plant's retard | 85 (10.4 %) |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear --plant-defaults
+    slow: true
+  - text: "| horizontal `ug` only | plant's retard | 82 (10.1 %) |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear --plant-defaults
+    slow: true
+  - text: "| vertical `wg` only | plant's retard | **5 (1.2 %)** |"
+    command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear --plant-defaults
+    slow: true
+  - text: "| both (the stop-20 evaluation) | thrust schedule and spoilers | 33 (4.6 %) |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
-  - text: "| horizontal `ug` only | 82 (10.1 %) |"
+  - text: "| horizontal `ug` only | thrust schedule and spoilers | 28 (4.0 %) |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
-  - text: "| vertical `wg` only | **5 (1.2 %)** |"
+  - text: "| vertical `wg` only | thrust schedule and spoilers | 6 (1.3 %) |"
     command: python scripts/gust_components.py --runs 1000 --plants jsbsim linear
     slow: true
   - text: "JSBSim landings (upper bound 4.6 %; PID 56.4 %): the 5 % target met on both plants, no"
