@@ -226,6 +226,10 @@ class JSBSimKeys(Schema):
     h_max_ft: float = Field(3000.0, ge=10.0, le=60000.0, description="diverged above")
     weight_delta_lbs: float = Field(0.0, ge=-30000.0, le=40000.0, description="ballast at the "
                                     "loaded CG before the trim")
+    approach_speed: Literal["file", "weight"] = Field("file", description="trim airspeed: the "
+                                                      "aircraft file's V, or V sqrt(W / W_file) "
+                                                      "(the file's lift coefficient, as Vref "
+                                                      "scales with weight)")
     cg_delta_in: float = Field(0.0, ge=-40.0, le=40.0, description="CG shift aft before the "
                                "trim, a weightless couple")
 

@@ -6,6 +6,7 @@ the flare. The trim moves with the dispersed weight and CG (the plant trims ever
 own mass, as an autopilot would); the linear plant keeps the aircraft file's trim and limits.
 
     python scripts/elevator_authority.py                  # the travel at the dispersion's corners
+                                                          # (at the file's V and at V sqrt(W/W_file))
     python scripts/elevator_authority.py --records DIR    # misses by travel, a campaign's records
     python scripts/elevator_authority.py --envelope       # the travel on envelopes/dhp_best_cg.yaml
 
@@ -54,28 +55,34 @@ def nose_up_travel(scenario) -> dict:
     # the plant's own perturbation limits around its trim (the runs' findings use the same)
     return {"trim_deg": info["trim"]["elevator_deg"],
             "nose_up_travel_deg": -info["elevator_limits_deg"][0],
-            "file_travel_deg": ac.trim.elevator_deg - ac.elevator.min_deg}
+            "file_travel_deg": ac.trim.elevator_deg - ac.elevator.min_deg,
+            "trim_vt_fps": info["trim"]["vt_fps"], "trim_alpha_deg": info["trim"]["alpha_deg"]}
 
 
-def travel_at(weight_delta_lbs: float, cg_delta_in: float) -> dict:
+def travel_at(weight_delta_lbs: float, cg_delta_in: float, approach_speed: str = "file") -> dict:
     """:func:`nose_up_travel` at a mass, on the base scenario of ``envelopes/dhp_best_cg.yaml``
-    (the trim depends on the aircraft file and the mass only)."""
+    (the trim depends on the aircraft file, the mass and ``jsbsim.approach_speed`` only)."""
     import yaml
 
     base_file = ENVELOPE.parent / yaml.safe_load(ENVELOPE.read_text())["base_scenario"]
     base = yaml.safe_load(base_file.read_text())
     raw = dict(base, plant="jsbsim", jsbsim=dict(base.get("jsbsim") or {},
                                                  weight_delta_lbs=weight_delta_lbs,
-                                                 cg_delta_in=cg_delta_in))
+                                                 cg_delta_in=cg_delta_in,
+                                                 approach_speed=approach_speed))
     return nose_up_travel(parse_scenario(raw, file=str(base_file), base_dir=base_file.parent))
 
 
 def corners() -> dict:
     """The travel at the nominal mass and at the corners of the evaluation's mass dispersion
-    (weight +-8000 lbs, CG +-12 in, the limits of ``campaigns/designs_jsbsim_1000.yaml``)."""
-    return {tag: travel_at(w, cg) for tag, w, cg in (
-        ("nominal", 0.0, 0.0), ("heavy_forward", 8000.0, -12.0), ("heavy_aft", 8000.0, 12.0),
-        ("light_forward", -8000.0, -12.0), ("light_aft", -8000.0, 12.0))}
+    (weight +-8000 lbs, CG +-12 in, the limits of ``campaigns/designs_jsbsim_1000.yaml``), and
+    at the file's weight with the CG 12 in forward; each trimmed at the file's airspeed and,
+    under ``weight_speed``, at the weight-scheduled one (``jsbsim.approach_speed: weight``)."""
+    return {tag: dict(travel_at(w, cg), weight_speed=travel_at(w, cg, "weight"))
+            for tag, w, cg in (
+                ("nominal", 0.0, 0.0), ("heavy_forward", 8000.0, -12.0),
+                ("heavy_aft", 8000.0, 12.0), ("light_forward", -8000.0, -12.0),
+                ("light_aft", -8000.0, 12.0), ("file_weight_forward", 0.0, -12.0))}
 
 
 def envelope_grid() -> dict:
@@ -124,10 +131,15 @@ def main(argv=None) -> int:
             print(f"{w:8s}" + "".join(f"{row[c]:8.2f}" for c in cgs))
         return 0
     if a.records is None:
-        print(f"{'mass':14s} {'trim deg':>8s} {'nose-up travel deg':>18s}")
+        print(f"{'':19s} {'at the file V':>27s}   {'at V sqrt(W/W_file)':>36s}")
+        print(f"{'mass':19s} {'trim deg':>8s} {'travel deg':>10s} {'alpha':>7s}   "
+              f"{'V ft/s':>7s} {'trim deg':>8s} {'travel deg':>10s} {'alpha':>7s}")
         c = corners()
         for tag, t in c.items():
-            print(f"{tag:14s} {t['trim_deg']:8.2f} {t['nose_up_travel_deg']:18.2f}")
+            w = t["weight_speed"]
+            print(f"{tag:19s} {t['trim_deg']:8.2f} {t['nose_up_travel_deg']:10.2f} "
+                  f"{t['trim_alpha_deg']:7.2f}   {w['trim_vt_fps']:7.1f} {w['trim_deg']:8.2f} "
+                  f"{w['nose_up_travel_deg']:10.2f} {w['trim_alpha_deg']:7.2f}")
         print(f"aircraft file (the linear plant's limit): "
               f"{c['nominal']['file_travel_deg']:.2f} deg")
         return 0

@@ -46,7 +46,10 @@ Frames, references and signs (the contract is :mod:`linear_model.signals`):
   ``k_ge V^2``, stays at its trim value, as the linear design model assumes);
   speedbrake per :class:`harness.jsbsim.autothrottle.Speedbrake`; with ``lift_dump`` the same
   surface also takes off the airspeed gust's lift excess (:mod:`harness.jsbsim.lift_dump`),
-  the plant commanding the larger of the two.
+  the plant commanding the larger of the two. ``V_ref`` is the trim airspeed: the aircraft
+  file's ``V`` or, with ``approach_speed: weight`` and a weight dispersion,
+  ``V sqrt(W / W_file)`` (the file's lift coefficient at the dispersed weight, as a crew's
+  ``V_ref`` scales with landing weight).
 * **Touchdown** is the first step with a main-gear unit's ``WOW`` (units classified by
   :func:`harness.jsbsim.touchdown.classify_gear`); the runner keeps calling :meth:`advance`
   for the rollout, during which bounces and gear loads are recorded
@@ -57,6 +60,7 @@ Frames, references and signs (the contract is :mod:`linear_model.signals`):
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Any
 
@@ -240,9 +244,16 @@ class JSBSimPlant:
     def _trim(self, h_cg_ft: float) -> None:
         """Trim at the condition (at ``h_cg_ft`` with ``trim_height: initial``) and take the
         perturbation reference (``alpha0``, ``theta0``, ``V``, throttle) from the trimmed state."""
-        fdm = self.fdm
-        h_trim = h_cg_ft if self.options["trim_height"] == "initial" else None
-        self.trim_result = fdm_mod.trim(fdm, self.aircraft.condition, h_agl_ft=h_trim)
+        fdm, o = self.fdm, self.options
+        h_trim = h_cg_ft if o["trim_height"] == "initial" else None
+        cond = self.aircraft.condition
+        if o["approach_speed"] == "weight" and o["weight_delta_lbs"]:
+            # the file's lift coefficient at the dispersed weight: V_ref ~ sqrt(W), as the
+            # stall speed it is a multiple of (the weight is the ballasted one, after run_ic)
+            w = fdm["inertia/weight-lbs"]
+            cond = dataclasses.replace(
+                cond, vt_fps=cond.vt_fps * math.sqrt(w / (w - o["weight_delta_lbs"])))
+        self.trim_result = fdm_mod.trim(fdm, cond, h_agl_ft=h_trim)
         self.weight_lbs, self.cg_x_in = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
         # Reference from the trimmed state itself, so that zero perturbation maps to zero.
         self.alpha0_deg = math.atan2(fdm["velocities/w-fps"], fdm["velocities/u-fps"]) * R2D
