@@ -799,30 +799,53 @@ entries:
       - {key: nominal.trim_deg, printed: "-6.85"}
       - {key: nominal.nose_up_travel_deg, printed: "10.34"}
       - {key: nominal.file_travel_deg, printed: "10.34"}
+      - {key: nominal.weight_speed.trim_vt_fps, printed: "235.6"}
   - text: "| +8000 lbs, CG 12 in forward | -15.06 | 2.13 |"
     command: python scripts/elevator_authority.py
     call: elevator_authority:corners
     numbers:
       - {key: heavy_forward.trim_deg, printed: "-15.06"}
       - {key: heavy_forward.nose_up_travel_deg, printed: "2.13"}
+      - {key: heavy_forward.weight_speed.trim_vt_fps, printed: "244.2"}
+      - {key: heavy_forward.weight_speed.trim_deg, printed: "-12.88"}
+      - {key: heavy_forward.weight_speed.nose_up_travel_deg, printed: "4.31"}
   - text: "| -8000 lbs, CG 12 in forward | -10.66 | 6.53 |"
     command: python scripts/elevator_authority.py
     call: elevator_authority:corners
     numbers:
       - {key: light_forward.trim_deg, printed: "-10.66"}
       - {key: light_forward.nose_up_travel_deg, printed: "6.53"}
+      - {key: light_forward.weight_speed.trim_vt_fps, printed: "226.6"}
+      - {key: light_forward.weight_speed.trim_deg, printed: "-12.77"}
+      - {key: light_forward.weight_speed.nose_up_travel_deg, printed: "4.42"}
   - text: "| +8000 lbs, CG 12 in aft | -2.22 | 14.97 |"
     command: python scripts/elevator_authority.py
     call: elevator_authority:corners
     numbers:
       - {key: heavy_aft.trim_deg, printed: "-2.22"}
       - {key: heavy_aft.nose_up_travel_deg, printed: "14.97"}
+      - {key: heavy_aft.weight_speed.trim_deg, printed: "-0.88"}
+      - {key: heavy_aft.weight_speed.nose_up_travel_deg, printed: "16.31"}
   - text: "| -8000 lbs, CG 12 in aft | 0.42 | 17.61 |"
     command: python scripts/elevator_authority.py
     call: elevator_authority:corners
     numbers:
       - {key: light_aft.trim_deg, printed: "0.42"}
       - {key: light_aft.nose_up_travel_deg, printed: "17.61"}
+      - {key: light_aft.weight_speed.trim_deg, printed: "-0.85"}
+      - {key: light_aft.weight_speed.nose_up_travel_deg, printed: "16.34"}
+  - text: "| the file's weight, CG 12 in forward | -12.83 | 4.36 | 235.6 | -12.83 | 4.36 |"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: file_weight_forward.trim_deg, printed: "-12.83"}
+      - {key: file_weight_forward.nose_up_travel_deg, printed: "4.36"}
+      - {key: file_weight_forward.weight_speed.trim_vt_fps, printed: "235.6"}
+  - text: "note saying so. Every draw is trimmed at the file's airspeed V = 235.6 ft/s, whatever its"
+    command: python scripts/elevator_authority.py
+    call: elevator_authority:corners
+    numbers:
+      - {key: heavy_forward.trim_vt_fps, printed: "235.6"}
   - text: "| < 5 | 18 |"
     command: python scripts/elevator_authority.py --records DIR
     slow: true
