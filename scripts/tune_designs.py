@@ -191,6 +191,17 @@ for phase, tau in (("flare", 3.0), ("always", 3.0), ("flare", 1.5), ("flare", 6.
 add("r12_pid", type="pid")
 add("r12_pid_dump", type="pid", jsbsim={"lift_dump": "flare"})
 
+# round 13 (stop 21; the mass-axis envelope: at +8000 lbs, 12 in forward the trim at the file's
+# V leaves 2.13 deg of nose-up travel and no design lands even in calm air): the approach
+# speed scheduled with the weight, V sqrt(W / W_file) (jsbsim.approach_speed), for the chosen
+# round-12 design and for the PID with and without the spoilers
+add("r13_best_vref", type="lqr", params=dict(R6, flare_weights={"a1": 2.0}),
+    flare={"h_f_ft": None, "tau_x_ft": 800.0, "hdot_td_fps": -1.0},
+    glideslope={"aim_x_ft": round(aim_for(800.0, -1.0, 350.0), 1)},
+    jsbsim=dict(GE_SPEED, lift_dump="flare", approach_speed="weight"))
+add("r13_pid_vref", type="pid", jsbsim={"approach_speed": "weight"})
+add("r13_pid_dump_vref", type="pid", jsbsim={"lift_dump": "flare", "approach_speed": "weight"})
+
 
 def campaign(cands: dict, runs: int, plants: list[str]):
     raw = yaml.safe_load(EVAL.read_text())
