@@ -669,6 +669,18 @@ entries:
   - text: "| `r8_fa1_2_hdm0p7`"
     command: python scripts/tune_designs.py --runs 150 --plants jsbsim linear --workers 1 --only r8_fa1_2_hdm0p7
     slow: true
+  - text: "| +8000 lbs | the file's V | 0 / 0 / 0 / 1 | 0 / 10 / 9 / 9 |"
+    command: autoland envelope envelopes/dhp_best_cg_approach_speed.yaml
+    slow: true
+  - text: "| +8000 lbs | V sqrt(W / W_file), 244.2 ft/s | 30 / 29 / 24 / 17 | 30 / 23 / 16 / 11 |"
+    command: autoland envelope envelopes/dhp_best_cg_approach_speed.yaml
+    slow: true
+  - text: "| -8000 lbs | the file's V | 30 / 30 / 29 / 22 | 30 / 20 / 13 / 10 |"
+    command: autoland envelope envelopes/dhp_best_cg_approach_speed.yaml
+    slow: true
+  - text: "| -8000 lbs | V sqrt(W / W_file), 226.6 ft/s | 30 / 30 / 23 / 12 | 30 / 20 / 16 / 10 |"
+    command: autoland envelope envelopes/dhp_best_cg_approach_speed.yaml
+    slow: true
   - text: "  | 2.5 | 100/100 vs 100/100 |"
     command: autoland envelope envelopes/dhp_best_le3deg.yaml
     slow: true
