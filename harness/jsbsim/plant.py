@@ -250,9 +250,9 @@ class JSBSimPlant:
         if o["approach_speed"] == "weight" and o["weight_delta_lbs"]:
             # the file's lift coefficient at the dispersed weight: V_ref ~ sqrt(W), as the
             # stall speed it is a multiple of (the weight is the ballasted one, after run_ic)
-            w = fdm["inertia/weight-lbs"]
+            w_lbs = fdm["inertia/weight-lbs"]
             cond = dataclasses.replace(
-                cond, vt_fps=cond.vt_fps * math.sqrt(w / (w - o["weight_delta_lbs"])))
+                cond, vt_fps=cond.vt_fps * math.sqrt(w_lbs / (w_lbs - o["weight_delta_lbs"])))
         self.trim_result = fdm_mod.trim(fdm, cond, h_agl_ft=h_trim)
         self.weight_lbs, self.cg_x_in = fdm["inertia/weight-lbs"], fdm["inertia/cg-x-in"]
         # Reference from the trimmed state itself, so that zero perturbation maps to zero.
