@@ -2,7 +2,9 @@
 # The heavy, forward-CG cells of envelopes/dhp_best_cg.yaml (+8000 lbs, CG 12 and 8 in
 # forward, calm and W20 20 ft/s, 30 seeds, the same seed and in-cell draws: run i of a cell is
 # run i of the same cell there), dhp_best frozen against the campaign's dhp_adaptive
-# (campaigns/adaptive_vs_frozen_best_jsbsim.yaml, the same parameters).
+# (campaigns/adaptive_vs_frozen_best_jsbsim.yaml, the same parameters). Stop 21: each cell
+# also at the weight-scheduled approach speed (jsbsim.approach_speed: weight, V sqrt(W/W_file)),
+# which gives the trim back the nose-up travel; the file-speed cells are unchanged.
 #   nice -n 5 autoland envelope envelopes/adaptive_mass_corner.yaml --workers 2 --out DIR
 name: adaptive_mass_corner
 description: dhp_best frozen vs adaptive at the heavy forward-CG corner, linear vs JSBSim.
@@ -12,6 +14,7 @@ seeds: 30
 plants: [linear, jsbsim]
 on_path: {x_td_cmd_ft: 350.0}
 axes:
+  jsbsim.approach_speed: [file, weight]
   weight_delta_lbs: [8000.0]
   cg_delta_in: [-12.0, -8.0]
   w20_fps: [0.0, 20.0]
