@@ -19,6 +19,13 @@ controllers:
   - name: dhp_adaptive_model
     type: dhp_adaptive
     params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01}
+  # The same with the measured airspeed as a model input (stop 22): H starts at the
+  # airframe's own Zu, Mu column, so the flare's airspeed bleed enters the model targets
+  # through the airspeed, not through the gust-laden increments; the linear plant measures
+  # no airspeed and flies it exactly as dhp_adaptive_model (README "Online adaptation").
+  - name: dhp_adaptive_speed
+    type: dhp_adaptive
+    params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01, speed_input: true}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}

@@ -190,3 +190,10 @@ def model_for_aircraft(ac, *, keep_speed: bool = False) -> LongitudinalModel:
     return LongitudinalModel.from_derivatives(ac.derivatives, v_fps=ac.condition.vt_fps,
                                               gamma0_deg=ac.trim.gamma_deg,
                                               keep_speed=keep_speed)
+
+
+def speed_rates(ac) -> np.ndarray:
+    """``(dalpha_dot, q_dot, dtheta_dot)`` per ft/s of airspeed deviation from V (deg/s,
+    deg/s^2, deg/s): the ``u`` column of the 6-state model of :func:`model_for_aircraft`
+    (``Zu``, ``Mu``), the one the paper's 5-state model drops by holding the speed at V."""
+    return model_for_aircraft(ac, keep_speed=True).A[1:4, 0].copy()

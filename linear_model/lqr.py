@@ -221,15 +221,58 @@ def glideslope_problem(model: LongitudinalModel, dt_s: float,
                        weights: tuple[float, float, float] = (A1, A2, A3),
                        rate_weight: float | None = None) -> LQProblem:
     """Glideslope mode in ``z = [dalpha, q, theta_e, e]`` (independent of gamma)."""
+    Ac, c = _mode_dynamics(model, None)
+    return _problem(Ac, _input(model.B[:3, 0], 4), c, 3, GS_STATES, dt_s, weights,
+                    rate_weight)
+
+
+def _mode_dynamics(model: LongitudinalModel, tau_x_ft: float | None
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Continuous ``A`` of the glideslope (``tau_x_ft`` None) or flare error coordinates and
+    the ``e_dot`` row ``c``."""
     _check_model(model)
     kh = k_h(model)
-    Ac = np.zeros((4, 4))
+    if tau_x_ft is None:
+        c = np.array([-kh, 0.0, kh, 0.0])
+    else:
+        if abs(model.gamma0_deg) > 1e-9:
+            raise ValueError("flare problem needs a level trim (gamma0 = 0)")
+        c = np.array([-kh, 0.0, kh, 0.0, -1.0])
+    Ac = np.zeros((len(c), len(c)))
     Ac[:3, :3] = _attitude(model)
-    c = np.array([-kh, 0.0, kh, 0.0])
     Ac[3] = c
-    Bc = np.zeros((4, 1))
-    Bc[:3] = model.B[:3]
-    return _problem(Ac, Bc, c, 3, GS_STATES, dt_s, weights, rate_weight)
+    if tau_x_ft is not None:
+        Ac[4, 4] = -model.v_fps / tau_x_ft
+    return Ac, c
+
+
+def _input(rates: np.ndarray, n: int) -> np.ndarray:
+    Bc = np.zeros((n, 1))
+    Bc[:3, 0] = rates
+    return Bc
+
+
+def input_column(model: LongitudinalModel, dt_s: float, rates: np.ndarray,
+                 tau_x_ft: float | None = None) -> np.ndarray:
+    """The discrete (zero-order hold) column of an extra input in a mode's error coordinates.
+
+    Parameters
+    ----------
+    rates : ndarray
+        ``(dalpha_dot, q_dot, dtheta_dot)`` per unit of the input (deg/s, deg/s^2, deg/s),
+        the continuous column it adds to the model's attitude rows (the elevator's is
+        ``model.B[:3]``).
+    tau_x_ft : float or None
+        None for the glideslope coordinates of :func:`glideslope_problem`, else the flare's
+        (:func:`flare_problem`).
+
+    Returns
+    -------
+    ndarray
+        ``(n, 1)``: the state change over ``dt_s`` per unit of the input held over it.
+    """
+    Ac, c = _mode_dynamics(model, tau_x_ft)
+    return _discretize(Ac, _input(np.asarray(rates, float), len(c)), dt_s)[1]
 
 
 def flare_tau_ft(model: LongitudinalModel, gamma_deg: float, h_f_ft: float = 50.0,
@@ -249,18 +292,9 @@ def flare_problem(model: LongitudinalModel, dt_s: float, tau_x_ft: float,
     (``g0 = 0`` enforced by the level-trim check). ``r`` is uncontrollable but stable, so the
     problem is stabilisable and the Riccati solution exists.
     """
-    _check_model(model)
-    if abs(model.gamma0_deg) > 1e-9:
-        raise ValueError("flare problem needs a level trim (gamma0 = 0)")
-    kh = k_h(model)
-    Ac = np.zeros((5, 5))
-    Ac[:3, :3] = _attitude(model)
-    c = np.array([-kh, 0.0, kh, 0.0, -1.0])
-    Ac[3] = c
-    Ac[4, 4] = -model.v_fps / tau_x_ft
-    Bc = np.zeros((5, 1))
-    Bc[:3] = model.B[:3]
-    return _problem(Ac, Bc, c, 3, FLARE_STATES, dt_s, weights, rate_weight)
+    Ac, c = _mode_dynamics(model, tau_x_ft)
+    return _problem(Ac, _input(model.B[:3, 0], 5), c, 3, FLARE_STATES, dt_s, weights,
+                    rate_weight)
 
 
 SPEED_FLARE_STATES = ("u_fps", "dalpha_deg", "q_dps", "dtheta_deg", "e_ft", "r_fps",

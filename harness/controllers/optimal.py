@@ -47,7 +47,7 @@ from linear_model.dhp.checkpoint import META, TENSORS, load, sha256_file
 from linear_model.commands import FLARE_LAW_KEYS
 from linear_model.paths import resolve_path
 from linear_model.dhp.controller import DHPController
-from linear_model.dynamics import model_for_aircraft
+from linear_model.dynamics import model_for_aircraft, speed_rates
 from linear_model.lqr import LQRController, Retard, retard_for
 from linear_model.signals import Controller
 from linear_model.validation import InputError
@@ -191,7 +191,8 @@ def build_dhp_adaptive(params: dict, *, aircraft: Aircraft, scenario_file: str) 
                                  flare_weights=None if not fw else (fw["a1"], fw["a2"], fw["a3"]),
                                  scales={m: meta["state_scaling"][m]
                                          for m in ("glideslope", "flare")},
-                                 max_rate_dps=p.max_rate_dps)
+                                 max_rate_dps=p.max_rate_dps,
+                                 speed_rates=speed_rates(aircraft))
     # The starting design's flare law is the adaptive controller's too.
     for k in ("flare_law", "flare_law_source", "allow_flare_mismatch"):
         setattr(ctrl, k, getattr(base, k))

@@ -36,6 +36,15 @@ Measured on the linear plant (``benchmarks/diagnose_adaptive.py``): at the desig
 in calm air both leave the touchdown where it is; in gusts only ``model`` with a stiff RLS
 prior does.
 
+``speed_input`` (a plant that measures the airspeed ``V_a``; nothing changes on one that does
+not): the model takes the airspeed's deviation ``v = (V_a - V)/SPEED_SCALE_FPS`` as an input,
+``dz_k = F dz_{k-1} + G du_{k-1} + H dv_{k-1}``, with ``H`` initialised at the airframe's own
+speed column (``Zu``, ``Mu``: :func:`linear_model.dynamics.speed_rates`, discretised in the
+mode's coordinates by :func:`linear_model.lqr.input_column`), which the design model drops by
+holding the speed at ``V``; the ``model`` targets become ``F z + G u + H v``. The airspeed
+the JSBSim 737 loses in the flare (and what the horizontal gust adds or takes) then enters
+the targets through a measured input, not through the gust-laden state increments.
+
 A sample whose command the elevator limits clipped updates the model (with the clipped
 increment) but not the networks: the action that flew was not the network's.
 
@@ -90,11 +99,12 @@ import numpy as np
 from schemas.controllers import ADAPTIVE_OPTIONS, AdaptiveParams
 
 from ..dynamics import LongitudinalModel
-from ..lqr import error_state, flare_problem, glideslope_problem, limit_rate
+from ..lqr import error_state, flare_problem, glideslope_problem, input_column, limit_rate
 from ..signals import FLARE, Observation
 from .problems import FLARE_SCALE, GS_SCALE, U_SCALE, gamma_feature
 
 ON, FROZEN, FALLBACK = 0, 1, 2
+SPEED_SCALE_FPS = 10.0  # speed_input: the airspeed deviation's scale in the model (ft/s)
 STATE_NAMES = {ON: "on", FROZEN: "frozen", FALLBACK: "fallback"}
 
 #: Defaults of the ``dhp_adaptive`` options (README "Online adaptation"; meaning and bounds:
@@ -212,15 +222,16 @@ class RLSModel:
     """
 
     def __init__(self, F0: np.ndarray, G0: np.ndarray, *, forgetting: float, p0: float,
-                 max_step: float = math.inf):
+                 max_step: float = math.inf, H0: np.ndarray | None = None):
         self.n, self.m = F0.shape[0], G0.shape[1]
-        self.theta0 = np.vstack([F0.T, G0.T]).astype(np.float64)
+        blocks = [F0.T, G0.T] + ([] if H0 is None else [H0.T])
+        self.theta0 = np.vstack(blocks).astype(np.float64)
         self.forgetting, self.p0, self.max_step = float(forgetting), float(p0), float(max_step)
         self.reset()
 
     def reset(self) -> None:
         self.theta = self.theta0.copy()
-        self.P = self.p0 * np.eye(self.n + self.m)
+        self.P = self.p0 * np.eye(self.theta0.shape[0])
         self.updates = 0
 
     @property
@@ -229,15 +240,21 @@ class RLSModel:
 
     @property
     def G(self) -> np.ndarray:
-        return self.theta[self.n:].T
+        return self.theta[self.n:self.n + self.m].T
 
-    def update(self, dz_prev: np.ndarray, du_prev: np.ndarray, dz: np.ndarray) -> float:
-        """One RLS step with regressor ``[dz_prev, du_prev]`` and target ``dz``.
+    @property
+    def H(self) -> np.ndarray | None:
+        """The exogenous inputs' columns (``speed_input``), None without them."""
+        return self.theta[self.n + self.m:].T if self.theta.shape[0] > self.n + self.m else None
+
+    def update(self, dz_prev: np.ndarray, du_prev: np.ndarray, dz: np.ndarray,
+               dv_prev: np.ndarray | None = None) -> float:
+        """One RLS step with regressor ``[dz_prev, du_prev(, dv_prev)]`` and target ``dz``.
 
         Returns the innovation ratio ``||dz - dz_pred|| / (||dz_pred|| + 1e-3)`` of the model
         before the step (how badly it predicted this increment).
         """
-        phi = np.concatenate([dz_prev, du_prev])
+        phi = np.concatenate([dz_prev, du_prev] + ([] if dv_prev is None else [dv_prev]))
         pred = phi @ self.theta
         ratio = float(np.linalg.norm(dz - pred) / (np.linalg.norm(pred) + 1e-3))
         Pphi = self.P @ phi
@@ -336,6 +353,10 @@ class AdaptiveDHPController:
     max_rate_dps : float or None
         Elevator command rate limit (deg/s, :func:`linear_model.lqr.limit_rate`), as for
         ``dhp``; a rate-limited sample counts as saturated.
+    speed_rates : ndarray or None
+        ``(dalpha_dot, q_dot, dtheta_dot)`` per ft/s of airspeed (deg/s, deg/s^2, deg/s): the
+        airframe's ``Zu``, ``Mu`` column, which the design model (speed held at V) drops.
+        Required by the ``speed_input`` option: the identified model's initial ``H``.
     """
 
     name = "dhp_adaptive"
@@ -349,8 +370,10 @@ class AdaptiveDHPController:
                  de_limits_deg: tuple[float, float] = (-math.inf, math.inf),
                  rate_weight: float | None = None,
                  flare_weights: tuple[float, float, float] | None = None,
-                 scales: dict | None = None, max_rate_dps: float | None = None):
+                 scales: dict | None = None, max_rate_dps: float | None = None,
+                 speed_rates: np.ndarray | None = None):
         self.model, self.period_s = model, float(period_s)
+        self.speed_rates = None if speed_rates is None else np.asarray(speed_rates, float)
         self.us_lo, self.us_hi = (float(v) / U_SCALE for v in de_limits_deg)
         self.weights, self.with_gamma = tuple(weights), with_gamma
         self.flare_weights = tuple(flare_weights) if flare_weights else self.weights
@@ -374,7 +397,8 @@ class AdaptiveDHPController:
                 float(p.R[0, 0]) * U_SCALE ** 2)
 
     def _design(self, mode: str, tau_x_ft: float | None) -> tuple:
-        """``(A, B)`` of the plant part and ``(Q, R)`` of the network's problem, scaled."""
+        """``(A, B)`` of the plant part, ``(Q, R)`` of the network's problem and the speed
+        column ``H`` (None without ``speed_rates``), scaled."""
         s = self.scales[mode]
         n = len(s) - self.incremental
 
@@ -386,15 +410,20 @@ class AdaptiveDHPController:
         A, B, Q, R = self._scaled(prob(None), s[:n])
         if self.incremental:  # the networks' utility: the rate-augmented problem's
             _, _, Q, R = self._scaled(prob(self.rate_weight), s)
-        return A, B, Q, R
+        H = None  # speed_input: the airframe's speed column, per SPEED_SCALE_FPS, scaled
+        if self.speed_rates is not None:
+            H = input_column(self.model, self.period_s, self.speed_rates,
+                             None if mode == "glideslope" else tau_x_ft)
+            H = H / s[:n, None] * SPEED_SCALE_FPS
+        return A, B, Q, R, H
 
     def _new_mode(self, mode: str, lq) -> _Mode:
         action, critic, out_scale = self._nets[mode]
-        A, B, Q, R = lq
+        A, B, Q, R, H = lq
         o = self.opt
         m = _Mode(action.copy(), critic.copy(), out_scale, self.scales[mode], B, Q, R,
                   RLSModel(A, B, forgetting=o["forgetting"], p0=o["rls_p0"],
-                           max_step=o["max_model_step"]))
+                           max_step=o["max_model_step"], H0=H if self._speed else None))
         m.action0, m.critic0 = action, critic
         m.mask_a = action.layer_mask(o["adapt_action"])
         m.mask_c = critic.layer_mask(o["adapt_critic"])
@@ -408,6 +437,7 @@ class AdaptiveDHPController:
         self._extras = (float(ON),) + (0.0,) * (len(self.extra_columns) - 1)
         self._segment = None
         self._held_s = 0.0  # the elevator commanded last sample, scaled (dE / U_SCALE)
+        self._speed = None  # speed_input on a plant that measures airspeed (first call)
 
     def _mode(self, obs: Observation) -> tuple[str, _Mode]:
         if obs.cmd.mode != FLARE:
@@ -475,7 +505,7 @@ class AdaptiveDHPController:
         p = m.prev
         n, o = len(za), self.opt
         if "dz" in p:
-            ratio = m.rls.update(p["dz"], p["du"], zp - p["zp"])
+            ratio = m.rls.update(p["dz"], p["du"], zp - p["zp"], p.get("dv"))
             m.surprises = m.surprises + 1 if ratio > self.opt["innovation_bound"] else 0
         if p["saturated"]:  # the action was not what flew: its DHP targets do not apply
             return
@@ -487,6 +517,8 @@ class AdaptiveDHPController:
         ua, hsa = m.action.forward(xa)
         if o["next_state"] == "model":  # the identified model's transition, no disturbance
             zn = F @ p["za"] + G[:, 0] * p["ua"]
+            if self._speed:  # the identified effect of the measured airspeed
+                zn[:len(zp)] += m.rls.H[:, 0] * p["v"]
             xp = self._inp(zn, p["gamma"])
         else:
             zn, xp = za, x
@@ -520,6 +552,10 @@ class AdaptiveDHPController:
         self.updates += 1
 
     def __call__(self, obs: Observation, dt_s: float) -> float:
+        if self._speed is None:
+            self._speed = bool(self.opt["speed_input"]) and obs.airspeed_fps is not None
+            if self._speed and self.speed_rates is None:
+                raise ValueError("speed_input needs the airframe's speed_rates")
         name, m = self._mode(obs)
         s = m.scale
         zp = error_state(obs, self.model) / s[:len(s) - self.incremental]
@@ -548,9 +584,12 @@ class AdaptiveDHPController:
         self._held_s = flown
         p = m.prev
         applied = min(max(flown, self.us_lo), self.us_hi)  # what the surface flies
+        v = (obs.airspeed_fps - self.model.v_fps) / SPEED_SCALE_FPS if self._speed else None
         if "zp" in p:
             m.prev = {"dz": zp - p["zp"], "du": np.array([applied - p["us"]])}
-        m.prev.update(zp=zp, za=za, us=applied, ua=us, x=x, gamma=gamma,
+            if self._speed:
+                m.prev["dv"] = np.array([v - p["v"]])
+        m.prev.update(v=v, zp=zp, za=za, us=applied, ua=us, x=x, gamma=gamma,
                       saturated=applied != cmd)
         self._log(m, net, hs, s, us - float(m.action0.forward(x)[0][0]))
         return flown * U_SCALE
