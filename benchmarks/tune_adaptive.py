@@ -52,6 +52,10 @@ CANDIDATES = {
     "p0_0p01_lr_0p02": {"rls_p0": 0.01, "lr_critic": 0.02, "lr_action": 0.02},
     "lr_0p02": {"lr_critic": 0.02, "lr_action": 0.02},
     "p0_0p1_lr_0p02": {"rls_p0": 0.1, "lr_critic": 0.02, "lr_action": 0.02},
+    # Round 4 (stop 22): dhp_adaptive_model with the airspeed as a model input
+    "model_p0_0p01_speed": {"next_state": "model", "rls_p0": 0.01, "speed_input": True},
+    "model_p0_0p01_speed_lr_0p05": {"next_state": "model", "rls_p0": 0.01,
+                                    "speed_input": True, "lr_critic": 0.05, "lr_action": 0.05},
     # Round 3, dhp_best (incremental, 0.05 s; the campaign's base forgetting 0.999, rls_p0 0.1,
     # every candidate names its lr: the campaign's dhp_adaptive has the chosen lr 0.2;
     # normalised step rule: lr is the fraction of the critic error and of the action's Newton
@@ -69,6 +73,19 @@ CANDIDATES = {
     "best_lr_0p5": {"lr_critic": 0.5, "lr_action": 0.5},
     "best_lr_1p0": {"lr_critic": 1.0, "lr_action": 1.0},
     "best_critic_1p0_action_0p2": {"lr_critic": 1.0, "lr_action": 0.2},
+    # Round 4 (stop 22), campaigns/adaptive_vs_frozen_best_stock_jsbsim.yaml (the stock
+    # plant's retard, no procedures): the airspeed as a model input, model targets
+    # (the rule: the smallest lr whose sink-rate gap ratio is at most 0.5).
+    "best_speed_lr_0p05": {"next_state": "model", "speed_input": True,
+                           "lr_critic": 0.05, "lr_action": 0.05},
+    "best_speed_lr_0p1": {"next_state": "model", "speed_input": True,
+                          "lr_critic": 0.1, "lr_action": 0.1},
+    "best_speed_lr_0p15": {"next_state": "model", "speed_input": True,
+                           "lr_critic": 0.15, "lr_action": 0.15},
+    "best_speed_lr_0p2": {"next_state": "model", "speed_input": True,
+                          "lr_critic": 0.2, "lr_action": 0.2},
+    "best_speed_lr_0p3": {"next_state": "model", "speed_input": True,
+                          "lr_critic": 0.3, "lr_action": 0.3},
 }
 
 

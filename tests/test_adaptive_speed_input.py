@@ -54,9 +54,14 @@ def _fig5(repo_root, params, w20_fps):
                              controller=ctrl)
 
 
-def test_the_linear_plant_flies_speed_input_bit_identically(repo_root):
-    a = run(_fig5(repo_root, MODEL, 25.0), "linear")
-    b = run(_fig5(repo_root, dict(MODEL, speed_input=True), 25.0), "linear")
+@pytest.mark.parametrize("scenario", ["adaptive_fig5_gust", "adaptive_best_gust"],
+                         ids=["paper_1s", "incremental_dhp_best"])
+def test_the_linear_plant_flies_speed_input_bit_identically(repo_root, scenario):
+    sc = load_scenario(repo_root / f"scenarios/{scenario}.yaml")
+    ctrl = sc.resolved["controller"]
+    params = dict(ctrl["params"], next_state="model")
+    a, b = (run(sc.with_overrides(controller=dict(ctrl, params=p)), "linear")
+            for p in (params, dict(params, speed_input=True)))
     assert a.summary["adapt_updates"] > 10
     assert csv_text(a.columns, a.rows) == csv_text(b.columns, b.rows)
 
