@@ -24,12 +24,12 @@ controllers:
     glideslope: {aim_x_ft: -861.7}
   # forgetting 0.999, rls_p0 0.1: as adaptive_vs_frozen_best_jsbsim's (why: there).
   # next_state model keeps the gusts out of the targets; speed_input puts the airspeed's
-  # effect back in through the measured airspeed. lr 0.2: the smallest candidate of the
+  # effect back in through the measured airspeed. lr 0.15: the smallest candidate of the
   # sweep whose tuning-draw sink-rate gap ratio is at most 0.5 (README).
   - name: dhp_adaptive
     type: dhp_adaptive
     params: {checkpoint: dhp_best, max_rate_dps: 60.0, forgetting: 0.999, rls_p0: 0.1,
-             next_state: model, speed_input: true, lr_critic: 0.2, lr_action: 0.2}
+             next_state: model, speed_input: true, lr_critic: 0.15, lr_action: 0.15}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
 gust_model: dryden2

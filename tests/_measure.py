@@ -195,3 +195,54 @@ def adaptive_best_quiet() -> dict:
                 hits.append({"seed": s, "t_s": ev[0]["t_s"], "state": ev[0]["state"]})
         out[plant] = {"runs_with_event": len(hits), "first": hits[0] if hits else None}
     return out
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_fig5_seeds() -> dict:
+    """Fig. 5 (W20 25 ft/s) over gust seeds 1..12 on both plants, flown frozen (``dhp``),
+    ``adaptive_fig5_gust`` and ``adaptive_fig5_speed``: landings and the touchdown sink rate's
+    mean per plant, and the JSBSim-minus-linear mean."""
+    import statistics
+
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    ad = load_scenario(REPO / "scenarios" / "adaptive_fig5_gust.yaml")
+    ctrls = {"frozen": {"type": "dhp", "params": {"checkpoint": "dhp_single_2p75"}},
+             "adaptive": ad.resolved["controller"],
+             "speed": load_scenario(REPO / "scenarios" / "adaptive_fig5_speed.yaml"
+                                    ).resolved["controller"]}
+    out = {}
+    for name, ctrl in ctrls.items():
+        o = out[name] = {}
+        for plant in ("linear", "jsbsim"):
+            hd, landed = [], 0
+            for s in range(1, 13):
+                summ = run(ad.with_overrides(controller=ctrl,
+                                             gusts=dict(ad.resolved["gusts"], seed=s)),
+                           plant).summary
+                landed += summ["outcome"] == "landed"
+                hd.append(summ["touchdown"]["hdot_td_fps"])
+            o[plant] = {"landed": landed, "hdot_mean": statistics.mean(hd)}
+        o["dhdot"] = o["jsbsim"]["hdot_mean"] - o["linear"]["hdot_mean"]
+    return out
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_speed_calm() -> dict:
+    """The calm Fig. 5 approach (``adaptive_fig5_gust`` with W20 0): the JSBSim-minus-linear
+    touchdown sink rate (ft/s) frozen, with ``next_state: model, rls_p0: 0.01`` and with
+    ``speed_input`` as well (``adaptive_fig5_speed``'s options)."""
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    ad = load_scenario(REPO / "scenarios" / "adaptive_fig5_gust.yaml")
+    speed = load_scenario(REPO / "scenarios" / "adaptive_fig5_speed.yaml").resolved["controller"]
+    model = dict(speed, params={k: v for k, v in speed["params"].items() if k != "speed_input"})
+    out = {}
+    for name, ctrl in (("frozen", {"type": "dhp", "params": {"checkpoint": "dhp_single_2p75"}}),
+                       ("model", model), ("speed", speed)):
+        sc = ad.with_overrides(controller=ctrl, gusts=dict(ad.resolved["gusts"], w20_fps=0.0))
+        td = {p: run(sc, p).summary["touchdown"]["hdot_td_fps"] for p in ("linear", "jsbsim")}
+        out[name] = td["jsbsim"] - td["linear"]
+    return out

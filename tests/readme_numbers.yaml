@@ -983,3 +983,51 @@ entries:
       - {key: jsbsim.runs_with_event, printed: "1"}
       - {key: jsbsim.first.seed, printed: "4"}
       - {key: jsbsim.first.t_s, printed: "27.65"}
+  # Online adaptation: the airspeed as a model input (stop 22)
+  - text: "from -0.96 ft/s frozen and -0.79 with `next_state: model` to +0.13; with `H` started at zero,"
+    command: tests/_measure.py adaptive_speed_calm
+    call: _measure:adaptive_speed_calm
+    numbers:
+      - {key: frozen, printed: "-0.96"}
+      - {key: model, printed: "-0.79"}
+      - {key: speed, printed: "+0.13"}
+  - text: "| `dhp_adaptive_speed` (`adaptive_fig5_speed`) |"
+    command: autoland run scenarios/adaptive_fig5_speed.yaml --plant both
+    run: scenarios/adaptive_fig5_speed.yaml
+    numbers:
+      - {plant: linear, metric: outcome, printed: "landed"}
+      - {plant: linear, metric: x_td_ft, printed: "760"}
+      - {plant: linear, metric: hdot_td_fps, printed: "-2.62"}
+      - {plant: jsbsim, metric: x_td_ft, printed: "952"}
+      - {plant: jsbsim, metric: hdot_td_fps, printed: "-3.48"}
+  - text: "frozen 2 / 2, -2.80 / -3.62 ft/s; `dhp_adaptive` 3 / 6, -2.73 / -2.53; `dhp_adaptive_speed`"
+    command: tests/_measure.py adaptive_fig5_seeds
+    call: _measure:adaptive_fig5_seeds
+    numbers:
+      - {key: frozen.linear.landed, printed: "2"}
+      - {key: frozen.jsbsim.landed, printed: "2"}
+      - {key: frozen.linear.hdot_mean, printed: "-2.80"}
+      - {key: frozen.jsbsim.hdot_mean, printed: "-3.62"}
+      - {key: adaptive.linear.landed, printed: "3"}
+      - {key: adaptive.jsbsim.landed, printed: "6"}
+      - {key: adaptive.linear.hdot_mean, printed: "-2.73"}
+      - {key: adaptive.jsbsim.hdot_mean, printed: "-2.53"}
+  - text: "2 / 3, -2.86 / -3.01. With the airspeed as a model input the 737 lands like the design lands"
+    command: tests/_measure.py adaptive_fig5_seeds
+    call: _measure:adaptive_fig5_seeds
+    numbers:
+      - {key: speed.linear.landed, printed: "2"}
+      - {key: speed.jsbsim.landed, printed: "3"}
+      - {key: speed.linear.hdot_mean, printed: "-2.86"}
+      - {key: speed.jsbsim.hdot_mean, printed: "-3.01"}
+  - text: "its linear model (-0.15 ft/s apart, against -0.81 frozen); `dhp_adaptive` lands it softer than"
+    command: tests/_measure.py adaptive_fig5_seeds
+    call: _measure:adaptive_fig5_seeds
+    numbers:
+      - {key: speed.dhdot, printed: "-0.15"}
+      - {key: frozen.dhdot, printed: "-0.81"}
+  - text: "that (+0.20), on corrections its gust-laden targets overdo."
+    command: tests/_measure.py adaptive_fig5_seeds
+    call: _measure:adaptive_fig5_seeds
+    numbers:
+      - {key: adaptive.dhdot, printed: "+0.20"}

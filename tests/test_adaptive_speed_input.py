@@ -14,14 +14,13 @@ import numpy as np
 import pytest
 
 from aircraft.model import load_aircraft
+from _measure import adaptive_speed_calm
 from harness.outputs.log import csv_text
 from harness.runner import run
 from harness.scenario import load_scenario
 from linear_model.dynamics import model_for_aircraft, speed_rates
 from linear_model.lqr import flare_problem, glideslope_problem, input_column
 
-CKPT = "dhp_single_2p75"
-MODEL = {"checkpoint": CKPT, "next_state": "model", "rls_p0": 0.01}
 
 
 @pytest.fixture
@@ -46,14 +45,6 @@ def test_a_speed_loss_raises_alpha_and_the_column_is_the_6_state_models(repo_roo
     assert r[2] == 0.0
 
 
-def _fig5(repo_root, params, w20_fps):
-    sc = load_scenario(repo_root / "scenarios/adaptive_fig5_gust.yaml")
-    ctrl = ({"type": "dhp", "params": {"checkpoint": CKPT}} if params is None
-            else {"type": "dhp_adaptive", "params": params})
-    return sc.with_overrides(gusts={**sc.resolved["gusts"], "w20_fps": w20_fps},
-                             controller=ctrl)
-
-
 @pytest.mark.parametrize("scenario", ["adaptive_fig5_gust", "adaptive_best_gust"],
                          ids=["paper_1s", "incremental_dhp_best"])
 def test_the_linear_plant_flies_speed_input_bit_identically(repo_root, scenario):
@@ -66,14 +57,8 @@ def test_the_linear_plant_flies_speed_input_bit_identically(repo_root, scenario)
     assert csv_text(a.columns, a.rows) == csv_text(b.columns, b.rows)
 
 
-def test_speed_input_closes_the_calm_jsbsim_sink_rate_gap(repo_root):
-    def gap(params):
-        sc = _fig5(repo_root, params, 0.0)
-        return (run(sc, "jsbsim").summary["touchdown"]["hdot_td_fps"]
-                - run(sc, "linear").summary["touchdown"]["hdot_td_fps"])
-
-    frozen, model_only = gap(None), gap(MODEL)
-    speed = gap(dict(MODEL, speed_input=True))
-    assert frozen < -0.8  # the airspeed bleed after the flare retard
-    assert model_only < -0.6  # model targets alone do not see it
-    assert abs(speed) < 0.5 * abs(frozen)
+def test_speed_input_closes_the_calm_jsbsim_sink_rate_gap():
+    gap = adaptive_speed_calm()
+    assert gap["frozen"] < -0.8  # the airspeed bleed after the flare retard
+    assert gap["model"] < -0.6  # model targets alone do not see it
+    assert abs(gap["speed"]) < 0.5 * abs(gap["frozen"])
