@@ -1031,3 +1031,36 @@ entries:
     call: _measure:adaptive_fig5_seeds
     numbers:
       - {key: adaptive.dhdot, printed: "+0.20"}
+  - text: "| stock plant, `speed_input` (stop 22): JSBSim window misses |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| stock plant, `speed_input` (stop 22): JSBSim misses on hdot_TD / x_TD |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| stock plant, `speed_input` (stop 22): mean hdot_TD JSBSim - linear (paired) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| stock plant, `speed_input` (stop 22): JSBSim hdot_TD mean +- std |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| stock plant, `speed_input` (stop 22): linear misses; linear means hdot_TD / x_TD change |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| stock plant, `speed_input` (stop 22): time per landing, frozen -> adaptive"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_best_speed.yaml
+    slow: true
+  - text: "| round 4, stock plant: `speed_input`, `next_state: model`, `lr 0.05` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| round 4: `speed_input`, model, `lr 0.1` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| round 4: `speed_input`, model, `lr 0.15` (chosen) |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| round 4: `speed_input`, model, `lr 0.2` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
+  - text: "| round 4: `speed_input`, model, `lr 0.3` |"
+    command: python benchmarks/tune_adaptive.py
+    slow: true
