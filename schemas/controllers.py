@@ -141,7 +141,7 @@ class AdaptiveParams(Schema):
         "measured", description="DHP targets at the measured next state z_k or at the "
         "identified model's F z + G u")
     speed_input: bool = Field(False, description="the identified model takes the measured "
-                              "airspeed's deviation v from V as an input (dz_k = F dz + G du + "
+                              "airspeed's deviation v from the trim's as an input (dz_k = F dz + G du + "
                               "H dv; H starts at the airframe's Zu, Mu column, which the design "
                               "model drops), and the next_state model targets add H v; on a "
                               "plant without airspeed (linear) nothing changes")

@@ -62,3 +62,17 @@ def test_speed_input_closes_the_calm_jsbsim_sink_rate_gap():
     assert gap["frozen"] < -0.8  # the airspeed bleed after the flare retard
     assert gap["model"] < -0.6  # model targets alone do not see it
     assert abs(gap["speed"]) < 0.5 * abs(gap["frozen"])
+
+
+def test_the_airspeed_is_measured_from_the_trims(repo_root):
+    """At the weight-scheduled approach speed (+8000 lbs: trimmed 8.6 ft/s above V) the
+    deviation starts at zero. Measured, calm: at most 0.36 deg added to the command in the
+    first 10 s; referenced to V instead, 1.34 deg (watched: this test failed)."""
+    sc = load_scenario(repo_root / "scenarios/adaptive_best_speed.yaml")
+    sc = sc.with_overrides(gusts=dict(sc.resolved["gusts"], w20_fps=0.0),
+                           jsbsim=dict(sc.resolved["jsbsim"], weight_delta_lbs=8000.0,
+                                       approach_speed="weight"))
+    r = run(sc, "jsbsim")
+    early = r.column("t_s") < 10.0
+    assert np.abs(r.column("adapt_de_change_deg")[early]).max() < 0.7
+    assert r.summary["outcome"] == "landed"

@@ -37,7 +37,8 @@ in calm air both leave the touchdown where it is; in gusts only ``model`` with a
 prior does.
 
 ``speed_input`` (a plant that measures the airspeed ``V_a``; nothing changes on one that does
-not): the model takes the airspeed's deviation ``v = (V_a - V)/SPEED_SCALE_FPS`` as an input,
+not): the model takes the airspeed's deviation from the trim's (the first sample's, ``V`` or
+the plant's scheduled approach speed), ``v = (V_a - V_0)/SPEED_SCALE_FPS``, as an input,
 ``dz_k = F dz_{k-1} + G du_{k-1} + H dv_{k-1}``, with ``H`` initialised at the airframe's own
 speed column (``Zu``, ``Mu``: :func:`linear_model.dynamics.speed_rates`, discretised in the
 mode's coordinates by :func:`linear_model.lqr.input_column`), which the design model drops by
@@ -438,6 +439,7 @@ class AdaptiveDHPController:
         self._segment = None
         self._held_s = 0.0  # the elevator commanded last sample, scaled (dE / U_SCALE)
         self._speed = None  # speed_input on a plant that measures airspeed (first call)
+        self._v0_fps = None  # its reference, the airspeed of the first call (the trim)
 
     def _mode(self, obs: Observation) -> tuple[str, _Mode]:
         if obs.cmd.mode != FLARE:
@@ -556,6 +558,8 @@ class AdaptiveDHPController:
             self._speed = bool(self.opt["speed_input"]) and obs.airspeed_fps is not None
             if self._speed and self.speed_rates is None:
                 raise ValueError("speed_input needs the airframe's speed_rates")
+            # the trim's airspeed: V, or the plant's scheduled approach speed
+            self._v0_fps = obs.airspeed_fps
         name, m = self._mode(obs)
         s = m.scale
         zp = error_state(obs, self.model) / s[:len(s) - self.incremental]
@@ -584,7 +588,7 @@ class AdaptiveDHPController:
         self._held_s = flown
         p = m.prev
         applied = min(max(flown, self.us_lo), self.us_hi)  # what the surface flies
-        v = (obs.airspeed_fps - self.model.v_fps) / SPEED_SCALE_FPS if self._speed else None
+        v = (obs.airspeed_fps - self._v0_fps) / SPEED_SCALE_FPS if self._speed else None
         if "zp" in p:
             m.prev = {"dz": zp - p["zp"], "du": np.array([applied - p["us"]])}
             if self._speed:
