@@ -1064,3 +1064,6 @@ entries:
   - text: "| round 4: `speed_input`, model, `lr 0.3` |"
     command: python benchmarks/tune_adaptive.py
     slow: true
+  - text: "| round 4 (stop 22), 60 draws: `next_state: model`, `rls_p0 0.01`, `speed_input`"
+    command: python benchmarks/tune_adaptive.py --runs 60 --only model_p0_0p01_speed model_p0_0p01_speed_lr_0p05
+    slow: true
