@@ -1,9 +1,10 @@
-"""README figure: Fig. 5 flown frozen (``dhp``) and adaptive (``dhp_adaptive``) on JSBSim.
+"""README figure: Fig. 5 flown frozen (``dhp``) and adaptive (``dhp_adaptive``, and with the
+airspeed as a model input) on JSBSim.
 
     python benchmarks/figure_adaptive.py [--out docs/adaptive_fig5_jsbsim.png]
 
-Flies ``scenarios/adaptive_fig5_gust.yaml`` and its frozen twin (same checkpoint, gusts and
-initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of the
+Flies ``scenarios/adaptive_fig5_gust.yaml``, ``scenarios/adaptive_fig5_speed.yaml`` and their
+frozen twin (same checkpoint, gusts and initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of the
 JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
 adaptive action's height-error gain with its adaptation state. Then the linear-plant
 touchdown for learning rates 0, 1e-4, 1e-3 and 1e-2 (lr 0 is the frozen design), and how
@@ -26,6 +27,7 @@ from harness.runner import run  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402
 
 SCENARIO = ROOT / "scenarios" / "adaptive_fig5_gust.yaml"
+SPEED = ROOT / "scenarios" / "adaptive_fig5_speed.yaml"
 
 
 def main(argv=None) -> int:
@@ -35,7 +37,8 @@ def main(argv=None) -> int:
     ad = load_scenario(SCENARIO)
     fr = ad.with_overrides(controller={"type": "dhp", "params": {
         "checkpoint": ad.resolved["controller"]["params"]["checkpoint"]}})
-    res = {(n, p): run(sc, p) for n, sc in (("frozen", fr), ("adaptive", ad))
+    res = {(n, p): run(sc, p) for n, sc in (("frozen", fr), ("adaptive", ad),
+                                            ("speed", load_scenario(SPEED)))
            for p in ("linear", "jsbsim")}
     print(f"{'controller':10s} {'plant':7s} {'outcome':14s} {'x_TD ft':>8s} {'hdot_TD ft/s':>13s}"
           f" {'theta_TD deg':>13s}")
@@ -80,15 +83,16 @@ def main(argv=None) -> int:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(4, 1, figsize=(7, 8.5))
-    for n, style in (("frozen", "-"), ("adaptive", "-")):
+    for n, style in (("frozen", "-"), ("adaptive", "-"), ("speed", "--")):
         r = res[(n, "jsbsim")]
         td = r.summary["touchdown"] or {}
-        lab = f"{n} (hdot_TD {td.get('hdot_td_fps', float('nan')):.2f} ft/s)"
+        name = {"speed": "adaptive, airspeed input"}.get(n, n)
+        lab = f"{name} (hdot_TD {td.get('hdot_td_fps', float('nan')):.2f} ft/s)"
         x, t = r.column("x_ft"), r.column("t_s")
         near = x > -3000
         axes[0].plot(x[near], r.column("h_ft")[near], style, lw=1.3, label=lab)
-        axes[1].plot(t, r.column("hdot_fps"), lw=1.1, label=n)
-        axes[2].plot(t, r.column("de_deg"), lw=1.1, label=n)
+        axes[1].plot(t, r.column("hdot_fps"), style, lw=1.1, label=name)
+        axes[2].plot(t, r.column("de_deg"), style, lw=1.1, label=name)
         if n == "adaptive":
             axes[3].plot(t, r.column("adapt_k_e_deg_per_ft"), lw=1.2, label="k_e (deg/ft)")
             ax2 = axes[3].twinx()
