@@ -5,8 +5,8 @@ README ("Online adaptation"). Here its first 30 draws, ``dhp_frozen`` and
 ``dhp_adaptive_speed`` exactly as the file flies them, on both plants. Measured on them: the
 paired JSBSim-minus-linear touchdown sink rate -1.34 ft/s frozen, -0.31 adaptive (ratio 0.23;
 ``dhp_adaptive_model``, the same without the airspeed input, -1.27); JSBSim misses 29 and 22 of
-30, linear 15 and 14. With the speed column started at zero the adaptive gap stays near the
-frozen one (the single-flight form of that check: ``test_adaptive_speed_input.py``).
+30, linear 15 and 14. With the speed column started at zero the adaptive gap stayed at -1.17
+ft/s and the first test failed (watched; the single-flight form: ``test_adaptive_speed_input.py``).
 """
 
 import copy
