@@ -246,3 +246,44 @@ def adaptive_speed_calm() -> dict:
         td = {p: run(sc, p).summary["touchdown"]["hdot_td_fps"] for p in ("linear", "jsbsim")}
         out[name] = td["jsbsim"] - td["linear"]
     return out
+
+
+#: The first draws of campaigns/adaptive_vs_frozen_jsbsim.yaml that the suite re-flies.
+ADAPTIVE_SPEED_RUNS = 30
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_speed_reduced() -> dict:
+    """``dhp_frozen`` and ``dhp_adaptive_speed`` on the first :data:`ADAPTIVE_SPEED_RUNS`
+    draws of ``campaigns/adaptive_vs_frozen_jsbsim.yaml``, both plants, exactly as the file
+    flies them: per controller the window misses per plant and the paired mean
+    JSBSim-minus-linear touchdown sink rate (ft/s) with its pair count."""
+    import copy
+    import json
+
+    import yaml
+
+    from harness.campaign.execute import run_campaign
+    from harness.campaign.spec import parse_campaign
+
+    file = REPO / "campaigns" / "adaptive_vs_frozen_jsbsim.yaml"
+    names = ("dhp_frozen", "dhp_adaptive_speed")
+    raw = yaml.safe_load(file.read_text())
+    raw.update(runs=ADAPTIVE_SPEED_RUNS, outputs={"plots": False, "report": False})
+    raw["controllers"] = [c for c in raw["controllers"] if c["name"] in names]
+    camp = parse_campaign(copy.deepcopy(raw), file=str(file), base_dir=file.parent)
+    out = _TMP / "campaigns" / "adaptive_speed_reduced"
+    run_campaign(camp, out, workers=0, quiet=True)
+    recs = [json.loads(p.read_text()) for p in (out / "runs").glob("*.json")]
+    res = {}
+    for c in names:
+        by = {p: {r["index"]: r for r in recs if r["controller"] == c and r["plant"] == p}
+              for p in ("linear", "jsbsim")}
+        d = [by["jsbsim"][i]["touchdown"]["hdot_td_fps"] - by["linear"][i]["touchdown"]["hdot_td_fps"]
+             for i in range(ADAPTIVE_SPEED_RUNS)
+             if by["jsbsim"][i]["touchdown"] and by["linear"][i]["touchdown"]]
+        res[c] = {"misses": {p: sum(r["outcome"] != "landed" for r in by[p].values())
+                             for p in by},
+                  "runs": {p: len(by[p]) for p in by}, "pairs": len(d),
+                  "dhdot": sum(d) / len(d)}
+    return res

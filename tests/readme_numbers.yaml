@@ -1067,3 +1067,17 @@ entries:
   - text: "| round 4 (stop 22), 60 draws: `next_state: model`, `rls_p0 0.01`, `speed_input`"
     command: python benchmarks/tune_adaptive.py --runs 60 --only model_p0_0p01_speed model_p0_0p01_speed_lr_0p05
     slow: true
+  - text: "`tests/_measure.py: adaptive_speed_reduced`): paired gap -1.34 ft/s frozen, -0.31 adaptive;"
+    command: tests/_measure.py adaptive_speed_reduced
+    call: _measure:adaptive_speed_reduced
+    numbers:
+      - {key: dhp_frozen.dhdot, printed: "-1.34"}
+      - {key: dhp_adaptive_speed.dhdot, printed: "-0.31"}
+  - text: "JSBSim misses 29 and 22 of 30, linear 15 and 14. It asserts that the gap at least halves and"
+    command: tests/_measure.py adaptive_speed_reduced
+    call: _measure:adaptive_speed_reduced
+    numbers:
+      - {key: dhp_frozen.misses.jsbsim, printed: "29"}
+      - {key: dhp_adaptive_speed.misses.jsbsim, printed: "22"}
+      - {key: dhp_frozen.misses.linear, printed: "15"}
+      - {key: dhp_adaptive_speed.misses.linear, printed: "14"}
