@@ -4,9 +4,10 @@ airspeed as a model input) on JSBSim.
     python benchmarks/figure_adaptive.py [--out docs/adaptive_fig5_jsbsim.png]
 
 Flies ``scenarios/adaptive_fig5_gust.yaml``, ``scenarios/adaptive_fig5_speed.yaml`` and their
-frozen twin (same checkpoint, gusts and initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of the
-JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
-adaptive action's height-error gain with its adaptation state. Then the linear-plant
+frozen twin (same checkpoint, gusts and initial state) on both plants, prints the touchdown
+metrics and writes one overlay PNG of the JSBSim runs: h against x near the runway, hdot and
+the elevator against time, and the adaptive action's height-error gain with its adaptation
+state. Then the linear-plant
 touchdown for learning rates 0, 1e-4, 1e-3 and 1e-2 (lr 0 is the frozen design), and how
 far the identified elevator column of G has moved by the end of the glideslope, and the
 supervisor's events on gust seeds 1..12.

@@ -141,8 +141,8 @@ class AdaptiveParams(Schema):
         "measured", description="DHP targets at the measured next state z_k or at the "
         "identified model's F z + G u")
     speed_input: bool = Field(False, description="the identified model takes the measured "
-                              "airspeed's deviation v from the trim's as an input (dz_k = F dz + G du + "
-                              "H dv; H starts at the airframe's Zu, Mu column, which the design "
+                              "airspeed's deviation v from the trim's as an input "
+                              "(dz_k = F dz + G du + H dv; H starts at the airframe's Zu, Mu column, which the design "
                               "model drops), and the next_state model targets add H v; on a "
                               "plant without airspeed (linear) nothing changes")
 

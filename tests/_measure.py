@@ -279,9 +279,9 @@ def adaptive_speed_reduced() -> dict:
     for c in names:
         by = {p: {r["index"]: r for r in recs if r["controller"] == c and r["plant"] == p}
               for p in ("linear", "jsbsim")}
-        d = [by["jsbsim"][i]["touchdown"]["hdot_td_fps"] - by["linear"][i]["touchdown"]["hdot_td_fps"]
-             for i in range(ADAPTIVE_SPEED_RUNS)
-             if by["jsbsim"][i]["touchdown"] and by["linear"][i]["touchdown"]]
+        tds = [(by["jsbsim"][i]["touchdown"], by["linear"][i]["touchdown"])
+               for i in range(ADAPTIVE_SPEED_RUNS)]
+        d = [j["hdot_td_fps"] - lin["hdot_td_fps"] for j, lin in tds if j and lin]
         res[c] = {"misses": {p: sum(r["outcome"] != "landed" for r in by[p].values())
                              for p in by},
                   "runs": {p: len(by[p]) for p in by}, "pairs": len(d),

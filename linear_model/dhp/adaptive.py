@@ -412,7 +412,7 @@ class AdaptiveDHPController:
         if self.incremental:  # the networks' utility: the rate-augmented problem's
             _, _, Q, R = self._scaled(prob(self.rate_weight), s)
         H = None  # speed_input: the airframe's speed column, per SPEED_SCALE_FPS, scaled
-        if self.speed_rates is not None:
+        if self.opt["speed_input"] and self.speed_rates is not None:
             H = input_column(self.model, self.period_s, self.speed_rates,
                              None if mode == "glideslope" else tau_x_ft)
             H = H / s[:n, None] * SPEED_SCALE_FPS
