@@ -32,6 +32,16 @@ controllers:
              next_state: model, speed_input: true, lr_critic: 0.15, lr_action: 0.15}
     flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
     glideslope: {aim_x_ft: -861.7}
+  # Not an adaptation: the frozen design with the airspeed bleed removed at its source
+  # (dhp_best's thrust procedure, the stop-18 configuration of adaptive_vs_frozen_best_jsbsim),
+  # what any correction of the bleed can give at best (stop 23); the linear plant flies it
+  # as dhp_frozen.
+  - name: dhp_frozen_speed_held
+    type: dhp
+    params: {checkpoint: dhp_best, max_rate_dps: 60.0}
+    flare: {h_f_ft: null, tau_x_ft: 800.0, hdot_td_fps: -1.0}
+    glideslope: {aim_x_ft: -861.7}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect}
 gust_model: dryden2
 dispersions:
   w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}
