@@ -13,7 +13,11 @@ standard error of the paired mean difference (``t = mean(d) / (std(d) / sqrt(n))
 about 2 the shift is not the draws' noise). Then the ratios of the targets, and the *floor*
 of the miss ratio: the frozen design's misses on the linear plant over its misses on JSBSim,
 the ratio an adaptation reaches that removes the whole JSBSim-vs-linear difference and
-leaves the design's optimum where it is.
+leaves the design's optimum where it is. ``--reference NAME`` (default
+``dhp_frozen_speed_held`` where the folder has it): a controller that is not an adaptation,
+the frozen design with the airspeed bleed removed at its source (the JSBSim plant's thrust
+procedure), printed with its ratios to the frozen one: what a correction of the bleed gives
+at best.
 """
 
 from __future__ import annotations
@@ -36,9 +40,14 @@ def load_records(folder: Path) -> dict[tuple[str, str], dict[int, dict]]:
     return out
 
 
-def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptive") -> dict:
+REFERENCE = "dhp_frozen_speed_held"
+
+
+def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptive",
+            reference: str | None = REFERENCE) -> dict:
     res: dict = {}
-    for c in (frozen, adaptive):
+    ref = reference if reference and (reference, "jsbsim") in recs else None
+    for c in (frozen, adaptive) + ((ref,) if ref else ()):
         js, li = recs.get((c, "jsbsim"), {}), recs.get((c, "linear"), {})
         miss = sum(r["outcome"] != "landed" for r in js.values())
         miss_lin = sum(r["outcome"] != "landed" for r in li.values())
@@ -86,6 +95,14 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
                                        / f["mean_dhdot_jsbsim_minus_linear_fps"]
                                        if f["mean_dhdot_jsbsim_minus_linear_fps"] else None),
     }
+    if ref:
+        g = res[ref]
+        res["ratios"].update(
+            reference=ref,
+            reference_misses_over_frozen=g["jsbsim_misses"] / max(f["jsbsim_misses"], 1),
+            reference_dhdot_over_frozen=(g["mean_dhdot_jsbsim_minus_linear_fps"]
+                                         / f["mean_dhdot_jsbsim_minus_linear_fps"]
+                                         if f["mean_dhdot_jsbsim_minus_linear_fps"] else None))
     return res
 
 
@@ -117,6 +134,10 @@ def print_targets(res: dict, file=sys.stdout) -> None:
     r = res["ratios"]
     print(f"miss floor (frozen linear / frozen JSBSim misses) "
           f"{r['miss_floor_linear_over_jsbsim_frozen']:.3f}", file=file)
+    if "reference" in r:
+        print(f"bleed removed at the source ({r['reference']}, not an adaptation): misses "
+              f"{r['reference_misses_over_frozen']:.3f} of frozen's, dhdot "
+              f"{r['reference_dhdot_over_frozen']:.3f} of frozen's", file=file)
     print(f"misses adaptive/frozen {r['misses_adaptive_over_frozen']:.3f} (target <= 0.5); "
           f"dhdot adaptive/frozen {r['dhdot_adaptive_over_frozen']:.3f} (target <= 0.5)",
           file=file)
@@ -126,9 +147,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder")
     ap.add_argument("--adaptive", default="dhp_adaptive", help="the adaptive controller's name")
+    ap.add_argument("--reference", default=REFERENCE,
+                    help="a non-adaptive reference controller printed with its ratios")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
-    res = targets(load_records(Path(a.folder)), adaptive=a.adaptive)
+    res = targets(load_records(Path(a.folder)), adaptive=a.adaptive, reference=a.reference)
     print(json.dumps(res, indent=1)) if a.json else print_targets(res)
     return 0
 

@@ -254,10 +254,11 @@ ADAPTIVE_SPEED_RUNS = 30
 
 @functools.lru_cache(maxsize=None)
 def adaptive_speed_reduced() -> dict:
-    """``dhp_frozen`` and ``dhp_adaptive_speed`` on the first :data:`ADAPTIVE_SPEED_RUNS`
-    draws of ``campaigns/adaptive_vs_frozen_jsbsim.yaml``, both plants, exactly as the file
-    flies them: per controller the window misses per plant and the paired mean
-    JSBSim-minus-linear touchdown sink rate (ft/s) with its pair count."""
+    """``dhp_frozen``, ``dhp_adaptive_speed`` and ``dhp_frozen_speed_held`` (the bleed removed
+    at its source, not an adaptation) on the first :data:`ADAPTIVE_SPEED_RUNS` draws of
+    ``campaigns/adaptive_vs_frozen_jsbsim.yaml``, both plants, exactly as the file flies them:
+    per controller the window misses per plant, the JSBSim misses on ``x_TD`` and the paired
+    mean JSBSim-minus-linear touchdown sink rate (ft/s) with its pair count."""
     import copy
     import json
 
@@ -267,7 +268,7 @@ def adaptive_speed_reduced() -> dict:
     from harness.campaign.spec import parse_campaign
 
     file = REPO / "campaigns" / "adaptive_vs_frozen_jsbsim.yaml"
-    names = ("dhp_frozen", "dhp_adaptive_speed")
+    names = ("dhp_frozen", "dhp_adaptive_speed", "dhp_frozen_speed_held")
     raw = yaml.safe_load(file.read_text())
     raw.update(runs=ADAPTIVE_SPEED_RUNS, outputs={"plots": False, "report": False})
     raw["controllers"] = [c for c in raw["controllers"] if c["name"] in names]
@@ -285,5 +286,7 @@ def adaptive_speed_reduced() -> dict:
         res[c] = {"misses": {p: sum(r["outcome"] != "landed" for r in by[p].values())
                              for p in by},
                   "runs": {p: len(by[p]) for p in by}, "pairs": len(d),
+                  "jsbsim_long": sum(not r["criteria"]["x_td_ft"]["pass"]
+                                     for r in by["jsbsim"].values() if r.get("criteria")),
                   "dhdot": sum(d) / len(d)}
     return res
