@@ -58,11 +58,17 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
                       for k in ("hdot_td_fps", "x_td_ft")} for p, runs in (("jsbsim", js),
                                                                         ("linear", li))}
         hd = [r["touchdown"]["hdot_td_fps"] for r in js.values() if r["touchdown"]]
+        missed = [i for i, r in js.items() if r["outcome"] != "landed"]
         res[c] = {"jsbsim_runs": len(js), "jsbsim_misses": miss, "linear_runs": len(li),
                   "misses_by_criterion": failed,
                   "jsbsim_hdot_td_mean_std_fps": [float(np.mean(hd)), float(np.std(hd))]
                   if hd else None,
                   "linear_misses": miss_lin, "paired_draws": len(d),
+                  "jsbsim_misses_linear_too": sum(1 for i in missed if i in li
+                                                  and li[i]["outcome"] != "landed"),
+                  "jsbsim_misses_w20_min_fps": min((js[i]["dispersions"].get("w20_fps",
+                                                                             float("nan"))
+                                                    for i in missed), default=None),
                   "mean_dhdot_jsbsim_minus_linear_fps": float(np.mean(d)) if d else None}
     fr, ad = recs.get((frozen, "linear"), {}), recs.get((adaptive, "linear"), {})
     rel = {m: [] for m in METRICS}
@@ -122,6 +128,10 @@ def print_targets(res: dict, file=sys.stdout) -> None:
               f"{mb['jsbsim']['x_td_ft']}, linear {mb['linear']['hdot_td_fps']} / "
               f"{mb['linear']['x_td_ft']}; JSBSim hdot_TD {hs[0]:.2f} +- {hs[1]:.2f} ft/s",
               file=file)
+        w = v["jsbsim_misses_w20_min_fps"]
+        print(f"{'':14s} JSBSim misses also missed on the linear plant: "
+              f"{v['jsbsim_misses_linear_too']}; lowest W20 of a JSBSim miss: "
+              f"{'-' if w is None else f'{w:.1f} ft/s'}", file=file)
     print("linear plant, adaptive vs frozen |relative change| of touchdown metrics:", file=file)
     for m, v in res["linear_rel_change"].items():
         print(f"  {m:14s} mean {100 * v['mean']:.3f} %  max {100 * v['max']:.3f} %", file=file)

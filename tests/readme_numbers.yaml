@@ -1081,3 +1081,34 @@ entries:
       - {key: dhp_adaptive_speed.misses.jsbsim, printed: "22"}
       - {key: dhp_frozen.misses.linear, printed: "15"}
       - {key: dhp_adaptive_speed.misses.linear, printed: "14"}
+  - text: "| bleed reference, paper 1 s (`adaptive_vs_frozen_jsbsim`): misses, on hdot_TD / x_TD |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bleed reference, paper 1 s: mean hdot_TD JSBSim - linear |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bleed reference, `dhp_best` stock (`adaptive_vs_frozen_best_stock_jsbsim`): misses"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bleed reference, `dhp_best` stock: mean hdot_TD JSBSim - linear |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "the gap closed (-0.54 -> -0.18 ft/s; the stop-18 figures again). All 35 are at W20 17.9 ft/s"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "`tests/_measure.py: adaptive_speed_reduced`). The paired gap goes from -1.34 ft/s to +0.19 and"
+    command: tests/_measure.py adaptive_speed_reduced
+    call: _measure:adaptive_speed_reduced
+    numbers:
+      - {key: dhp_frozen.dhdot, printed: "-1.34"}
+      - {key: dhp_frozen_speed_held.dhdot, printed: "+0.19"}
+  - text: "the JSBSim misses from 29 to 25 of 30, 22 of them long."
+    command: tests/_measure.py adaptive_speed_reduced
+    call: _measure:adaptive_speed_reduced
+    numbers:
+      - {key: dhp_frozen.misses.jsbsim, printed: "29"}
+      - {key: dhp_frozen_speed_held.misses.jsbsim, printed: "25"}
+      - {key: dhp_frozen_speed_held.jsbsim_long, printed: "22"}
+  - text: "stop 23) the misses fall only to 408 of 452 for the paper design (now mostly long) and to"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
