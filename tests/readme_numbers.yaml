@@ -1112,3 +1112,18 @@ entries:
   - text: "stop 23) the misses fall only to 408 of 452 for the paper design (now mostly long) and to"
     command: python benchmarks/adaptive_targets.py
     slow: true
+  - text: "| targets, paper 1 s: `dhp_adaptive` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| targets, paper 1 s: `dhp_adaptive_speed` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| targets, `dhp_best` stock plant: `dhp_adaptive` (airspeed input) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bound, frozen design on the linear plant (the floor) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bound, the bleed removed at its source (not an adaptation) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
