@@ -66,9 +66,9 @@ def targets(recs: dict, frozen: str = "dhp_frozen", adaptive: str = "dhp_adaptiv
                   "linear_misses": miss_lin, "paired_draws": len(d),
                   "jsbsim_misses_linear_too": sum(1 for i in missed if i in li
                                                   and li[i]["outcome"] != "landed"),
-                  "jsbsim_misses_w20_min_fps": min((js[i]["dispersions"].get("w20_fps",
-                                                                             float("nan"))
-                                                    for i in missed), default=None),
+                  "jsbsim_misses_w20_min_fps": min(
+                      (js[i]["dispersions"]["w20_fps"] for i in missed
+                       if "w20_fps" in (js[i].get("dispersions") or {})), default=None),
                   "mean_dhdot_jsbsim_minus_linear_fps": float(np.mean(d)) if d else None}
     fr, ad = recs.get((frozen, "linear"), {}), recs.get((adaptive, "linear"), {})
     rel = {m: [] for m in METRICS}

@@ -1,0 +1,81 @@
+"""Issue 11: ``benchmarks/adaptive_targets.py``, the script behind the campaign tables.
+
+Synthetic run records with known answers: window misses per plant, the paired JSBSim-minus-
+linear sink rate, the floor (frozen linear over frozen JSBSim misses) and the reference
+controller's ratios (``--reference``, the bleed removed at its source). Watched failing: with
+the reference's misses counted on its linear runs instead of its JSBSim ones, the ratio test
+failed.
+"""
+
+import importlib.util
+import json
+from pathlib import Path
+
+import pytest
+
+SCRIPT = Path(__file__).resolve().parents[1] / "benchmarks" / "adaptive_targets.py"
+
+
+@pytest.fixture(scope="module")
+def at():
+    spec = importlib.util.spec_from_file_location("adaptive_targets", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _record(controller, plant, index, hdot, landed, w20=10.0):
+    td = {"x_td_ft": 500.0, "hdot_td_fps": hdot, "theta_td_deg": 1.0, "xdot_td_fps": 235.0}
+    crit = {"hdot_td_fps": {"pass": landed}, "x_td_ft": {"pass": True}}
+    return {"controller": controller, "plant": plant, "index": index, "touchdown": td,
+            "outcome": "landed" if landed else "out_of_window", "criteria": crit,
+            "dispersions": {"w20_fps": w20}}
+
+
+@pytest.fixture
+def folder(tmp_path):
+    # 4 draws. frozen: JSBSim misses 0, 1, 2 (hdot -4), linear misses 0; JSBSim 1 ft/s harder.
+    # adaptive: JSBSim misses 0 only; reference: JSBSim misses 0, 1; both fly the linear plant
+    # as frozen does.
+    runs = tmp_path / "runs"
+    runs.mkdir()
+    recs = []
+    for i in range(4):
+        for c, js_miss in (("dhp_frozen", i < 3), ("dhp_adaptive", i < 1),
+                           ("dhp_frozen_speed_held", i < 2)):
+            lin_hdot = -3.5 if i == 0 else -2.0
+            recs.append(_record(c, "linear", i, lin_hdot, i != 0))
+            js_hdot = {"dhp_frozen": lin_hdot - 1.0, "dhp_adaptive": lin_hdot - 0.25,
+                       "dhp_frozen_speed_held": lin_hdot - 0.5}[c]
+            recs.append(_record(c, "jsbsim", i, js_hdot, not js_miss, w20=5.0 * (i + 1)))
+    for r in recs:
+        (runs / f"{r['index']:06d}-{r['controller']}-{r['plant']}.json").write_text(
+            json.dumps(r))
+    return tmp_path
+
+
+def test_misses_gap_and_floor(at, folder):
+    res = at.targets(at.load_records(folder))
+    f, a = res["dhp_frozen"], res["dhp_adaptive"]
+    assert (f["jsbsim_misses"], f["linear_misses"]) == (3, 1)
+    assert a["jsbsim_misses"] == 1
+    assert f["mean_dhdot_jsbsim_minus_linear_fps"] == pytest.approx(-1.0)
+    assert res["ratios"]["misses_adaptive_over_frozen"] == pytest.approx(1 / 3)
+    assert res["ratios"]["dhdot_adaptive_over_frozen"] == pytest.approx(0.25)
+    assert res["ratios"]["miss_floor_linear_over_jsbsim_frozen"] == pytest.approx(1 / 3)
+    assert f["jsbsim_misses_linear_too"] == 1
+    assert f["jsbsim_misses_w20_min_fps"] == pytest.approx(5.0)
+
+
+def test_reference_ratios(at, folder):
+    res = at.targets(at.load_records(folder))
+    r = res["ratios"]
+    assert r["reference"] == "dhp_frozen_speed_held"
+    assert r["reference_misses_over_frozen"] == pytest.approx(2 / 3)
+    assert r["reference_dhdot_over_frozen"] == pytest.approx(0.5)
+
+
+def test_no_reference_in_the_folder(at, folder):
+    res = at.targets(at.load_records(folder), reference="not_flown")
+    assert "reference" not in res["ratios"]
+    assert "not_flown" not in res
