@@ -1109,7 +1109,10 @@ entries:
       - {key: dhp_frozen.misses.jsbsim, printed: "29"}
       - {key: dhp_frozen_speed_held.misses.jsbsim, printed: "25"}
       - {key: dhp_frozen_speed_held.jsbsim_long, printed: "22"}
-  - text: "stop 23) the misses fall only to 408 of 452 for the paper design (now mostly long) and to"
+  - text: "stop 23) the misses fall only to 35 of 50 for `dhp_best`, all at W20 17.9 ft/s or more:"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "hold overshoots (408 of 452, now mostly long); there the floor of 0.63 is the bound."
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| targets, paper 1 s: `dhp_adaptive` |"
