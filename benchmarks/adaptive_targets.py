@@ -161,7 +161,14 @@ def main(argv=None) -> int:
                     help="a non-adaptive reference controller printed with its ratios")
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
-    res = targets(load_records(Path(a.folder)), adaptive=a.adaptive, reference=a.reference)
+    recs = load_records(Path(a.folder))
+    for name, what in (("dhp_frozen", "the frozen controller"), (a.adaptive, "--adaptive")):
+        have = sorted({c for c, _ in recs})
+        if not all((name, p) in recs for p in ("jsbsim", "linear")):
+            print(f"{a.folder}: {what}: expected run records of {name!r} on both plants "
+                  f"(runs/*.json), found controllers {have}", file=sys.stderr)
+            return 2
+    res = targets(recs, adaptive=a.adaptive, reference=a.reference)
     print(json.dumps(res, indent=1)) if a.json else print_targets(res)
     return 0
 

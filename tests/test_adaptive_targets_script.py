@@ -2,7 +2,8 @@
 
 Synthetic run records with known answers: window misses per plant, the paired JSBSim-minus-
 linear sink rate, the floor (frozen linear over frozen JSBSim misses) and the reference
-controller's ratios (``--reference``, the bleed removed at its source). Watched failing: with
+controller's ratios (``--reference``, the bleed removed at its source); a folder without the
+named controllers is a one-line error, exit 2 (it was a traceback). Watched failing: with
 the reference's misses counted on its linear runs instead of its JSBSim ones, the ratio test
 failed.
 """
@@ -79,3 +80,10 @@ def test_no_reference_in_the_folder(at, folder):
     res = at.targets(at.load_records(folder), reference="not_flown")
     assert "reference" not in res["ratios"]
     assert "not_flown" not in res
+
+
+def test_a_folder_without_the_controllers_is_a_one_line_error(at, folder, capsys):
+    assert at.main([str(folder), "--adaptive", "not_flown"]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "'not_flown'" in err and "dhp_adaptive" in err
+    assert at.main([str(folder / "runs" / "none")]) == 2
