@@ -1,0 +1,26 @@
+"""Every committed campaign file loads and passes the up-front checks that ``autoland
+campaign`` makes before its first run (schema, base scenario, each controller's checkpoint and
+flare law). Added at stop 23, when a probe flown with ``dhp_multi_2to7`` under the paper
+design's flare law stopped at that check: the committed files are the ones README tables
+quote, so a file that cannot start is a broken table. Watched failing: with
+``adaptive_vs_frozen_multi_jsbsim.yaml``'s first ``flare:`` line removed, its case failed.
+"""
+
+from pathlib import Path
+
+import pytest
+
+from harness.campaign.spec import load_campaign
+
+CAMPAIGNS = sorted((Path(__file__).resolve().parents[1] / "campaigns").glob("*.yaml"))
+
+
+def test_there_are_campaigns():
+    assert len(CAMPAIGNS) >= 10
+
+
+@pytest.mark.parametrize("path", CAMPAIGNS, ids=lambda p: p.stem)
+def test_committed_campaign_loads(path):
+    camp = load_campaign(path)
+    names = [c["name"] for c in camp.controllers]
+    assert len(names) == len(set(names))
