@@ -1124,9 +1124,24 @@ entries:
   - text: "| targets, `dhp_best` stock plant: `dhp_adaptive` (airspeed input) |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| bound, frozen design on the linear plant (the floor) |"
+  - text: "| bound, frozen design on the linear plant (the floor): paper;"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| bound, the bleed removed at its source (not an adaptation) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| targets, `dhp_multi_2to7`: `dhp_adaptive` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| targets, `dhp_multi_2to7`: `dhp_adaptive_speed` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "fixed-tau flare law) has a floor of 241 / 429 = 0.56 on the same draws"
+    command: autoland campaign campaigns/adaptive_vs_frozen_multi_jsbsim.yaml
+    slow: true
+  - text: "22 s; the adaptive options of this campaign unchanged): `dhp_adaptive` 333 misses (0.78; gap"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "ratio 0.55, linear hdot_TD mean 5.4 %), `dhp_adaptive_speed` 422 (0.98; gap ratio 0.41, linear"
     command: python benchmarks/adaptive_targets.py
     slow: true
