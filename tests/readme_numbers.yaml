@@ -1145,3 +1145,6 @@ entries:
   - text: "ratio 0.55, linear hdot_TD mean 5.4 %), `dhp_adaptive_speed` 422 (0.98; gap ratio 0.41, linear"
     command: python benchmarks/adaptive_targets.py
     slow: true
+  - text: "The third checkpoint, `dhp_multi_2to7`, has a floor of 0.56 (241 of its 429 misses)."
+    command: python benchmarks/adaptive_targets.py
+    slow: true
