@@ -28,8 +28,9 @@ controllers:
     params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01, speed_input: true}
   # Not an adaptation: the frozen design with the airspeed bleed removed at its source, the
   # JSBSim plant holding V_ref/sqrt(k_ge) in the flare instead of retarding (README "What the
-  # 737 does in the flare"). What any correction of the bleed can give at best (stop 23);
-  # the linear plant has no thrust procedure and flies it as dhp_frozen.
+  # 737 does in the flare"; stop 23). For this design the hold overshoots (JSBSim lands softer
+  # than the linear plant) and floats it long. The linear plant has no thrust procedure and
+  # flies it as dhp_frozen.
   - name: dhp_frozen_speed_held
     type: dhp
     params: {checkpoint: dhp_single_2p75}

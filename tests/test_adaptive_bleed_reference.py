@@ -1,13 +1,14 @@
-"""Issue 11: what removing the JSBSim 737's flare bleed gives at best, on the campaign's draws.
+"""Issue 11: the campaign's draws flown with the JSBSim 737's flare bleed removed at its source.
 
 ``dhp_frozen_speed_held`` in ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` is not an
 adaptation: the frozen 1 s design with the airspeed bleed removed at its source (the JSBSim
-plant holds ``V_ref/sqrt(k_ge)`` in the flare instead of retarding). It is what any correction
-of the bleed, an adaptive one included, can give at best. On the first 30 draws
-(``tests/_measure.py: adaptive_speed_reduced``, the README quotes its figures) the paired
-sink-rate gap closes (-1.34 ft/s frozen, +0.19 held) and the misses stay (29 frozen, 25 held of
-30, 22 of them long): the paper's flare law puts the design down at the window's far edge on
-either plant, so the miss target asks for more than a correction of the bleed. Watched
+plant holds ``V_ref/sqrt(k_ge)`` in the flare instead of retarding). For this design the hold
+overshoots a little (the 737 then lands softer than the linear plant), so it is not a bound
+here (the README's is the floor); what it shows is where the misses go once the bleed is
+gone. On the first 30 draws (``tests/_measure.py: adaptive_speed_reduced``, the README quotes
+its figures) the paired sink-rate gap closes (-1.34 ft/s frozen, +0.19 held) and the misses
+stay (29 frozen, 25 held of 30, 22 of them long): the paper's flare law puts the design down at
+the window's far edge on either plant. Watched
 failing: with the controller's ``jsbsim:`` keys removed from the campaign the gap stayed at
 -1.34 ft/s; with the window's far edge at 1300 ft instead of 1000 the misses were not mostly
 long.
