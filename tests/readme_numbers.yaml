@@ -1127,7 +1127,7 @@ entries:
   - text: "| bound, frozen design on the linear plant (the floor): paper;"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| bound, the bleed removed at its source (not an adaptation) |"
+  - text: "| reference, the bleed removed at its source (not an adaptation; a bound from"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| targets, `dhp_multi_2to7`: `dhp_adaptive` |"
