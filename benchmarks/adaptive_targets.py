@@ -17,7 +17,8 @@ leaves the design's optimum where it is. ``--reference NAME`` (default
 ``dhp_frozen_speed_held`` where the folder has it): a controller that is not an adaptation,
 the frozen design with the airspeed bleed removed at its source (the JSBSim plant's thrust
 procedure), printed with its ratios to the frozen one: what a correction of the bleed gives
-at best.
+at best, where the hold does not overshoot (``dhp_best``; for the 1 s designs the 737 then
+lands softer than the linear plant and floats long).
 """
 
 from __future__ import annotations
