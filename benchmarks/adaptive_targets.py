@@ -163,8 +163,8 @@ def main(argv=None) -> int:
     ap.add_argument("--json", action="store_true")
     a = ap.parse_args(argv)
     recs = load_records(Path(a.folder))
+    have = sorted({c for c, _ in recs})
     for name, what in (("dhp_frozen", "the frozen controller"), (a.adaptive, "--adaptive")):
-        have = sorted({c for c, _ in recs})
         if not all((name, p) in recs for p in ("jsbsim", "linear")):
             print(f"{a.folder}: {what}: expected run records of {name!r} on both plants "
                   f"(runs/*.json), found controllers {have}", file=sys.stderr)
