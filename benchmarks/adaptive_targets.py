@@ -1,6 +1,6 @@
 """Issue 11 targets from a finished frozen-vs-adaptive campaign folder (run records).
 
-    python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_jsbsim [--adaptive NAME] [--json]
+    python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_paper_jsbsim [--adaptive NAME] [--json]
 
 Per controller (``dhp_frozen``, ``dhp_adaptive``): window misses on JSBSim (a run that is not
 ``landed``), the paired JSBSim-minus-linear touchdown sink rate ``hdot_TD`` (mean over the

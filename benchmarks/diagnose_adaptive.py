@@ -3,7 +3,7 @@
     python benchmarks/diagnose_adaptive.py [--runs 200] [--out runs/diagnose_adaptive]
 
 Flies the frozen design and ``dhp_adaptive`` on the **linear plant** over the draws of
-``campaigns/adaptive_vs_frozen_jsbsim.yaml`` with its seed replaced by the tuning seed (2026,
+``campaigns/adaptive_vs_frozen_paper_jsbsim.yaml`` with its seed replaced by the tuning seed (2026,
 :mod:`tune_adaptive`), and switches the causes on one at a time:
 
 * condition ``design``: the checkpoint's own glideslope (2.75 deg), no tailwind, calm air;

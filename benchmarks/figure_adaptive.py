@@ -1,13 +1,15 @@
-"""README figure: Fig. 5 flown frozen (``dhp``) and adaptive (``dhp_adaptive``, and with the
-airspeed as a model input) on JSBSim.
+"""README figures: a scenario flown frozen (``dhp``) and adaptive (``dhp_adaptive``) on JSBSim.
 
     python benchmarks/figure_adaptive.py [--out docs/adaptive_fig5_jsbsim.png]
+    python benchmarks/figure_adaptive.py --scenario scenarios/adaptive_margin_gust.yaml \
+        --also none --out docs/adaptive_margin_jsbsim.png
 
-Flies ``scenarios/adaptive_fig5_gust.yaml``, ``scenarios/adaptive_fig5_speed.yaml`` and their
-frozen twin (same checkpoint, gusts and initial state) on both plants, prints the touchdown
-metrics and writes one overlay PNG of the JSBSim runs: h against x near the runway, hdot and
-the elevator against time, and the adaptive action's height-error gain with its adaptation
-state. Then the linear-plant
+Flies ``--scenario`` (default ``scenarios/adaptive_fig5_gust.yaml``), ``--also`` (default
+``scenarios/adaptive_fig5_speed.yaml``, Fig. 5 with the airspeed as a model input; ``none``:
+no third controller) and the scenario's frozen twin (type ``dhp``, same checkpoint, gusts
+and initial state) on both plants, prints the touchdown metrics and writes one overlay PNG of
+the JSBSim runs: h against x near the runway, hdot and the elevator against time, and the
+adaptive action's height-error gain with its adaptation state. Then the linear-plant
 touchdown for learning rates 0, 1e-4, 1e-3 and 1e-2 (lr 0 is the frozen design), and how
 far the identified elevator column of G has moved by the end of the glideslope, and the
 supervisor's events on gust seeds 1..12.
@@ -34,13 +36,16 @@ SPEED = ROOT / "scenarios" / "adaptive_fig5_speed.yaml"
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default=str(ROOT / "docs" / "adaptive_fig5_jsbsim.png"))
+    ap.add_argument("--scenario", default=str(SCENARIO), help="the adaptive scenario")
+    ap.add_argument("--also", default=str(SPEED), help="a second adaptive scenario, or none")
     a = ap.parse_args(argv)
-    ad = load_scenario(SCENARIO)
+    ad = load_scenario(a.scenario)
     fr = ad.with_overrides(controller={"type": "dhp", "params": {
         "checkpoint": ad.resolved["controller"]["params"]["checkpoint"]}})
-    res = {(n, p): run(sc, p) for n, sc in (("frozen", fr), ("adaptive", ad),
-                                            ("speed", load_scenario(SPEED)))
-           for p in ("linear", "jsbsim")}
+    flown = [("frozen", fr), ("adaptive", ad)]
+    if a.also != "none":
+        flown.append(("speed", load_scenario(a.also)))
+    res = {(n, p): run(sc, p) for n, sc in flown for p in ("linear", "jsbsim")}
     print(f"{'controller':10s} {'plant':7s} {'outcome':14s} {'x_TD ft':>8s} {'hdot_TD ft/s':>13s}"
           f" {'theta_TD deg':>13s}")
     for (n, p), r in res.items():
@@ -84,7 +89,7 @@ def main(argv=None) -> int:
     import matplotlib.pyplot as plt
 
     fig, axes = plt.subplots(4, 1, figsize=(7, 8.5))
-    for n, style in (("frozen", "-"), ("adaptive", "-"), ("speed", "--")):
+    for n, style in (("frozen", "-"), ("adaptive", "-"), ("speed", "--"))[:len(flown)]:
         r = res[(n, "jsbsim")]
         td = r.summary["touchdown"] or {}
         name = {"speed": "adaptive, airspeed input"}.get(n, n)
@@ -106,7 +111,7 @@ def main(argv=None) -> int:
                  label="commanded")
     axes[0].axvspan(-300, 1000, ymax=0.05, color="tab:green", alpha=0.3, label="x_TD window")
     axes[0].set(xlabel="x (ft)", ylabel="h (ft)",
-                title="Fig. 5 scenario on JSBSim: frozen vs adaptive DHP")
+                title=f"{ad.resolved['name']} on JSBSim: frozen vs adaptive DHP")
     axes[1].axhline(-3.0, color="tab:red", lw=0.8, ls="--")
     axes[1].set(ylabel="hdot (ft/s)", ylim=(-16, 4))
     axes[2].set(ylabel="de (deg)")

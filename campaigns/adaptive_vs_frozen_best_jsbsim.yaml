@@ -1,7 +1,7 @@
 # dhp_best (the 0.05 s incremental multi-trajectory DHP with its own flare law, configs/
 # dhp_best.yaml) flown frozen (type dhp) and with online adaptation (type dhp_adaptive,
 # README "Online adaptation") on the same 500 dispersed draws, both plants: the issue-11
-# campaign from the better starting design (campaigns/adaptive_vs_frozen_jsbsim.yaml is the
+# campaign from the better starting design (campaigns/adaptive_vs_frozen_paper_jsbsim.yaml is the
 # same from the paper's 1 s design, kept for the record). All fly dhp_best's flare law, aim
 # point, 60 deg/s command rate limit and (since stop 18) its thrust procedure in the flare
 # (no retard; the speed hold at V_ref/sqrt(k_ge)), as in campaigns/designs_jsbsim_1000.yaml.

@@ -1,39 +1,60 @@
-# The 1 s single-trajectory DHP checkpoint flown frozen (type dhp) and with online adaptation
-# (type dhp_adaptive, README "Online adaptation") on the same 500 dispersed draws, both plants.
-# The dispersion of pid_jsbsim_small with Dryden gusts. Tuning used campaign seed 2026
-# (benchmarks/tune_adaptive.py), never this file's seed.
-# nice -n 10 autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml --workers 1 --out runs/adaptive_vs_frozen_jsbsim
-# python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_jsbsim [--adaptive dhp_adaptive_model]
+# Issue 11's campaign: the 1 s DHP with margin on its own model (checkpoints/dhp_margin: the
+# paper's weights and networks, trained over 2.5..3 deg, with a 1178 ft flare to -1.5 ft/s and
+# the aim point that commands the touchdown at the window's centre; configs/dhp_margin.yaml)
+# flown frozen (type dhp) and with online adaptation (type dhp_adaptive, README "Online
+# adaptation") on the same 500 dispersed draws, both plants, common random numbers. The
+# dispersion of pid_jsbsim_small with Dryden gusts. dhp_adaptive's options are those
+# benchmarks/tune_adaptive.py chose on the tuning draws (campaign seed 2026, round 5), never
+# on this file's seed. The paper's own checkpoint under the same draws:
+# campaigns/adaptive_vs_frozen_paper_jsbsim.yaml.
+# nice -n 5 autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml --workers 2 --out DIR
+# python benchmarks/adaptive_targets.py DIR
 name: adaptive_vs_frozen_jsbsim
-description: DHP frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
+description: DHP with margin, frozen vs online-adaptive (IDHP), same checkpoint, both plants, 500 draws.
 base_scenario: paper_fig4_pid_gust
 runs: 500
 seed: 1997
 plants: [linear, jsbsim]
 controllers:
-  - {name: dhp_frozen, type: dhp, params: {checkpoint: dhp_single_2p75}}
-  - {name: dhp_adaptive, type: dhp_adaptive, params: {checkpoint: dhp_single_2p75}}
-  # The variant whose DHP targets use the identified model's next state (no gust in the
-  # targets) with a stiff RLS prior: it keeps the linear-plant optimum, it does not adapt
-  # to JSBSim (README "Online adaptation", benchmarks/tune_adaptive.py round 2).
-  - name: dhp_adaptive_model
+  - name: dhp_frozen
+    type: dhp
+    params: {checkpoint: dhp_margin}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # The identified model takes the ground speed's deviation from the trim's as an input (H
+  # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
+  # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
+  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py)
+  # and the ground speed (round 6); 200 tuning draws, seed 2026.
+  - name: dhp_adaptive
     type: dhp_adaptive
-    params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01}
-  # The same with the measured airspeed as a model input (stop 22): H starts at the
-  # airframe's own Zu, Mu column, so the flare's airspeed bleed enters the model targets
-  # through the airspeed, not through the gust-laden increments; the linear plant measures
-  # no airspeed and flies it exactly as dhp_adaptive_model (README "Online adaptation").
-  - name: dhp_adaptive_speed
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
+             forgetting: 1.0, speed_signal: ground}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 5's choice, with the measured airspeed as the input (it carries the horizontal
+  # gust too): evaluated first, 188 of 357 JSBSim misses (README).
+  - name: dhp_adaptive_airspeed
     type: dhp_adaptive
-    params: {checkpoint: dhp_single_2p75, next_state: model, rls_p0: 0.01, speed_input: true}
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
+             forgetting: 1.0}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # The option defaults (targets at the measured next state, no airspeed input), for the record.
+  - name: dhp_adaptive_measured
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
   # Not an adaptation: the frozen design with the airspeed bleed removed at its source, the
   # JSBSim plant holding V_ref/sqrt(k_ge) in the flare instead of retarding (README "What the
-  # 737 does in the flare"; stop 23). For this design the hold overshoots (JSBSim lands softer
-  # than the linear plant) and floats it long. The linear plant has no thrust procedure and
-  # flies it as dhp_frozen.
+  # 737 does in the flare"). The linear plant has no thrust procedure and flies it as
+  # dhp_frozen.
   - name: dhp_frozen_speed_held
     type: dhp
-    params: {checkpoint: dhp_single_2p75}
+    params: {checkpoint: dhp_margin}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
     jsbsim: {flare_retard: false, flare_speed: ground_effect}
 gust_model: dryden2
 dispersions:

@@ -145,6 +145,18 @@ class AdaptiveParams(Schema):
                               "(dz_k = F dz + G du + H dv; H starts at the airframe's Zu, Mu column, which the design "
                               "model drops), and the next_state model targets add H v; on a "
                               "plant without airspeed (linear) nothing changes")
+    speed_signal: Literal["airspeed", "ground"] = Field(
+        "airspeed", description="with speed_input, the speed whose deviation from the trim's "
+        "is v: the measured airspeed, or the ground speed (the inertial speed: the flare's "
+        "bleed without the horizontal gust, which the design model already has as a "
+        "disturbance); the plant must measure the airspeed either way")
+
+    @model_validator(mode="after")
+    def _speed_signal(self):
+        if "speed_signal" in self.model_fields_set and not self.speed_input:
+            raise fail("speed_input: true beside it", key="speed_signal",
+                       found=self.speed_signal)
+        return self
 
 
 #: The online-adaptation options and their defaults (everything but the checkpoint keys).

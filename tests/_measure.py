@@ -248,7 +248,7 @@ def adaptive_speed_calm() -> dict:
     return out
 
 
-#: The first draws of campaigns/adaptive_vs_frozen_jsbsim.yaml that the suite re-flies.
+#: The first draws of campaigns/adaptive_vs_frozen_paper_jsbsim.yaml that the suite re-flies.
 ADAPTIVE_SPEED_RUNS = 30
 
 
@@ -256,7 +256,7 @@ ADAPTIVE_SPEED_RUNS = 30
 def adaptive_speed_reduced() -> dict:
     """``dhp_frozen``, ``dhp_adaptive_speed`` and ``dhp_frozen_speed_held`` (the bleed removed
     at its source, not an adaptation) on the first :data:`ADAPTIVE_SPEED_RUNS` draws of
-    ``campaigns/adaptive_vs_frozen_jsbsim.yaml``, both plants, exactly as the file flies them:
+    ``campaigns/adaptive_vs_frozen_paper_jsbsim.yaml``, both plants, exactly as the file flies them:
     per controller the window misses per plant, the JSBSim misses on ``x_TD`` and the paired
     mean JSBSim-minus-linear touchdown sink rate (ft/s) with its pair count."""
     import copy
@@ -267,7 +267,7 @@ def adaptive_speed_reduced() -> dict:
     from harness.campaign.execute import run_campaign
     from harness.campaign.spec import parse_campaign
 
-    file = REPO / "campaigns" / "adaptive_vs_frozen_jsbsim.yaml"
+    file = REPO / "campaigns" / "adaptive_vs_frozen_paper_jsbsim.yaml"
     names = ("dhp_frozen", "dhp_adaptive_speed", "dhp_frozen_speed_held")
     raw = yaml.safe_load(file.read_text())
     raw.update(runs=ADAPTIVE_SPEED_RUNS, outputs={"plots": False, "report": False})

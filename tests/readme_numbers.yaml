@@ -1081,7 +1081,7 @@ entries:
       - {key: dhp_adaptive_speed.misses.jsbsim, printed: "22"}
       - {key: dhp_frozen.misses.linear, printed: "15"}
       - {key: dhp_adaptive_speed.misses.linear, printed: "14"}
-  - text: "| bleed reference, paper 1 s (`adaptive_vs_frozen_jsbsim`): misses, on hdot_TD / x_TD |"
+  - text: "| bleed reference, paper 1 s (`adaptive_vs_frozen_paper_jsbsim`): misses, on hdot_TD / x_TD |"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| bleed reference, paper 1 s: mean hdot_TD JSBSim - linear |"

@@ -1,6 +1,6 @@
 """Issue 11: the campaign's draws flown with the JSBSim 737's flare bleed removed at its source.
 
-``dhp_frozen_speed_held`` in ``campaigns/adaptive_vs_frozen_jsbsim.yaml`` is not an
+``dhp_frozen_speed_held`` in ``campaigns/adaptive_vs_frozen_paper_jsbsim.yaml`` is not an
 adaptation: the frozen 1 s design with the airspeed bleed removed at its source (the JSBSim
 plant holds ``V_ref/sqrt(k_ge)`` in the flare instead of retarding). For this design the hold
 overshoots a little (the 737 then lands softer than the linear plant), so it is not a bound

@@ -39,6 +39,9 @@ def _fly(repo_root, **params):
     ({"checkpoint": CK, "next_state": 1}, "controller.params.next_state", 1),
     ({"checkpoint": CK, "step_rule": "newton"}, "controller.params.step_rule", "newton"),
     ({"checkpoint": CK, "max_rate_dps": 0.0}, "controller.params.max_rate_dps", 0.0),
+    ({"checkpoint": CK, "speed_signal": "ground"}, "controller.params.speed_signal", "ground"),
+    ({"checkpoint": CK, "speed_input": True, "speed_signal": "inertial"},
+     "controller.params.speed_signal", "inertial"),
     ({"checkpoint": "checkpoints/none"}, "controller.params.checkpoint", None),
 ])
 def test_bad_params_refused(repo_root, params, key, found):

@@ -39,7 +39,8 @@ def test_bad_kind_and_good(tmp_path):
 
 
 def test_committed_configs_load():
-    for name in ("configs/dhp_single_2p75.yaml", "configs/dhp_multi_2to7.yaml"):
+    for name in ("configs/dhp_single_2p75.yaml", "configs/dhp_multi_2to7.yaml",
+                 "configs/dhp_margin.yaml"):
         load_config(name)
 
 

@@ -45,6 +45,10 @@ mode's coordinates by :func:`linear_model.lqr.input_column`), which the design m
 holding the speed at ``V``; the ``model`` targets become ``F z + G u + H v``. The airspeed
 the JSBSim 737 loses in the flare (and what the horizontal gust adds or takes) then enters
 the targets through a measured input, not through the gust-laden state increments.
+``speed_signal: ground`` takes the ground speed's deviation from the trim's instead (the
+inertial speed, which the bleed changes and a horizontal gust does not at once): the gust's
+airspeed is a disturbance the design model already has (``Zu ug``), and counting it again
+through ``H`` would answer it twice on JSBSim and not at all on the linear plant.
 
 A sample whose command the elevator limits clipped updates the model (with the clipped
 increment) but not the networks: the action that flew was not the network's.
@@ -553,13 +557,17 @@ class AdaptiveDHPController:
         m.action.w += self._clip(step_a, o["max_step"] * np.linalg.norm(m.action0.w))
         self.updates += 1
 
+    def _speed_fps(self, obs: Observation) -> float | None:
+        """The speed whose deviation is the model's input ``v`` (``speed_signal``), ft/s."""
+        return obs.xdot_fps if self.opt["speed_signal"] == "ground" else obs.airspeed_fps
+
     def __call__(self, obs: Observation, dt_s: float) -> float:
         if self._speed is None:
             self._speed = bool(self.opt["speed_input"]) and obs.airspeed_fps is not None
             if self._speed and self.speed_rates is None:
                 raise ValueError("speed_input needs the airframe's speed_rates")
-            # the trim's airspeed: V, or the plant's scheduled approach speed
-            self._v0_fps = obs.airspeed_fps
+            # the trim's speed: V (or the plant's scheduled approach speed), or its ground speed
+            self._v0_fps = self._speed_fps(obs)
         name, m = self._mode(obs)
         s = m.scale
         zp = error_state(obs, self.model) / s[:len(s) - self.incremental]
@@ -588,7 +596,7 @@ class AdaptiveDHPController:
         self._held_s = flown
         p = m.prev
         applied = min(max(flown, self.us_lo), self.us_hi)  # what the surface flies
-        v = (obs.airspeed_fps - self._v0_fps) / SPEED_SCALE_FPS if self._speed else None
+        v = (self._speed_fps(obs) - self._v0_fps) / SPEED_SCALE_FPS if self._speed else None
         if "zp" in p:
             m.prev = {"dz": zp - p["zp"], "du": np.array([applied - p["us"]])}
             if self._speed:

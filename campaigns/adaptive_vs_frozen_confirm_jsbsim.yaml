@@ -1,0 +1,60 @@
+# Confirmation of issue 11's campaign on draws nothing else uses (seed 2412): no tuning, no
+# earlier evaluation. dhp_adaptive was chosen on the tuning draws (seed 2026) after the
+# round-5 choice (dhp_adaptive_airspeed) had been evaluated on campaigns/
+# adaptive_vs_frozen_jsbsim.yaml's draws (seed 1997), so those draws were looked at twice;
+# these were not looked at before the choice. The controllers are that file's, entry for
+# entry (tests/test_committed_campaigns.py keeps them equal); dhp_adaptive_measured is left out.
+# nice -n 5 autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml --workers 2 --out DIR
+# python benchmarks/adaptive_targets.py DIR
+name: adaptive_vs_frozen_confirm_jsbsim
+description: issue 11's campaign on fresh draws (seed 2412), 500 draws, both plants.
+base_scenario: paper_fig4_pid_gust
+runs: 500
+seed: 2412
+plants: [linear, jsbsim]
+controllers:
+  - name: dhp_frozen
+    type: dhp
+    params: {checkpoint: dhp_margin}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # The identified model takes the ground speed's deviation from the trim's as an input (H
+  # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
+  # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
+  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py)
+  # and the ground speed (round 6); 200 tuning draws, seed 2026.
+  - name: dhp_adaptive
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
+             forgetting: 1.0, speed_signal: ground}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 5's choice, with the measured airspeed as the input (it carries the horizontal
+  # gust too): evaluated first, 188 of 357 JSBSim misses (README).
+  - name: dhp_adaptive_airspeed
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
+             forgetting: 1.0}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Not an adaptation: the frozen design with the airspeed bleed removed at its source, the
+  # JSBSim plant holding V_ref/sqrt(k_ge) in the flare instead of retarding (README "What the
+  # 737 does in the flare"). The linear plant has no thrust procedure and flies it as
+  # dhp_frozen.
+  - name: dhp_frozen_speed_held
+    type: dhp
+    params: {checkpoint: dhp_margin}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+    jsbsim: {flare_retard: false, flare_speed: ground_effect}
+gust_model: dryden2
+dispersions:
+  w20_fps: {dist: uniform, lo: 0.0, hi: 30.0}
+  tailwind_fps: {dist: normal, mean: 0.0, std: 4.0, lo: -10.0, hi: 10.0}
+  gamma_deg: {dist: choice, values: [2.5, 2.75, 3.0]}
+  dh0_ft: {dist: normal, mean: 0.0, std: 10.0, lo: -30.0, hi: 30.0}
+  dx0_ft: {dist: uniform, lo: -200.0, hi: 200.0}
+  dw0_fps: {dist: normal, mean: 0.0, std: 2.0, lo: -6.0, hi: 6.0}
+  # JSBSim only: ballast at the CG and a CG shift, applied before the trim.
+  weight_delta_lbs: {dist: uniform, lo: -8000.0, hi: 8000.0}
+  cg_delta_in: {dist: normal, mean: 0.0, std: 5.0, lo: -12.0, hi: 12.0}
