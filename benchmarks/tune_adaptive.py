@@ -108,7 +108,8 @@ CANDIDATES = {
     "margin_ground_forget_0p98": {"forgetting": 0.98, "speed_signal": "ground"},
     # Round 7 (stop 24, after round 6's choice moved the linear means by 2.3 % / 1.8 % (x_TD,
     # hdot_TD) on the confirmation draws, seed 2412): a stiffer RLS prior, and adaptation in
-    # the flare only (the retard's bleed starts there). The same rule.
+    # the flare only (the retard's bleed starts there). The same rule; chosen:
+    # margin_ground_p0_0p001 (the campaign's dhp_adaptive).
     "margin_ground_p0_0p001": {"forgetting": 1.0, "speed_signal": "ground", "rls_p0": 0.001},
     "margin_ground_p0_0p003": {"forgetting": 1.0, "speed_signal": "ground", "rls_p0": 0.003},
     "margin_ground_flare": {"forgetting": 1.0, "speed_signal": "ground",

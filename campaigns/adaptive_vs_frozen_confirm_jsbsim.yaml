@@ -1,16 +1,17 @@
-# Confirmation of issue 11's campaign on draws nothing else uses (seed 2412): no tuning, no
-# earlier evaluation. dhp_adaptive was chosen on the tuning draws (seed 2026) after the
-# round-5 choice (dhp_adaptive_airspeed) had been evaluated on campaigns/
-# adaptive_vs_frozen_jsbsim.yaml's draws (seed 1997), so those draws were looked at twice;
-# these were not looked at before the choice. The controllers are that file's, entry for
-# entry (tests/test_committed_campaigns.py keeps them equal); dhp_adaptive_measured is left out.
+# Confirmation of issue 11's campaign on draws no choice saw (seed 8128): no tuning, no
+# earlier evaluation. dhp_adaptive was chosen on the tuning draws (seed 2026) in three rounds
+# (benchmarks/tune_adaptive.py rounds 5-7); rounds 6 and 7 came after looks at the evaluation
+# draws of campaigns/adaptive_vs_frozen_jsbsim.yaml (seed 1997) and at this file's first
+# draws (seed 2412, round 6's choice), so the figures that no choice saw are this seed's.
+# The controllers are that file's, entry for entry (tests/test_committed_campaigns.py keeps
+# them equal); dhp_adaptive_measured is left out.
 # nice -n 5 autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml --workers 2 --out DIR
 # python benchmarks/adaptive_targets.py DIR
 name: adaptive_vs_frozen_confirm_jsbsim
-description: issue 11's campaign on fresh draws (seed 2412), 500 draws, both plants.
+description: issue 11's campaign on fresh draws (seed 8128), 500 draws, both plants.
 base_scenario: paper_fig4_pid_gust
 runs: 500
-seed: 2412
+seed: 8128
 plants: [linear, jsbsim]
 controllers:
   - name: dhp_frozen
@@ -21,9 +22,16 @@ controllers:
   # The identified model takes the ground speed's deviation from the trim's as an input (H
   # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
   # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
-  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py)
-  # and the ground speed (round 6); 200 tuning draws, seed 2026.
+  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py),
+  # the ground speed (round 6) and a stiffer RLS prior (round 7); 200 tuning draws, seed 2026.
   - name: dhp_adaptive
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
+             forgetting: 1.0, speed_signal: ground}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 6's choice (rls_p0 0.01): evaluated before round 7, README.
+  - name: dhp_adaptive_p0_0p01
     type: dhp_adaptive
     params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
              forgetting: 1.0, speed_signal: ground}

@@ -24,9 +24,16 @@ controllers:
   # The identified model takes the ground speed's deviation from the trim's as an input (H
   # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
   # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
-  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py)
-  # and the ground speed (round 6); 200 tuning draws, seed 2026.
+  # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py),
+  # the ground speed (round 6) and a stiffer RLS prior (round 7); 200 tuning draws, seed 2026.
   - name: dhp_adaptive
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
+             forgetting: 1.0, speed_signal: ground}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 6's choice (rls_p0 0.01): evaluated before round 7, README.
+  - name: dhp_adaptive_p0_0p01
     type: dhp_adaptive
     params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
              forgetting: 1.0, speed_signal: ground}

@@ -10,7 +10,7 @@ aircraft: b737_approach
 plant: both
 controller:
   type: dhp_adaptive
-  params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.01, speed_input: true,
+  params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
            forgetting: 1.0, speed_signal: ground}
 glideslope: {gamma_deg: 2.75, aim_x_ft: -1008.7}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}

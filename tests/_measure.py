@@ -248,17 +248,15 @@ def adaptive_speed_calm() -> dict:
     return out
 
 
-#: The first draws of campaigns/adaptive_vs_frozen_paper_jsbsim.yaml that the suite re-flies.
+#: The first draws of the adaptive campaigns that the suite re-flies.
 ADAPTIVE_SPEED_RUNS = 30
 
 
-@functools.lru_cache(maxsize=None)
-def adaptive_speed_reduced() -> dict:
-    """``dhp_frozen``, ``dhp_adaptive_speed`` and ``dhp_frozen_speed_held`` (the bleed removed
-    at its source, not an adaptation) on the first :data:`ADAPTIVE_SPEED_RUNS` draws of
-    ``campaigns/adaptive_vs_frozen_paper_jsbsim.yaml``, both plants, exactly as the file flies them:
-    per controller the window misses per plant, the JSBSim misses on ``x_TD`` and the paired
-    mean JSBSim-minus-linear touchdown sink rate (ft/s) with its pair count."""
+def _reduced_campaign(file: str, names: tuple[str, ...], runs: int) -> dict:
+    """The first ``runs`` draws of a committed campaign, ``names`` flown exactly as the file
+    flies them, both plants: per controller the window misses per plant, the JSBSim misses on
+    ``x_TD`` and the paired mean JSBSim-minus-linear touchdown sink rate (ft/s) with its pair
+    count."""
     import copy
     import json
 
@@ -267,13 +265,12 @@ def adaptive_speed_reduced() -> dict:
     from harness.campaign.execute import run_campaign
     from harness.campaign.spec import parse_campaign
 
-    file = REPO / "campaigns" / "adaptive_vs_frozen_paper_jsbsim.yaml"
-    names = ("dhp_frozen", "dhp_adaptive_speed", "dhp_frozen_speed_held")
-    raw = yaml.safe_load(file.read_text())
-    raw.update(runs=ADAPTIVE_SPEED_RUNS, outputs={"plots": False, "report": False})
+    path = REPO / "campaigns" / file
+    raw = yaml.safe_load(path.read_text())
+    raw.update(runs=runs, outputs={"plots": False, "report": False})
     raw["controllers"] = [c for c in raw["controllers"] if c["name"] in names]
-    camp = parse_campaign(copy.deepcopy(raw), file=str(file), base_dir=file.parent)
-    out = _TMP / "campaigns" / "adaptive_speed_reduced"
+    camp = parse_campaign(copy.deepcopy(raw), file=str(path), base_dir=path.parent)
+    out = _TMP / "campaigns" / f"{path.stem}_{runs}"
     run_campaign(camp, out, workers=0, quiet=True)
     recs = [json.loads(p.read_text()) for p in (out / "runs").glob("*.json")]
     res = {}
@@ -281,7 +278,7 @@ def adaptive_speed_reduced() -> dict:
         by = {p: {r["index"]: r for r in recs if r["controller"] == c and r["plant"] == p}
               for p in ("linear", "jsbsim")}
         tds = [(by["jsbsim"][i]["touchdown"], by["linear"][i]["touchdown"])
-               for i in range(ADAPTIVE_SPEED_RUNS)]
+               for i in range(runs)]
         d = [j["hdot_td_fps"] - lin["hdot_td_fps"] for j, lin in tds if j and lin]
         res[c] = {"misses": {p: sum(r["outcome"] != "landed" for r in by[p].values())
                              for p in by},
@@ -290,3 +287,24 @@ def adaptive_speed_reduced() -> dict:
                                      for r in by["jsbsim"].values() if r.get("criteria")),
                   "dhdot": sum(d) / len(d)}
     return res
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_speed_reduced() -> dict:
+    """``dhp_frozen``, ``dhp_adaptive_speed`` and ``dhp_frozen_speed_held`` (the bleed removed
+    at its source, not an adaptation) on the first :data:`ADAPTIVE_SPEED_RUNS` draws of
+    ``campaigns/adaptive_vs_frozen_paper_jsbsim.yaml`` (:func:`_reduced_campaign`)."""
+    return _reduced_campaign("adaptive_vs_frozen_paper_jsbsim.yaml",
+                             ("dhp_frozen", "dhp_adaptive_speed", "dhp_frozen_speed_held"),
+                             ADAPTIVE_SPEED_RUNS)
+
+
+@functools.lru_cache(maxsize=None)
+def adaptive_margin_reduced() -> dict:
+    """Issue 11's campaign (``campaigns/adaptive_vs_frozen_jsbsim.yaml``, ``dhp_margin``):
+    ``dhp_frozen``, ``dhp_adaptive`` (the ground speed as the model's input) and
+    ``dhp_adaptive_airspeed`` (the airspeed) on its first :data:`ADAPTIVE_SPEED_RUNS` draws
+    (:func:`_reduced_campaign`)."""
+    return _reduced_campaign("adaptive_vs_frozen_jsbsim.yaml",
+                             ("dhp_frozen", "dhp_adaptive", "dhp_adaptive_airspeed"),
+                             ADAPTIVE_SPEED_RUNS)

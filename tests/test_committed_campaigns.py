@@ -24,3 +24,20 @@ def test_committed_campaign_loads(path):
     camp = load_campaign(path)
     names = [c["name"] for c in camp.controllers]
     assert len(names) == len(set(names))
+
+
+def test_the_confirmation_flies_the_issue_campaigns_controllers():
+    """Issue 11 (stop 24): ``adaptive_vs_frozen_confirm_jsbsim`` is the issue campaign on other
+    draws; a controller edited in one file and not the other would confirm something else.
+    Watched failing: with the confirmation's rls_p0 0.001 set to 0.01, this test failed."""
+    import yaml
+
+    root = CAMPAIGNS[0].parent
+    issue, confirm = (yaml.safe_load((root / f"adaptive_vs_frozen_{n}jsbsim.yaml").read_text())
+                      for n in ("", "confirm_"))
+    kept = [c for c in issue["controllers"] if c["name"] != "dhp_adaptive_measured"]
+    assert confirm["controllers"] == kept
+    own = ("name", "description", "seed", "controllers")
+    assert {k: v for k, v in confirm.items() if k not in own} == \
+        {k: v for k, v in issue.items() if k not in own}
+    assert confirm["seed"] != issue["seed"]
