@@ -87,32 +87,32 @@ CANDIDATES = {
     "best_speed_lr_0p3": {"next_state": "model", "speed_input": True,
                           "lr_critic": 0.3, "lr_action": 0.3},
     # Round 5 (stop 24), campaigns/adaptive_vs_frozen_jsbsim.yaml (dhp_margin; every
-    # candidate on next_state model, rls_p0 0.01, speed_input, and names its forgetting and
+    # candidate on next_state model and speed_input, and names its rls_p0, forgetting and
     # speed signal, so that the campaign's own choice does not change them). The rule, set
     # before the sweep: of the candidates with both tuning-draw ratios <= 0.5, the one with
     # the smallest largest linear-mean change (hdot_TD, x_TD); ties: fewer JSBSim misses.
     # Chosen (200 draws): margin_speed_forget_1.
-    "margin_speed": {"forgetting": 0.98, "speed_signal": "airspeed"},
+    "margin_speed": {"rls_p0": 0.01, "forgetting": 0.98, "speed_signal": "airspeed"},
     "margin_speed_p0_0p001": {"forgetting": 0.98, "speed_signal": "airspeed", "rls_p0": 0.001},
-    "margin_speed_forget_1": {"forgetting": 1.0, "speed_signal": "airspeed"},
-    "margin_speed_lr_0p005": {"forgetting": 0.98, "speed_signal": "airspeed",
+    "margin_speed_forget_1": {"rls_p0": 0.01, "forgetting": 1.0, "speed_signal": "airspeed"},
+    "margin_speed_lr_0p005": {"rls_p0": 0.01, "forgetting": 0.98, "speed_signal": "airspeed",
                               "lr_critic": 0.005, "lr_action": 0.005},
-    "margin_speed_lr_0p02": {"forgetting": 0.98, "speed_signal": "airspeed",
+    "margin_speed_lr_0p02": {"rls_p0": 0.01, "forgetting": 0.98, "speed_signal": "airspeed",
                              "lr_critic": 0.02, "lr_action": 0.02},
     # Round 6 (stop 24, after the round-5 choice's evaluation: 188 of 357 JSBSim misses, ratio
     # 0.53; the misses left were the strong-turbulence draws, where the airspeed input carries
     # the horizontal gust): the ground speed as the speed input. The same rule; chosen:
     # margin_ground (the tie with margin_speed_forget_1 on the linear plant, where neither
     # input exists, broken by the JSBSim misses).
-    "margin_ground": {"forgetting": 1.0, "speed_signal": "ground"},
-    "margin_ground_forget_0p98": {"forgetting": 0.98, "speed_signal": "ground"},
+    "margin_ground": {"rls_p0": 0.01, "forgetting": 1.0, "speed_signal": "ground"},
+    "margin_ground_forget_0p98": {"rls_p0": 0.01, "forgetting": 0.98, "speed_signal": "ground"},
     # Round 7 (stop 24, after round 6's choice moved the linear means by 2.3 % / 1.8 % (x_TD,
     # hdot_TD) on the confirmation draws, seed 2412): a stiffer RLS prior, and adaptation in
     # the flare only (the retard's bleed starts there). The same rule; chosen:
     # margin_ground_p0_0p001 (the campaign's dhp_adaptive).
     "margin_ground_p0_0p001": {"forgetting": 1.0, "speed_signal": "ground", "rls_p0": 0.001},
     "margin_ground_p0_0p003": {"forgetting": 1.0, "speed_signal": "ground", "rls_p0": 0.003},
-    "margin_ground_flare": {"forgetting": 1.0, "speed_signal": "ground",
+    "margin_ground_flare": {"rls_p0": 0.01, "forgetting": 1.0, "speed_signal": "ground",
                             "adapt_modes": ["flare"]},
 }
 
