@@ -1,6 +1,6 @@
 """Issue 11 targets from a finished frozen-vs-adaptive campaign folder (run records).
 
-    python benchmarks/adaptive_targets.py runs/adaptive_vs_frozen_paper_jsbsim [--adaptive NAME] [--json]
+    python benchmarks/adaptive_targets.py DIR [--adaptive NAME] [--reference NAME] [--json] [--bins]
 
 Per controller (``dhp_frozen``, ``dhp_adaptive``): window misses on JSBSim (a run that is not
 ``landed``), the paired JSBSim-minus-linear touchdown sink rate ``hdot_TD`` (mean over the
@@ -154,6 +154,30 @@ def print_targets(res: dict, file=sys.stdout) -> None:
           file=file)
 
 
+W20_BINS_FPS = (0.0, 5.0, 10.0, 15.0, 20.0, 25.0, 30.0)
+
+
+def by_turbulence(recs: dict, file=None) -> None:
+    """Per plant and controller: window misses and the touchdown sink rate (mean +- std, ft/s)
+    in bins of the draw's W20, ``lo <= W20 < hi`` (the last bin closed; ``--bins``)."""
+    edges = W20_BINS_FPS
+    heads = [f"W20 {lo:g}-{hi:g}" for lo, hi in zip(edges, edges[1:])]
+    for plant in ("linear", "jsbsim"):
+        print(f"{plant}: misses / draws, hdot_TD mean +- std (ft/s), by W20 (ft/s)", file=file)
+        print(f"  {'controller':24s} " + " | ".join(f"{h:>18s}" for h in heads), file=file)
+        for c in sorted({c for c, p in recs if p == plant}):
+            cells = []
+            for lo, hi in zip(edges, edges[1:]):
+                runs = [r for r in recs[(c, plant)].values()
+                        if lo <= r["dispersions"]["w20_fps"] < hi
+                        or (hi == edges[-1] and r["dispersions"]["w20_fps"] == hi)]
+                hd = [r["touchdown"]["hdot_td_fps"] for r in runs if r["touchdown"]]
+                miss = sum(r["outcome"] != "landed" for r in runs)
+                cells.append(f"{miss:3d}/{len(runs):3d} {np.mean(hd):5.2f}+-{np.std(hd, ddof=1):4.2f}"
+                             if len(hd) > 1 else f"{miss:3d}/{len(runs):3d}")
+            print(f"  {c:24s} " + " | ".join(f"{x:>18s}" for x in cells), file=file)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("folder")
@@ -161,6 +185,8 @@ def main(argv=None) -> int:
     ap.add_argument("--reference", default=REFERENCE,
                     help="a non-adaptive reference controller printed with its ratios")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--bins", action="store_true",
+                    help="also the misses and sink rates of every controller by W20")
     a = ap.parse_args(argv)
     recs = load_records(Path(a.folder))
     have = sorted({c for c, _ in recs})
@@ -171,6 +197,8 @@ def main(argv=None) -> int:
             return 2
     res = targets(recs, adaptive=a.adaptive, reference=a.reference)
     print(json.dumps(res, indent=1)) if a.json else print_targets(res)
+    if a.bins:
+        by_turbulence(recs)
     return 0
 
 

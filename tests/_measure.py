@@ -229,6 +229,23 @@ def adaptive_fig5_seeds() -> dict:
 
 
 @functools.lru_cache(maxsize=None)
+def adaptive_margin_figure() -> dict:
+    """``scenarios/adaptive_margin_gust.yaml`` (the README figure) and its frozen twin (type
+    ``dhp``, the same checkpoint) on both plants: outcome, x_TD (ft), hdot_TD (ft/s)."""
+    from harness.runner import run
+    from harness.scenario import load_scenario
+
+    ad = load_scenario(REPO / "scenarios" / "adaptive_margin_gust.yaml")
+    fr = ad.with_overrides(controller={"type": "dhp", "params": {"checkpoint": "dhp_margin"}})
+    out = {}
+    for name, sc in (("frozen", fr), ("adaptive", ad)):
+        for plant in ("linear", "jsbsim"):
+            s = run(sc, plant).summary
+            out[f"{name}_{plant}"] = {"outcome": s["outcome"], **s["touchdown"]}
+    return out
+
+
+@functools.lru_cache(maxsize=None)
 def adaptive_speed_calm() -> dict:
     """The calm Fig. 5 approach (``adaptive_fig5_gust`` with W20 0): the JSBSim-minus-linear
     touchdown sink rate (ft/s) frozen, with ``next_state: model, rls_p0: 0.01`` and with

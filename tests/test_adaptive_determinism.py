@@ -9,8 +9,9 @@ from harness.scenario import load_scenario
 
 @pytest.mark.parametrize("plant", ["linear", "jsbsim"])
 @pytest.mark.parametrize("scenario", ["adaptive_fig5_gust", "adaptive_best_gust",
-                                      "adaptive_fig5_speed"],
-                         ids=["paper_1s", "incremental_dhp_best", "paper_1s_speed_input"])
+                                      "adaptive_fig5_speed", "adaptive_margin_gust"],
+                         ids=["paper_1s", "incremental_dhp_best", "paper_1s_speed_input",
+                              "margin_ground_speed_input"])
 def test_adaptive_rerun_bit_identical(repo_root, plant, scenario):
     sc = load_scenario(repo_root / f"scenarios/{scenario}.yaml")
     a, b = run(sc, plant), run(sc, plant)

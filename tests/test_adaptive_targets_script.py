@@ -87,3 +87,15 @@ def test_a_folder_without_the_controllers_is_a_one_line_error(at, folder, capsys
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "'not_flown'" in err and "dhp_adaptive" in err
     assert at.main([str(folder / "runs" / "none")]) == 2
+
+
+def test_by_turbulence_bins(at, folder, capsys):
+    """``--bins`` (stop 24): the frozen design's JSBSim draws sit at W20 5, 10, 15, 20 ft/s,
+    missed at 5, 10 and 15: one draw and one miss in each of the bins 5-10, 10-15 and 15-20,
+    and the 20 ft/s draw, landed, in 20-25."""
+    assert at.main([str(folder), "--bins"]) == 0
+    out = capsys.readouterr().out
+    jsb = out[out.index("jsbsim: misses"):]
+    row = next(line for line in jsb.splitlines() if line.strip().startswith("dhp_frozen "))
+    cells = [c.replace(" ", "")[:3] for c in row.split("dhp_frozen", 1)[1].split("|")]
+    assert cells == ["0/0", "1/1", "1/1", "1/1", "0/1", "0/0"]
