@@ -480,7 +480,7 @@ entries:
   - text: "| JSBSim window misses | 452 / 500"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| JSBSim misses on hdot_TD / x_TD |"
+  - text: "| JSBSim misses on hdot_TD / x_TD | 426 / 118 |"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| miss floor: frozen linear / frozen JSBSim misses |"
@@ -1147,4 +1147,181 @@ entries:
     slow: true
   - text: "The third checkpoint, `dhp_multi_2to7`, has a floor of 0.56 (241 of its 429 misses)."
     command: python benchmarks/adaptive_targets.py
+    slow: true
+  # Issue 11, stop 24: dhp_margin (campaigns/adaptive_vs_frozen_jsbsim.yaml and its
+  # confirmation; the screen, the sweep, the reduced campaign and the figure).
+  - text: "| targets, issue campaign, `dhp_margin` (stop 24): `dhp_adaptive` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| targets, the same on draws no choice saw (seed 8128): `dhp_adaptive` |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| bound, frozen design on the linear plant (the floor): `dhp_margin` (1997; 8128) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "| reference, the bleed removed at its source, `dhp_margin` (1997; 8128) |"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "on hdot_TD on the unseen draws (0.06 %, 1.10 % on the evaluation draws) and missed on x_TD on"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "both: the adaptive design lands the linear model 6.6 and 9.2 ft shorter (t -3.1 and -2.2),"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "0.02 of the metric's spread; 1 % of the 227-237 ft mean is 2.3 ft, about one paired"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "from 357 to 124 of 500 (0.35) and the paired sink-rate gap from -1.44 to -0.23 ft/s; on 500"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "draws no choice saw (seed 8128), 358 -> 123 (0.34) and -1.30 -> -0.12 ft/s. What it does not"
+    command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
+    slow: true
+  - text: "hold is the design's own linear-plant landings to 1 %: its x_TD mean is 2.9-3.9 % (7-9 ft)"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 418 s): the paper's"
+    command: autoland train dhp_margin
+    slow: true
+  - text: "(`tests/test_checkpoint_metadata.py`): costate 0.55 % / gain 0.35 % on the glideslope, 0.78 %"
+    command: autoland train dhp_margin
+    slow: true
+  - text: "| the paper's: 50 ft tangent, -2.5 ft/s, aim 0 |"
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "| 1178 ft, -1.5 ft/s, touchdown at 350 ft (`dhp_margin`) |"
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "| 1178 ft, -1.0 ft/s, 350 ft |"
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "| 800 ft, -1.5 ft/s, 350 ft |"
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "| 800 ft, -1.0 ft/s, 350 ft |"
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "80 on the 737, 79 of them sink rates beyond -3 ft/s: the bleed."
+    command: autoland campaign campaigns/margin_flare_screen.yaml
+    slow: true
+  - text: "| JSBSim window misses (ratio) | 357 / 358 |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| JSBSim misses on hdot_TD / x_TD | 351 / 30; 354 / 29 |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| mean hdot_TD JSBSim - linear, paired (ratio) | -1.444 / -1.298 ft/s |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| JSBSim hdot_TD mean +- std (ft/s) | -3.48 +- 1.00 / -3.48 +- 0.90 |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| linear misses | 75 / 115 |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| linear mean x_TD: frozen, change (t) | 236.9 / 227.3 ft |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| linear mean hdot_TD: frozen, change (t) | -2.032 / -2.180 ft/s |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| linear mean theta_TD: frozen, change | -0.203 / -0.184 deg |"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "(`dhp_adaptive_measured`, seed 1997 only: 228 misses (0.64), gap -0.804 ft/s (0.56), linear"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 5: `margin_speed` (stop 22's set"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 5: `margin_speed_p0_0p001` |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 5: `margin_speed_forget_1` (chosen) |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 5: `margin_speed_lr_0p005` |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 5: `margin_speed_lr_0p02` |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 6: `margin_ground` (ground speed"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 6: `margin_ground_forget_0p98` |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 7: `margin_ground_p0_0p001` (chosen"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 7: `margin_ground_p0_0p003` |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 7: `margin_ground_flare` (`adapt_modes: [flare]`) |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "airspeed as the input). Evaluated on seed 1997: 188 of 357 JSBSim misses, 0.53."
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "of about 80 draws, 0-5 ... 25-30 ft/s): frozen 70 62 49 63 58 55, airspeed input 4 14 28 44"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "47 51, ground speed (`dhp_adaptive`) 1 5 11 28 38 41, bleed removed at its source 0 0 6 17"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "371 -> 133 misses (0.36), gap 0.14, but linear means moved 2.32 % / 1.79 % (x_TD / hdot_TD,"
+    command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
+    slow: true
+  - text: "confirmation to seed 8128, which nothing had seen. There: 123 of 358 (0.34), gap"
+    command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
+    slow: true
+  - text: "10 ft/s: 6 misses of 176 on seed 1997, linear 1), but with more than twice the spread of sink rate"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "turbulence (W20 20-30 ft/s) it misses 79 of 160 on JSBSim, where the design misses 57 of its"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "figures from `tests/_measure.py: adaptive_margin_reduced`): JSBSim misses 18, 7 and 10 of 30,"
+    command: tests/_measure.py adaptive_margin_reduced
+    call: _measure:adaptive_margin_reduced
+    numbers:
+      - {key: dhp_frozen.misses.jsbsim, printed: "18"}
+      - {key: dhp_adaptive.misses.jsbsim, printed: "7"}
+      - {key: dhp_adaptive_airspeed.misses.jsbsim, printed: "10"}
+  - text: "linear 5, 5 and 5; paired gap -1.39 ft/s frozen, -0.24 adaptive, -0.95 with the airspeed. It"
+    command: tests/_measure.py adaptive_margin_reduced
+    call: _measure:adaptive_margin_reduced
+    numbers:
+      - {key: dhp_frozen.misses.linear, printed: "5"}
+      - {key: dhp_adaptive.misses.linear, printed: "5"}
+      - {key: dhp_adaptive_airspeed.misses.linear, printed: "5"}
+      - {key: dhp_frozen.dhdot, printed: "-1.39"}
+      - {key: dhp_adaptive.dhdot, printed: "-0.24"}
+      - {key: dhp_adaptive_airspeed.dhdot, printed: "-0.95"}
+  - text: "controller (frozen x 150 ft, hdot -3.05 ft/s; adaptive x 150 ft, hdot -3.03 ft/s). On JSBSim"
+    command: tests/_measure.py adaptive_margin_figure
+    call: _measure:adaptive_margin_figure
+    numbers:
+      - {key: frozen_linear.x_td_ft, printed: "150"}
+      - {key: frozen_linear.hdot_td_fps, printed: "-3.05"}
+      - {key: adaptive_linear.x_td_ft, printed: "150", tol: 1.0}
+      - {key: adaptive_linear.hdot_td_fps, printed: "-3.03"}
+  - text: "the frozen design lands at x 23 ft, hdot -4.90 ft/s, and the adaptive one at x 183 ft, hdot"
+    command: tests/_measure.py adaptive_margin_figure
+    call: _measure:adaptive_margin_figure
+    numbers:
+      - {key: frozen_jsbsim.x_td_ft, printed: "23"}
+      - {key: frozen_jsbsim.hdot_td_fps, printed: "-4.90"}
+      - {key: adaptive_jsbsim.x_td_ft, printed: "183"}
+  - text: "-3.31 ft/s: 1.59 of the 1.85 ft/s between the plants recovered, out of the window by 0.31 ft/s."
+    command: tests/_measure.py adaptive_margin_figure
+    call: _measure:adaptive_margin_figure
+    numbers:
+      - {key: adaptive_jsbsim.hdot_td_fps, printed: "-3.31"}
+  - text: "0.111 -> 0.119 s per linear landing and 0.138 -> 0.148 s per JSBSim landing, ratios 1.07 and"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "0.0 % off the design on the linear plant, 0.2-0.7 % on JSBSim)."
+    command: python benchmarks/figure_adaptive.py --scenario scenarios/adaptive_margin_gust.yaml
     slow: true
