@@ -1165,10 +1165,10 @@ entries:
   - text: "on hdot_TD on the unseen draws (0.06 %, 1.10 % on the evaluation draws) and missed on x_TD on"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "both: the adaptive design lands the linear model 6.6 and 9.2 ft shorter (t -3.1 and -2.2),"
+  - text: "both: the adaptive design lands the linear model 6.6 ft (unseen draws, t -3.1) and 9.2 ft"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "0.02 of the metric's spread; 1 % of the 227-237 ft mean is 2.3 ft, about one paired"
+  - text: "(evaluation draws, t -2.2) shorter, 0.02 of the metric's spread; 1 % of the 227-237 ft mean"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "from 357 to 124 of 500 (0.35) and the paired sink-rate gap from -1.44 to -0.23 ft/s; on 500"
@@ -1276,7 +1276,7 @@ entries:
   - text: "confirmation to seed 8128, which nothing had seen. There: 123 of 358 (0.34), gap"
     command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
     slow: true
-  - text: "10 ft/s: 6 misses of 176 on seed 1997, linear 1), but with more than twice the spread of sink rate"
+  - text: "below 10 ft/s: 6 misses of 176 on seed 1997, frozen 132, linear 1), but with more than twice the spread of sink rate"
     command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "turbulence (W20 20-30 ft/s) it misses 79 of 160 on JSBSim, where the design misses 57 of its"
@@ -1324,4 +1324,7 @@ entries:
     slow: true
   - text: "0.0 % off the design on the linear plant, 0.2-0.7 % on JSBSim)."
     command: python benchmarks/figure_adaptive.py --scenario scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "| online adaptation from `dhp_margin`, issue 11's campaign design"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
     slow: true
