@@ -1180,7 +1180,7 @@ entries:
   - text: "hold is the design's own linear-plant landings to 1 %: its x_TD mean is 2.9-3.9 % (7-9 ft)"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 418 s): the paper's"
+  - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 437 s): the paper's"
     command: autoland train dhp_margin
     slow: true
   - text: "(`tests/test_checkpoint_metadata.py`): costate 0.55 % / gain 0.35 % on the glideslope, 0.78 %"
