@@ -114,8 +114,8 @@ def checkpoint_errors() -> dict:
     """Costate/gain errors recomputed from the committed checkpoints' weights."""
     from test_checkpoint_metadata import CKPTS, recomputed_errors
 
-    return {("single" if "single" in c else "multi"): recomputed_errors(c, cfg)
-            for c, cfg in CKPTS.items()}
+    key = {"dhp_single_2p75": "single", "dhp_multi_2to7": "multi", "dhp_margin": "margin"}
+    return {key[Path(c).name]: recomputed_errors(c, cfg) for c, cfg in CKPTS.items()}
 
 
 def _seed_set(scenario: str, seeds) -> dict:

@@ -1183,9 +1183,6 @@ entries:
   - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 437 s): the paper's"
     command: autoland train dhp_margin
     slow: true
-  - text: "(`tests/test_checkpoint_metadata.py`): costate 0.55 % / gain 0.35 % on the glideslope, 0.78 %"
-    command: autoland train dhp_margin
-    slow: true
   - text: "| the paper's: 50 ft tangent, -2.5 ft/s, aim 0 |"
     command: autoland campaign campaigns/margin_flare_screen.yaml
     slow: true
@@ -1328,3 +1325,15 @@ entries:
   - text: "| online adaptation from `dhp_margin`, issue 11's campaign design"
     command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
     slow: true
+  - text: "(`tests/test_checkpoint_metadata.py`): costate 0.55 % / gain 0.35 % on the glideslope, 0.78 %"
+    command: autoland train dhp_margin
+    call: _measure:checkpoint_errors
+    numbers:
+      - {key: margin.glideslope.costate_error, scale: 100, printed: "0.55"}
+      - {key: margin.glideslope.gain_error, scale: 100, printed: "0.35"}
+      - {key: margin.flare.costate_error, scale: 100, printed: "0.78"}
+  - text: "/ 0.87 % in the flare. The law is the one of five with the fewest misses on the design's own"
+    command: autoland train dhp_margin
+    call: _measure:checkpoint_errors
+    numbers:
+      - {key: margin.flare.gain_error, scale: 100, printed: "0.87"}
