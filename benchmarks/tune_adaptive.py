@@ -114,6 +114,15 @@ CANDIDATES = {
     "margin_ground_p0_0p003": {"forgetting": 1.0, "speed_signal": "ground", "rls_p0": 0.003},
     "margin_ground_flare": {"rls_p0": 0.01, "forgetting": 1.0, "speed_signal": "ground",
                             "adapt_modes": ["flare"]},
+    # Round 8 (stop 24, after round 7's choice moved the linear x_TD mean by 3.9 % / 2.9 % on
+    # the evaluation and the unseen draws, where its 200 tuning draws had said 0.02 %): a
+    # linear-plant diagnosis on 1000 tuning draws put the change in the glideslope's steps
+    # (flare only: x_TD 0.30 %, hdot_TD 0.00 %; both modes 0.96 % / 0.50 %), where the
+    # JSBSim airframe has no bleed to correct. Flown with --runs 1000 beside
+    # margin_ground_p0_0p001; the rule, set before: of the two, the smaller largest
+    # linear-mean change with both ratios <= 0.5.
+    "margin_ground_p0_0p001_flare": {"rls_p0": 0.001, "forgetting": 1.0,
+                                     "speed_signal": "ground", "adapt_modes": ["flare"]},
 }
 
 
