@@ -120,7 +120,7 @@ CANDIDATES = {
     # (flare only: x_TD 0.30 %, hdot_TD 0.00 %; both modes 0.96 % / 0.50 %), where the
     # JSBSim airframe has no bleed to correct. Flown with --runs 1000 beside
     # margin_ground_p0_0p001; the rule, set before: of the two, the smaller largest
-    # linear-mean change with both ratios <= 0.5.
+    # linear-mean change with both ratios <= 0.5. Chosen: margin_ground_p0_0p001_flare.
     "margin_ground_p0_0p001_flare": {"rls_p0": 0.001, "forgetting": 1.0,
                                      "speed_signal": "ground", "adapt_modes": ["flare"]},
 }

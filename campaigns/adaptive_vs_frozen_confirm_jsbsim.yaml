@@ -1,17 +1,17 @@
-# Confirmation of issue 11's campaign on draws no choice saw (seed 8128): no tuning, no
-# earlier evaluation. dhp_adaptive was chosen on the tuning draws (seed 2026) in three rounds
-# (benchmarks/tune_adaptive.py rounds 5-7); rounds 6 and 7 came after looks at the evaluation
-# draws of campaigns/adaptive_vs_frozen_jsbsim.yaml (seed 1997) and at this file's first
-# draws (seed 2412, round 6's choice), so the figures that no choice saw are this seed's.
-# The controllers are that file's, entry for entry (tests/test_committed_campaigns.py keeps
-# them equal); dhp_adaptive_measured is left out.
+# Confirmation of issue 11's campaign on draws no choice saw (seed 4096): no tuning, no
+# earlier evaluation. dhp_adaptive was chosen on the tuning draws (seed 2026) in four rounds
+# (benchmarks/tune_adaptive.py rounds 5-8); rounds 6-8 came after looks at the evaluation
+# draws of campaigns/adaptive_vs_frozen_jsbsim.yaml (seed 1997) and at this file's earlier
+# seeds (2412: round 6's choice; 8128: round 7's), so the figures that no choice saw are
+# this seed's. The controllers are that file's, entry for entry
+# (tests/test_committed_campaigns.py keeps them equal); dhp_adaptive_measured is left out.
 # nice -n 5 autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml --workers 2 --out DIR
 # python benchmarks/adaptive_targets.py DIR
 name: adaptive_vs_frozen_confirm_jsbsim
-description: issue 11's campaign on fresh draws (seed 8128), 500 draws, both plants.
+description: issue 11's campaign on fresh draws (seed 4096), 500 draws, both plants.
 base_scenario: paper_fig4_pid_gust
 runs: 500
-seed: 8128
+seed: 4096
 plants: [linear, jsbsim]
 controllers:
   - name: dhp_frozen
@@ -23,8 +23,16 @@ controllers:
   # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
   # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
   # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py),
-  # the ground speed (round 6) and a stiffer RLS prior (round 7); 200 tuning draws, seed 2026.
+  # the ground speed (round 6), a stiffer RLS prior (round 7) and steps in the flare only,
+  # where the retard's bleed is (round 8); tuning draws of seed 2026.
   - name: dhp_adaptive
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
+             forgetting: 1.0, speed_signal: ground, adapt_modes: [flare]}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 7's choice (steps in both modes): evaluated before round 8, README.
+  - name: dhp_adaptive_both_modes
     type: dhp_adaptive
     params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
              forgetting: 1.0, speed_signal: ground}

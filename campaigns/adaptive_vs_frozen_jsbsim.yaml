@@ -25,8 +25,16 @@ controllers:
   # from the airframe's Zu, Mu column) and the DHP targets are its next state: the flare's
   # bleed enters the targets through the inertial speed, the gusts stay out. Stop 22's
   # dhp_adaptive_speed option set with no forgetting (round 5 of benchmarks/tune_adaptive.py),
-  # the ground speed (round 6) and a stiffer RLS prior (round 7); 200 tuning draws, seed 2026.
+  # the ground speed (round 6), a stiffer RLS prior (round 7) and steps in the flare only,
+  # where the retard's bleed is (round 8); tuning draws of seed 2026.
   - name: dhp_adaptive
+    type: dhp_adaptive
+    params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
+             forgetting: 1.0, speed_signal: ground, adapt_modes: [flare]}
+    flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
+    glideslope: {aim_x_ft: -1008.7}
+  # Round 7's choice (steps in both modes): evaluated before round 8, README.
+  - name: dhp_adaptive_both_modes
     type: dhp_adaptive
     params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
              forgetting: 1.0, speed_signal: ground}
