@@ -11,7 +11,7 @@ plant: both
 controller:
   type: dhp_adaptive
   params: {checkpoint: dhp_margin, next_state: model, rls_p0: 0.001, speed_input: true,
-           forgetting: 1.0, speed_signal: ground}
+           forgetting: 1.0, speed_signal: ground, adapt_modes: [flare]}
 glideslope: {gamma_deg: 2.75, aim_x_ft: -1008.7}
 flare: {h_f_ft: null, tau_x_ft: 1178.0, hdot_td_fps: -1.5}
 gusts: {model: dryden2, seed: 6, w20_fps: 15.0}

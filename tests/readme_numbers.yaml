@@ -1153,34 +1153,34 @@ entries:
   - text: "| targets, issue campaign, `dhp_margin` (stop 24): `dhp_adaptive` |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| targets, the same on draws no choice saw (seed 8128): `dhp_adaptive` |"
+  - text: "| targets, the same on draws no choice saw (seed 4096): `dhp_adaptive` |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| bound, frozen design on the linear plant (the floor): `dhp_margin` (1997; 8128) |"
+  - text: "| bound, frozen design on the linear plant (the floor): `dhp_margin` (1997; 4096) |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "| reference, the bleed removed at its source, `dhp_margin` (1997; 8128) |"
+  - text: "| reference, the bleed removed at its source, `dhp_margin` (1997; 4096) |"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "on hdot_TD on the unseen draws (0.06 %, 1.10 % on the evaluation draws) and missed on x_TD on"
+  - text: "design's linear-plant landings within 1 % on x_TD and hdot_TD, 4 % more time per landing at"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "most. The theta_TD mean, near zero, moves 0.54 % and 1.70 %: shifts of 0.001 and 0.003 deg,"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "both: the adaptive design lands the linear model 6.6 ft (unseen draws, t -3.1) and 9.2 ft"
-    command: python benchmarks/adaptive_targets.py
-    slow: true
-  - text: "(evaluation draws, t -2.2) shorter, 0.02 of the metric's spread; 1 % of the 227-237 ft mean"
-    command: python benchmarks/adaptive_targets.py
-    slow: true
-  - text: "from 357 to 124 of 500 (0.35) and the paired sink-rate gap from -1.44 to -0.23 ft/s; on 500"
+  - text: "it cuts the JSBSim misses from 357 to 120 of 500 (0.34) and the paired sink-rate gap from"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "draws no choice saw (seed 8128), 358 -> 123 (0.34) and -1.30 -> -0.12 ft/s. What it does not"
+  - text: "-1.44 to -0.27 ft/s, and keeps the design's linear-plant touchdown means within 0.2 %; on"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "500 draws no choice saw (seed 4096), 372 -> 134 (0.36), -1.44 -> -0.25 ft/s, within 0.24 %."
     command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
     slow: true
-  - text: "hold is the design's own linear-plant landings to 1 %: its x_TD mean is 2.9-3.9 % (7-9 ft)"
-    command: python benchmarks/adaptive_targets.py
-    slow: true
   - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 437 s): the paper's"
+    command: autoland train dhp_margin
+    slow: true
+  - text: "own model (\"Online adaptation\", \"Issue 11's campaign\"). Trained in 437 s (trained twice"
     command: autoland train dhp_margin
     slow: true
   - text: "| the paper's: 50 ft tangent, -2.5 ft/s, aim 0 |"
@@ -1201,32 +1201,35 @@ entries:
   - text: "80 on the 737, 79 of them sink rates beyond -3 ft/s: the bleed."
     command: autoland campaign campaigns/margin_flare_screen.yaml
     slow: true
-  - text: "| JSBSim window misses (ratio) | 357 / 358 |"
+  - text: "| JSBSim window misses (ratio) | 357 / 372 |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| JSBSim misses on hdot_TD / x_TD | 351 / 30; 354 / 29 |"
+  - text: "| JSBSim misses on hdot_TD / x_TD | 351 / 30; 369 / 30 |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| mean hdot_TD JSBSim - linear, paired (ratio) | -1.444 / -1.298 ft/s |"
+  - text: "| mean hdot_TD JSBSim - linear, paired (ratio) | -1.444 / -1.444 ft/s |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| JSBSim hdot_TD mean +- std (ft/s) | -3.48 +- 1.00 / -3.48 +- 0.90 |"
+  - text: "| JSBSim hdot_TD mean +- std (ft/s) | -3.48 +- 1.00 / -3.57 +- 1.02 |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| linear misses | 75 / 115 |"
+  - text: "| linear misses | 75 / 107 |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| linear mean x_TD: frozen, change (t) | 236.9 / 227.3 ft |"
+  - text: "| linear mean x_TD: frozen, change (t) | 236.9 / 255.3 ft |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| linear mean hdot_TD: frozen, change (t) | -2.032 / -2.180 ft/s |"
+  - text: "| linear mean hdot_TD: frozen, change (t) | -2.032 / -2.128 ft/s |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| linear mean theta_TD: frozen, change | -0.203 / -0.184 deg |"
+  - text: "| linear mean theta_TD: frozen, change (t) | -0.203 / -0.182 deg |"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
   - text: "(`dhp_adaptive_measured`, seed 1997 only: 228 misses (0.64), gap -0.804 ft/s (0.56), linear"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "paired standard error of its change over 500 draws (0.003 deg; `dhp_adaptive`'s shifts are"
+    command: python benchmarks/adaptive_targets.py
     slow: true
   - text: "| 5: `margin_speed` (stop 22's set"
     command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
@@ -1249,13 +1252,19 @@ entries:
   - text: "| 6: `margin_ground_forget_0p98` |"
     command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| 7: `margin_ground_p0_0p001` (chosen"
+  - text: "| 7: `margin_ground_p0_0p001` (chosen) |"
     command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
   - text: "| 7: `margin_ground_p0_0p003` |"
     command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "| 7: `margin_ground_flare` (`adapt_modes: [flare]`) |"
+  - text: "| 7: `margin_ground_flare` (`adapt_modes: [flare]`, `rls_p0 0.01`) |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 8, 1000 draws: `margin_ground_p0_0p001` (round 7's choice) |"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "| 8, 1000 draws: `margin_ground_p0_0p001_flare` (chosen: `dhp_adaptive`) |"
     command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
   - text: "airspeed as the input). Evaluated on seed 1997: 188 of 357 JSBSim misses, 0.53."
@@ -1264,29 +1273,56 @@ entries:
   - text: "of about 80 draws, 0-5 ... 25-30 ft/s): frozen 70 62 49 63 58 55, airspeed input 4 14 28 44"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "47 51, ground speed (`dhp_adaptive`) 1 5 11 28 38 41, bleed removed at its source 0 0 6 17"
+  - text: "47 51, bleed removed at its source 0 0 6 17 24 37; the linear plant, frozen 0 0 5 13 24 33."
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "371 -> 133 misses (0.36), gap 0.14, but linear means moved 2.32 % / 1.79 % (x_TD / hdot_TD,"
+  - text: "misses (0.36), gap 0.14, but linear means moved 2.32 % / 1.79 % (x_TD / hdot_TD, t -2.02 /"
     command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
     slow: true
-  - text: "confirmation to seed 8128, which nothing had seen. There: 123 of 358 (0.34), gap"
+  - text: "Evaluated on seed 1997 (the third look): 124 misses, x_TD mean 3.89 % shorter (t -2.22); on"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "358 -> 123 (0.34), gap 0.09, hdot_TD mean within 0.06 %, x_TD mean 2.92 % shorter (t -3.10)."
     command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
     slow: true
-  - text: "below 10 ft/s: 6 misses of 176 on seed 1997, frozen 132, linear 1), but with more than twice the spread of sink rate"
+  - text: "1000 tuning draws beside round 7's choice, steps in the flare only kept the misses (232"
+    command: python benchmarks/tune_adaptive.py --campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "So on the draws no choice saw, `dhp_adaptive` halves the misses (0.36) and the sink-rate gap"
+    command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
+    slow: true
+  - text: "(0.17) and keeps the design's linear landings within 1 % on x_TD and hdot_TD (0.24 % and"
+    command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
+    slow: true
+  - text: "0.08 %; 0.17 % and 0.19 % on the evaluation draws). Every round's choice met the miss and gap"
+    command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
+    slow: true
+  - text: "below 10 ft/s: 7 misses of 176 on seed 1997, frozen 132, linear 1), but with more than twice"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "turbulence (W20 20-30 ft/s) it misses 79 of 160 on JSBSim, where the design misses 57 of its"
+  - text: "the spread of sink rate (W20 0-5 ft/s: -1.76 +- 0.44 ft/s against -1.79 +- 0.19 on the linear"
     command: python benchmarks/adaptive_targets.py
     slow: true
-  - text: "figures from `tests/_measure.py: adaptive_margin_reduced`): JSBSim misses 18, 7 and 10 of 30,"
+  - text: "steps add noise. In strong turbulence (W20 20-30 ft/s) it misses 74 of 160 on JSBSim, where"
+    command: python benchmarks/adaptive_targets.py
+    slow: true
+  - text: "0.123 -> 0.124 s per linear landing and 0.150 -> 0.156 s per JSBSim landing, ratios 1.00 and"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "0.0 % off the design on either plant, since nothing adapts before the flare)."
+    command: python benchmarks/figure_adaptive.py --scenario scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "| online adaptation from `dhp_margin`, issue 11's campaign design"
+    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
+    slow: true
+  - text: "figures from `tests/_measure.py: adaptive_margin_reduced`): JSBSim misses 18, 8 and 10 of 30,"
     command: tests/_measure.py adaptive_margin_reduced
     call: _measure:adaptive_margin_reduced
     numbers:
       - {key: dhp_frozen.misses.jsbsim, printed: "18"}
-      - {key: dhp_adaptive.misses.jsbsim, printed: "7"}
+      - {key: dhp_adaptive.misses.jsbsim, printed: "8"}
       - {key: dhp_adaptive_airspeed.misses.jsbsim, printed: "10"}
-  - text: "linear 5, 5 and 5; paired gap -1.39 ft/s frozen, -0.24 adaptive, -0.95 with the airspeed. It"
+  - text: "linear 5, 5 and 5; paired gap -1.39 ft/s frozen, -0.34 adaptive, -0.95 with the airspeed. It"
     command: tests/_measure.py adaptive_margin_reduced
     call: _measure:adaptive_margin_reduced
     numbers:
@@ -1294,37 +1330,28 @@ entries:
       - {key: dhp_adaptive.misses.linear, printed: "5"}
       - {key: dhp_adaptive_airspeed.misses.linear, printed: "5"}
       - {key: dhp_frozen.dhdot, printed: "-1.39"}
-      - {key: dhp_adaptive.dhdot, printed: "-0.24"}
+      - {key: dhp_adaptive.dhdot, printed: "-0.34"}
       - {key: dhp_adaptive_airspeed.dhdot, printed: "-0.95"}
-  - text: "controller (frozen x 150 ft, hdot -3.05 ft/s; adaptive x 150 ft, hdot -3.03 ft/s). On JSBSim"
+  - text: "controller (frozen x 150 ft, hdot -3.05 ft/s; adaptive x 151 ft, hdot -3.03 ft/s). On JSBSim"
     command: tests/_measure.py adaptive_margin_figure
     call: _measure:adaptive_margin_figure
     numbers:
       - {key: frozen_linear.x_td_ft, printed: "150"}
       - {key: frozen_linear.hdot_td_fps, printed: "-3.05"}
-      - {key: adaptive_linear.x_td_ft, printed: "150", tol: 1.0}
+      - {key: adaptive_linear.x_td_ft, printed: "151"}
       - {key: adaptive_linear.hdot_td_fps, printed: "-3.03"}
-  - text: "the frozen design lands at x 23 ft, hdot -4.90 ft/s, and the adaptive one at x 183 ft, hdot"
+  - text: "the frozen design lands at x 23 ft, hdot -4.90 ft/s, and the adaptive one at x 215 ft, hdot"
     command: tests/_measure.py adaptive_margin_figure
     call: _measure:adaptive_margin_figure
     numbers:
       - {key: frozen_jsbsim.x_td_ft, printed: "23"}
       - {key: frozen_jsbsim.hdot_td_fps, printed: "-4.90"}
-      - {key: adaptive_jsbsim.x_td_ft, printed: "183"}
-  - text: "-3.31 ft/s: 1.59 of the 1.85 ft/s between the plants recovered, out of the window by 0.31 ft/s."
+      - {key: adaptive_jsbsim.x_td_ft, printed: "215"}
+  - text: "-3.45 ft/s: 1.45 of the 1.85 ft/s between the plants recovered, out of the window by 0.45 ft/s."
     command: tests/_measure.py adaptive_margin_figure
     call: _measure:adaptive_margin_figure
     numbers:
-      - {key: adaptive_jsbsim.hdot_td_fps, printed: "-3.31"}
-  - text: "0.111 -> 0.119 s per linear landing and 0.138 -> 0.148 s per JSBSim landing, ratios 1.07 and"
-    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
-    slow: true
-  - text: "0.0 % off the design on the linear plant, 0.2-0.7 % on JSBSim)."
-    command: python benchmarks/figure_adaptive.py --scenario scenarios/adaptive_margin_gust.yaml
-    slow: true
-  - text: "| online adaptation from `dhp_margin`, issue 11's campaign design"
-    command: python benchmarks/bench_adaptive.py scenarios/adaptive_margin_gust.yaml
-    slow: true
+      - {key: adaptive_jsbsim.hdot_td_fps, printed: "-3.45"}
   - text: "(`tests/test_checkpoint_metadata.py`): costate 0.55 % / gain 0.35 % on the glideslope, 0.78 %"
     command: autoland train dhp_margin
     call: _measure:checkpoint_errors

@@ -49,8 +49,9 @@ def _fly(monkeypatch, swing_fps: float, signal: str):
                         lambda n, scs: ReportsAirspeed(make(n, scs), swing_fps))
     sc = load_scenario(SCENARIO)
     c = sc.resolved["controller"]
-    r = run(sc.with_overrides(controller=dict(c, params=dict(c["params"], speed_signal=signal))),
-            "linear")
+    # both modes adapt here (the scenario's flare only gives 8 samples): more steps to compare
+    params = dict(c["params"], speed_signal=signal, adapt_modes=["glideslope", "flare"])
+    r = run(sc.with_overrides(controller=dict(c, params=params)), "linear")
     return {k: r.column(k) for k in ADAPT_COLUMNS}, r.summary
 
 
