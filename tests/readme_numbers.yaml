@@ -1171,10 +1171,10 @@ entries:
   - text: "it cuts the JSBSim misses from 357 to 120 of 500 (0.34) and the paired sink-rate gap from"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "-1.44 to -0.27 ft/s, and keeps the design's linear-plant touchdown means within 0.2 %; on"
+  - text: "-1.44 to -0.27 ft/s, and keeps the design's linear-plant x_TD and hdot_TD means within"
     command: autoland campaign campaigns/adaptive_vs_frozen_jsbsim.yaml
     slow: true
-  - text: "500 draws no choice saw (seed 4096), 372 -> 134 (0.36), -1.44 -> -0.25 ft/s, within 0.24 %."
+  - text: "0.2 %; on 500 draws no choice saw (seed 4096), 372 -> 134 (0.36), -1.44 -> -0.25 ft/s,"
     command: autoland campaign campaigns/adaptive_vs_frozen_confirm_jsbsim.yaml
     slow: true
   - text: "`dhp_margin` (`configs/dhp_margin.yaml`; `autoland train dhp_margin`, 437 s): the paper's"
