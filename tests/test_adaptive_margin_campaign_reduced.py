@@ -3,7 +3,7 @@
 identified model's input) and ``dhp_adaptive_airspeed`` (the airspeed) exactly as the file
 flies them, on both plants (``tests/_measure.py: adaptive_margin_reduced``, whose figures the
 README quotes). The full campaign (500 draws, seed 1997) and its confirmation on draws no
-choice saw (``adaptive_vs_frozen_confirm_jsbsim.yaml``, seed 8128) are committed runs whose
+choice saw (``adaptive_vs_frozen_confirm_jsbsim.yaml``, seed 4096) are committed runs whose
 tables are in the README ("Online adaptation").
 
 Asserted: the JSBSim misses at least halve, the paired JSBSim-minus-linear sink-rate gap at
