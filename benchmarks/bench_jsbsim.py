@@ -202,7 +202,7 @@ def _sections(sc) -> dict[str, float]:
     bind = jp.JSBSimPlant._bind
     patches = [(jp.JSBSimPlant, "advance"), (jp.JSBSimPlant, "extras"),
                (CommandGenerator, "update"), (PIDController, "__call__"), (rn, "_row"),
-               (rn.OneAircraft, "state")]
+               ]
     saved = [(o, n, o.__dict__[n]) for o, n in patches]
 
     def bind_timed(self):

@@ -109,8 +109,8 @@ class BatchEvents:
 class BatchPlant(Protocol):
     """N aircraft advanced together (see :class:`harness.linear_plant.LinearBatchPlant`).
 
-    The runner drives every plant through this interface; a one-aircraft :class:`Plant` is
-    lifted to it by :class:`harness.runner.OneAircraft`. ``live`` masks the aircraft still
+    The runner drives the linear plant's batch through this interface; a one-aircraft
+    :class:`Plant` (JSBSim) is flown by the runner's one-aircraft body instead. ``live`` masks the aircraft still
     flying: the others are not advanced and keep their state.
     """
 

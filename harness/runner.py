@@ -10,11 +10,12 @@ state at the end (touchdown, failure or time limit). The plant sub-steps interna
 The loop flies a *batch*: N scenarios that differ only in their per-run values
 (:data:`PER_RUN`: initial state, glideslope angle and aim point, wind, gust seed and W20) go
 through it together as arrays, each aircraft with its own done mask, in :func:`run_batch`.
-:func:`run` is the batch of one. Plants are driven through :class:`harness.plants.BatchPlant`
-(the linear plant natively, a one-aircraft plant such as JSBSim through :class:`OneAircraft`);
-controllers with ``batched = True`` take the N observations as arrays, others are called once
-per aircraft with scalars. Every per-aircraft operation is elementwise, so an aircraft gets the
-same bits in a batch of N as alone.
+:func:`run` is the batch of one. The linear plant flies as a
+:class:`harness.plants.BatchPlant`; a one-aircraft plant (JSBSim) flies the same steps in
+floats (:func:`_fly_one`: the same operations, so the same bits, without NumPy's per-call
+cost on arrays of one). Controllers with ``batched = True`` take the N observations as
+arrays, others are called once per aircraft with scalars. Every per-aircraft operation is
+elementwise, so an aircraft gets the same bits in a batch of N as alone.
 A plant and a controller may each add log columns (``extra_columns`` with ``extras()``,
 the plant's first) and a controller its own summary entries (``info()``).
 
@@ -107,72 +108,14 @@ def make_plant(name: str, scenario: Scenario) -> Plant:
 
 
 def make_batch_plant(name: str, scenarios: list[Scenario]):
-    """The :class:`harness.plants.BatchPlant` flying ``scenarios`` (JSBSim: one only)."""
-    if name == "linear":
-        from harness.linear_plant import LinearBatchPlant
+    """The :class:`harness.plants.BatchPlant` flying ``scenarios`` (the linear plant's; a
+    one-aircraft plant such as JSBSim flies in :func:`_fly_one`)."""
+    if name != "linear":
+        raise ValueError(f"the {name} plant flies one aircraft per run, not a batch")
+    from harness.linear_plant import LinearBatchPlant
 
-        return LinearBatchPlant(scenarios[0].aircraft,
-                                dt_s=scenarios[0].resolved["sim"]["dt_s"],
-                                wind_fps=[s.resolved["wind"]["tailwind_fps"] for s in scenarios])
-    if len(scenarios) != 1:
-        raise ValueError(f"the {name} plant flies one aircraft per run, got a batch of "
-                         f"{len(scenarios)}")
-    return OneAircraft(make_plant(name, scenarios[0]))
-
-
-class OneAircraft:
-    """A one-aircraft :class:`harness.plants.Plant` as a batch of one."""
-
-    def __init__(self, plant: Plant):
-        self.plant, self.name = plant, plant.name
-        self.extra_columns = tuple(plant.extra_columns)
-        self.interval_columns = tuple(getattr(plant, "interval_columns", ()))
-        self.set_mode = getattr(plant, "set_mode", None)
-        self.has_rollout = hasattr(plant, "rollout_complete")
-
-    def reset(self, initials: list[InitialState]) -> BatchState:
-        self.plant.reset(initials[0])
-        return self.state
-
-    def advance(self, de_deg, ug_fps, wg_fps, duration_s, live) -> BatchEvents:
-        ev = BatchEvents()
-        if live[0]:
-            e = self.plant.advance(float(de_deg[0]), float(ug_fps[0]), float(wg_fps[0]),
-                                   duration_s)
-            if e is not None and e.kind == "failure":
-                ev.failures[0] = e.reason
-            elif e is not None and e.kind == "touchdown":
-                ev.contacts[0] = e.contact
-        return ev
-
-    @property
-    def state(self) -> BatchState:
-        # One new buffer per call, its rows as the fields (views): the runner keeps the
-        # previous period's state, so nothing is overwritten in place.
-        s = self.plant.state
-        v = np.array((s.t_s, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft, s.hdot_fps,
-                      s.xdot_fps, s.de_deg,
-                      math.nan if s.airspeed_fps is None else s.airspeed_fps))
-        return BatchState(v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6], v[6:7], v[7:8],
-                          v[8:9], None if s.airspeed_fps is None else v[9:10])
-
-    def rollout_complete(self, i: int) -> bool:
-        return bool(self.plant.rollout_complete())
-
-    def extras(self, i: int) -> tuple[float, ...]:
-        return tuple(self.plant.extras())
-
-    def interval_extras(self, i: int) -> tuple[float, ...]:
-        return tuple(self.plant.interval_extras())
-
-    def touchdown_details(self, i: int) -> dict:
-        return getattr(self.plant, "touchdown_details", dict)()
-
-    def info(self) -> dict:
-        return self.plant.info()
-
-    def close(self) -> None:
-        self.plant.close()
+    return LinearBatchPlant(scenarios[0].aircraft, dt_s=scenarios[0].resolved["sim"]["dt_s"],
+                            wind_fps=[s.resolved["wind"]["tailwind_fps"] for s in scenarios])
 
 
 def batch_commands(scenarios: list[Scenario]):
@@ -310,21 +253,23 @@ class _PerAircraft:
         self.controllers = [self.controllers[i] for i in idx]
 
     def __call__(self, obs: Observation, dt_s: float) -> np.ndarray:
-        out = np.empty(len(self.controllers))
+        out = []
         c = obs.cmd
         self.raised = {}
+        cols = [a.tolist() for a in (obs.dalpha_deg, obs.q_dps, obs.dtheta_deg, obs.x_ft,
+                                     obs.h_ft, obs.hdot_fps, obs.xdot_fps, c.h_cmd_ft,
+                                     c.hdot_cmd_fps, c.gamma_gs_deg, c.tau_x_ft)]
+        v = None if obs.airspeed_fps is None else obs.airspeed_fps.tolist()
         for i, ctl in enumerate(self.controllers):
-            cmd = Command(float(c.h_cmd_ft[i]), float(c.hdot_cmd_fps[i]), str(c.mode[i]),
-                          float(c.gamma_gs_deg[i]), float(c.tau_x_ft[i]))
-            v = None if obs.airspeed_fps is None else float(obs.airspeed_fps[i])
+            cmd = Command(cols[7][i], cols[8][i], str(c.mode[i]), cols[9][i], cols[10][i])
             try:
-                out[i] = float(ctl(Observation(obs.t_s, *(float(getattr(obs, f)[i]) for f in (
-                    "dalpha_deg", "q_dps", "dtheta_deg", "x_ft", "h_ft", "hdot_fps",
-                    "xdot_fps")), cmd, v), dt_s))
+                out.append(float(ctl(Observation(
+                    obs.t_s, cols[0][i], cols[1][i], cols[2][i], cols[3][i], cols[4][i],
+                    cols[5][i], cols[6][i], cmd, None if v is None else v[i]), dt_s)))
             except Exception as exc:  # noqa: BLE001 - this aircraft's failed landing
-                out[i] = math.nan
+                out.append(math.nan)
                 self.raised[i] = raised(exc)
-        return out
+        return np.array(out)
 
 
 def raised(exc: BaseException) -> tuple[str, str]:
@@ -508,7 +453,17 @@ def _given_controller(ctl: Any, scenario: Scenario, n: int):
 def _fly(flight: Flight, scenarios: list[Scenario], plant_name: str, log: bool,
          given: Any):
     """The loop (a generator: it yields the observation where :data:`EXTERNAL` asks for the
-    elevator, and returns the results)."""
+    elevator, and returns the results): :func:`_fly_batch` for the linear plant's batch,
+    :func:`_fly_one` for a one-aircraft plant (JSBSim)."""
+    setup = _prepare(scenarios, given)
+    if plant_name == "linear":
+        return (yield from _fly_batch(flight, scenarios, plant_name, log, setup))
+    return (yield from _fly_one(flight, scenarios[0], plant_name, log, setup))
+
+
+def _prepare(scenarios: list[Scenario], given: Any) -> SimpleNamespace:
+    """What both loop bodies start from: the controller law, its hold, the commands and the
+    gust series of the batch (the plant is each body's own)."""
     sc0 = scenarios[0]
     flown = _flown(sc0.resolved)
     for s in scenarios[1:]:
@@ -529,7 +484,16 @@ def _fly(flight: Flight, scenarios: list[Scenario], plant_name: str, log: bool,
     hold = hold_steps(controller, period, sc0.file)
     commands = batch_commands(scenarios)
     gusts = gust_arrays(scenarios, period, n_max + 1)
+    return SimpleNamespace(r=r, N=N, period=period, stop=stop, n_max=n_max, law=law,
+                           controller=controller, hold=hold, commands=commands, gusts=gusts)
 
+
+def _fly_batch(flight: Flight, scenarios: list[Scenario], plant_name: str, log: bool,
+               setup: SimpleNamespace):
+    """The loop over N aircraft as arrays (the linear plant's batch)."""
+    r, N, period, stop, n_max = setup.r, setup.N, setup.period, setup.stop, setup.n_max
+    law, controller, hold = setup.law, setup.controller, setup.hold
+    commands, gusts = setup.commands, setup.gusts
     plant = make_batch_plant(plant_name, scenarios)
     ctrl_columns = tuple(getattr(controller, "extra_columns", ()))
     columns = CORE_COLUMNS + tuple(plant.extra_columns) + ctrl_columns
@@ -703,6 +667,173 @@ def _fly(flight: Flight, scenarios: list[Scenario], plant_name: str, log: bool,
         errstate.__exit__(None, None, None)
         plant.close()
 
+    return _results(flight, scenarios, plant_name, log, controller, columns, rows, contact,
+                    reason, trace, details, events_of, final_max_de, final_max_step, info)
+
+
+def _npmax(a: float, b: float) -> float:
+    """``np.maximum`` of two floats (NaN wins, as there)."""
+    return b if (b > a or b != b) else a
+
+
+def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
+             setup: SimpleNamespace):
+    """The loop of :func:`_fly_batch` for one aircraft on a one-aircraft plant, in floats.
+
+    The same steps in the same order with the same operations, so the same bits (every
+    JSBSim log and campaign record is checked against the batch body's by
+    ``benchmarks/bit_identity.py``, and ``tests/test_one_aircraft_loop.py`` flies both bodies
+    on one plant): the state, command, elevator, gust and peaks are floats instead of arrays
+    of one, which is most of a JSBSim period's Python (NumPy's per-call cost on one element
+    is ten times a float operation's). The controller sees what the batch body gives it: an
+    observation whose fields are arrays of one, built only in the periods it is called.
+    """
+    if setup.N != 1:
+        raise ValueError(f"the {plant_name} plant flies one aircraft per run, got a batch of "
+                         f"{setup.N}")
+    r, period, stop, n_max = setup.r, setup.period, setup.stop, setup.n_max
+    law, controller, hold = setup.law, setup.controller, setup.hold
+    commands, gusts = setup.commands, setup.gusts
+    plant = make_plant(plant_name, sc)
+    ctrl_columns = tuple(getattr(controller, "extra_columns", ()))
+    columns = CORE_COLUMNS + tuple(plant.extra_columns) + ctrl_columns
+    rows: list[tuple] = []
+    # The plant's columns of the interval a row starts, as positions among its extras.
+    n_core = len(CORE_COLUMNS)
+    interval_at = [columns.index(c) - n_core for c in getattr(plant, "interval_columns", ())]
+    reason, trace, contact = [""], [None], [None]
+    why_nan: dict = {}
+    set_mode = getattr(plant, "set_mode", None)
+    has_rollout = hasattr(plant, "rollout_complete")
+    flight.reason, flight.contact = reason, contact
+    live, rolling = True, False
+    de = max_de = max_step = last_de = 0.0
+    mode = None
+    t_max = r["sim"]["t_max_s"]
+    ctl_extras = controller.extras if ctrl_columns else None
+    plant_extras, interval_extras = plant.extras, getattr(plant, "interval_extras", None)
+    errstate = np.errstate(all="ignore")
+    errstate.__enter__()
+    try:
+        s = plant.reset(sc.initial_state())
+        try:
+            controller.reset()
+        except Exception as exc:  # noqa: BLE001 - it cannot fly
+            reason[0], trace[0] = raised(exc)
+            live = False
+        commands.reset()
+        cmd = commands.update(0.0, s.x_ft, s.h_ft, s.xdot_fps)
+        cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
+        cmd_mode, cmd_g = str(cmd.mode[0]), float(cmd.gamma_gs_deg[0])
+        k = 0
+        while live:
+            t = k * period
+            air = not rolling
+            if k >= n_max and air:
+                reason[0] = f"no touchdown within t_max_s = {t_max} s"
+                live = air = False
+            if air:
+                cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
+                m = cmd.mode[0]
+                if log:
+                    cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
+                    cmd_mode, cmd_g = str(m), float(cmd.gamma_gs_deg[0])
+                if set_mode is not None and m != mode:
+                    set_mode(str(m))
+                    mode = m
+                if k % hold == 0:
+                    v = np.array((s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
+                                  s.hdot_fps, s.xdot_fps,
+                                  math.nan if s.airspeed_fps is None else s.airspeed_fps))
+                    obs = Observation(t, v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6],
+                                      v[6:7], cmd, None if s.airspeed_fps is None else v[7:8])
+                    if law is None:  # asked from outside: the caller runs in its own errstate
+                        flight.asking, flight.ids = np.ones(1, dtype=bool), np.zeros(1, int)
+                        flight.live = np.ones(1, dtype=bool)
+                        errstate.__exit__(None, None, None)
+                        try:
+                            de_in = yield obs
+                        finally:
+                            errstate = np.errstate(all="ignore")
+                            errstate.__enter__()
+                        de_new, why_nan = np.array(de_in, dtype=float), {}
+                    else:
+                        try:
+                            de_new = np.array(law(obs, hold * period), dtype=float)
+                            why_nan = getattr(law, "raised", None) or {}
+                        except Exception as exc:  # noqa: BLE001 - this aircraft fails
+                            de_new, why_nan = np.full(1, math.nan), {0: raised(exc)}
+                    if de_new.size != 1:
+                        de_new, why_nan = np.full(1, math.nan), {0: (
+                            f"controller returned {de_new.size} elevator values for one "
+                            "aircraft", None)}
+                    de = float(de_new.reshape(-1)[0])
+                if not math.isfinite(de):
+                    reason[0], trace[0] = why_nan.get(0, ("controller output NaN/inf", None))
+                    live = False
+                # max_de_step_deg (see _fly_batch)
+                elif k >= 1 and (k - 1) * period >= STEP_AFTER_S - 1e-9:
+                    max_step = _npmax(max_step, abs(de - last_de))
+                if live:
+                    last_de = de
+            if rolling:  # after touchdown the elevator is held and the air calm
+                ug = wg = 0.0
+            else:
+                ug_k, wg_k = gusts.row(min(k, n_max))
+                ug, wg = float(ug_k[0]), float(wg_k[0])
+            if not live:
+                break
+            max_de = _npmax(max_de, abs(s.de_deg))
+            if log:
+                head = (float(s.t_s), float(s.x_ft), float(s.h_ft), float(s.hdot_fps),
+                        float(s.xdot_fps), float(s.dalpha_deg), float(s.q_dps),
+                        float(s.dtheta_deg), de, float(s.de_deg), cmd_h, cmd_hd, cmd_mode,
+                        cmd_g, ug, wg)
+                px = list(plant_extras())
+                cx = tuple(ctl_extras(0)) if ctl_extras is not None else ()
+            ev = plant.advance(de, ug, wg, period)
+            if log:
+                if interval_at:
+                    for j, val in zip(interval_at, interval_extras()):
+                        px[j] = float(val)
+                rows.append(head + tuple(px) + cx)
+            s = plant.state
+            k += 1
+            if ev is not None:
+                if ev.kind == "failure":
+                    reason[0] = f"after touchdown: {ev.reason}" if rolling else ev.reason
+                    live = False
+                elif ev.kind == "touchdown" and not rolling:
+                    contact[0] = ev.contact
+                    rolling = True
+            if rolling:
+                if live and (not has_rollout or plant.rollout_complete()):
+                    live = False
+            elif live:
+                why = _diverged(s, stop)
+                if why:
+                    reason[0] = why
+                    live = False
+        final_max_de, final_max_step = [_npmax(max_de, abs(s.de_deg))], [max_step]
+        events_of = [commands.events[0]]
+        if log:
+            rows.append((float(s.t_s), float(s.x_ft), float(s.h_ft), float(s.hdot_fps),
+                         float(s.xdot_fps), float(s.dalpha_deg), float(s.q_dps),
+                         float(s.dtheta_deg), de, float(s.de_deg), cmd_h, cmd_hd, cmd_mode,
+                         cmd_g, 0.0, 0.0) + tuple(plant_extras())
+                        + (tuple(ctl_extras(0)) if ctl_extras is not None else ()))
+        info = plant.info()
+        details = [getattr(plant, "touchdown_details", dict)()]
+    finally:
+        errstate.__exit__(None, None, None)
+        plant.close()
+    return _results(flight, [sc], plant_name, log, controller, columns, [rows], contact,
+                    reason, trace, details, events_of, final_max_de, final_max_step, info)
+
+
+def _results(flight, scenarios, plant_name, log, controller, columns, rows, contact, reason,
+             trace, details, events_of, final_max_de, final_max_step, info) -> list[RunResult]:
+    """One :class:`RunResult` per scenario from what a loop body kept."""
     results = []
     for i, sc in enumerate(scenarios):
         metrics, verdicts, outcome = landing_verdict(contact[i], sc.criteria)
@@ -722,7 +853,7 @@ def _fly(flight: Flight, scenarios: list[Scenario], plant_name: str, log: bool,
         result = RunResult(sc, plant_name, columns, rows[i], summary, info)
         summary["nonlinear_findings"] = nonlinear_findings(result) if log else {}
         results.append(result)
-    flight.live = np.zeros(N, dtype=bool)
+    flight.live = np.zeros(len(scenarios), dtype=bool)
     return results
 
 

@@ -413,8 +413,24 @@ def error_state(obs: Observation, model: LongitudinalModel) -> np.ndarray:
     identical to ``dtheta - theta*`` on the linear plant and robust to wind on JSBSim.
     For a batch observation (arrays of N) use :func:`error_states`.
     """
-    z_gs, z_fl = error_states(obs, model)
-    return z_fl if obs.cmd.mode == FLARE else z_gs
+    return np.array(error_values(obs, model), dtype=float)
+
+
+def error_values(obs: Observation, model: LongitudinalModel) -> tuple[float, ...]:
+    """:func:`error_state` of a one-aircraft observation (scalar fields) as a tuple of
+    floats: the operations of :func:`error_states` on scalars, so the same bits, without
+    building both modes' arrays."""
+    c = obs.cmd
+    if type(obs.h_ft) is np.ndarray or type(c.h_cmd_ft) is np.ndarray:
+        z_gs, z_fl = error_states(obs, model)
+        return tuple((z_fl if c.mode == FLARE else z_gs).tolist())
+    e = obs.h_ft - c.h_cmd_ft
+    if c.mode == FLARE:
+        return (float(obs.dalpha_deg), float(obs.q_dps), float(obs.dtheta_deg), float(e),
+                float(c.hdot_cmd_fps))
+    edot = obs.hdot_fps - c.hdot_cmd_fps
+    return (float(obs.dalpha_deg), float(obs.q_dps), float(obs.dalpha_deg + edot / k_h(model)),
+            float(e))
 
 
 def error_states(obs: Observation, model: LongitudinalModel) -> tuple[np.ndarray, np.ndarray]:

@@ -23,7 +23,7 @@ import numpy as np
 import torch
 
 from ..dynamics import LongitudinalModel
-from ..lqr import Retard, error_state, error_states, limit_rate, speed_flare_state
+from ..lqr import Retard, error_states, error_values, limit_rate, speed_flare_state
 from ..signals import FLARE, Observation
 from .networks import Float32Forward
 from .problems import U_SCALE, gamma_feature
@@ -47,26 +47,34 @@ class DHPController:
     def reset(self) -> None:
         self._de_prev, self._t_flare = 0.0, None
 
-    @torch.no_grad()
     def __call__(self, obs: Observation, dt_s: float) -> float:
         flare = obs.cmd.mode == FLARE
+        mode = "flare" if flare else "glideslope"
         if flare and self._t_flare is None:
             self._t_flare = obs.t_s
         if flare and self.retard is not None:
-            z = speed_flare_state(obs, self.model, self._t_flare, self.retard)
+            z = tuple(speed_flare_state(obs, self.model, self._t_flare, self.retard).tolist())
         else:
-            z = error_state(obs, self.model)
+            z = error_values(obs, self.model)
         if self.incremental:
-            z = np.append(z, self._de_prev)
-        z = z / self.scales["flare" if flare else "glideslope"]
+            z = z + (self._de_prev,)
+        # In floats: a float64 quotient is the same whether NumPy or Python divides, and
+        # the network's input is rounded to float32 once, as before.
+        x = [a / b for a, b in zip(z, self._scale_of(mode))]
         if self.with_gamma:
-            z = np.append(z, gamma_feature(obs.cmd.gamma_gs_deg))
-        out = float(self._forward("flare" if flare else "glideslope")(z)[0]) * U_SCALE
+            x.append(float(gamma_feature(obs.cmd.gamma_gs_deg)))
+        out = self._forward(mode).scalar(x) * U_SCALE
         if self.incremental:
             out += self._de_prev
         out = limit_rate(out, self._de_prev, self.max_rate_dps, self.period_s)
         self._de_prev = out
         return out
+
+    def _scale_of(self, mode: str) -> tuple[float, ...]:
+        scale = self.__dict__.setdefault("_scale_tuples", {})
+        if mode not in scale:
+            scale[mode] = tuple(self.scales[mode].tolist())
+        return scale[mode]
 
     def _forward(self, mode: str) -> Float32Forward:
         """The action network of ``mode`` without its module call (the same bits)."""

@@ -10,6 +10,7 @@ tanh part is free to learn what is not linear.
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 from torch import nn
 
@@ -91,16 +92,24 @@ class Float32Forward:
 
     def __call__(self, z) -> torch.Tensor:
         """The network's output row (float32, shape ``(n_out,)``) at ``z``, rounded to
-        float32 as ``torch.tensor(z, dtype=torch.float32)`` rounds it."""
+        float32 as ``torch.tensor(z, dtype=torch.float32)`` rounds it (NumPy's cast rounds
+        a float64 to the nearest float32 as torch's does)."""
+        return self._row(z)[0]
+
+    def scalar(self, z) -> float:
+        """The one output of a one-output network (an action) at ``z``, as a float."""
+        return self._row(z).item()
+
+    def _row(self, z) -> torch.Tensor:
         linear = torch.nn.functional.linear  # (detached weights: no autograd graph)
-        x = torch.tensor(z, dtype=torch.float32)[None]
+        x = torch.from_numpy(np.asarray(z, dtype=np.float32).reshape(1, -1))
         h = x
         for w, b in self.layers:
             h = torch.tanh(linear(h, w, b))
         y = linear(h, *self.out)
         if self.skip is not None:
             y = y + linear(x, self.skip)
-        return y[0]
+        return y
 
 
 def build(spec: dict, *, zero_output: bool = False, seed: int = 0) -> MLP:
