@@ -413,17 +413,26 @@ def error_state(obs: Observation, model: LongitudinalModel) -> np.ndarray:
     identical to ``dtheta - theta*`` on the linear plant and robust to wind on JSBSim.
     For a batch observation (arrays of N) use :func:`error_states`.
     """
+    if _has_arrays(obs):
+        z_gs, z_fl = error_states(obs, model)
+        return z_fl if obs.cmd.mode == FLARE else z_gs
     return np.array(error_values(obs, model), dtype=float)
 
 
-def error_values(obs: Observation, model: LongitudinalModel) -> tuple[float, ...]:
-    """:func:`error_state` of a one-aircraft observation (scalar fields) as a tuple of
-    floats: the operations of :func:`error_states` on scalars, so the same bits, without
-    building both modes' arrays."""
+def _has_arrays(obs: Observation) -> bool:
     c = obs.cmd
-    if type(obs.h_ft) is np.ndarray or type(c.h_cmd_ft) is np.ndarray:
-        z_gs, z_fl = error_states(obs, model)
-        return tuple((z_fl if c.mode == FLARE else z_gs).tolist())
+    return any(type(v) is np.ndarray for v in (obs.dalpha_deg, obs.q_dps, obs.dtheta_deg,
+                                                obs.h_ft, obs.hdot_fps, c.h_cmd_ft,
+                                                c.hdot_cmd_fps))
+
+
+def error_values(obs: Observation, model: LongitudinalModel) -> tuple[float, ...]:
+    """:func:`error_state` of one aircraft as a tuple of floats: on scalar fields the
+    operations of :func:`error_states` on scalars, so the same bits, without building both
+    modes' arrays (fields that are arrays of one go through :func:`error_states`)."""
+    c = obs.cmd
+    if _has_arrays(obs):
+        return tuple(np.ravel(error_state(obs, model)).tolist())
     e = obs.h_ft - c.h_cmd_ft
     if c.mode == FLARE:
         return (float(obs.dalpha_deg), float(obs.q_dps), float(obs.dtheta_deg), float(e),

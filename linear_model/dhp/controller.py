@@ -62,7 +62,8 @@ class DHPController:
         # the network's input is rounded to float32 once, as before.
         x = [a / b for a, b in zip(z, self._scale_of(mode))]
         if self.with_gamma:
-            x.append(float(gamma_feature(obs.cmd.gamma_gs_deg)))
+            g = obs.cmd.gamma_gs_deg
+            x.append(float(gamma_feature(float(np.ravel(g)[0]) if type(g) is np.ndarray else g)))
         out = self._forward(mode).scalar(x) * U_SCALE
         if self.incremental:
             out += self._de_prev
