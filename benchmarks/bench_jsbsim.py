@@ -201,8 +201,9 @@ def _sections(sc) -> dict[str, float]:
 
     bind = jp.JSBSimPlant._bind
     patches = [(jp.JSBSimPlant, "advance"), (jp.JSBSimPlant, "extras"),
-               (CommandGenerator, "update"), (PIDController, "__call__"), (rn, "_row"),
-               ]
+               (jp.JSBSimPlant, "_update_state"), (jp.JSBSimPlant, "_check"),
+               (jp.JSBSimPlant, "_speed_update"), (CommandGenerator, "update"),
+               (PIDController, "__call__"), (rn, "_diverged")]
     saved = [(o, n, o.__dict__[n]) for o, n in patches]
 
     def bind_timed(self):
