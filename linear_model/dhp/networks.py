@@ -74,8 +74,8 @@ class MLP(nn.Module):
 
 class Float32Forward:
     """:meth:`MLP.forward` of one input row without a module call: the same ATen operations
-    (``F.linear`` with the network's own weight tensors, ``torch.tanh``, the skip added last)
-    in the same order, so the same float32 bits, without ``nn.Module.__call__``'s hooks and
+    (``F.linear``'s ``addmm`` and ``mm`` with the network's own weight tensors, ``torch.tanh``,
+    the skip added last) in the same order, so the same float32 bits, without ``nn.Module.__call__``'s hooks and
     attribute lookups, which cost more than the arithmetic of these small networks.
 
     (A NumPy evaluation cannot give these bits: torch's float32 ``tanh`` is neither NumPy's
@@ -86,9 +86,12 @@ class Float32Forward:
     """
 
     def __init__(self, net: MLP):
-        self.layers = [(lin.weight.detach(), lin.bias.detach()) for lin in net.layers]
-        self.out = (net.out.weight.detach(), net.out.bias.detach())
-        self.skip = net.skip.weight.detach() if net.skip is not None else None
+        # The transposed weights as views, not copies: ``F.linear`` multiplies by the view
+        # ``weight.t()``, and a contiguous transposed copy is a different BLAS call whose
+        # rounding differs (measured: 766 of 20,000 outputs of one action network).
+        self.layers = [(lin.weight.detach().t(), lin.bias.detach()) for lin in net.layers]
+        self.out = (net.out.weight.detach().t(), net.out.bias.detach())
+        self.skip = net.skip.weight.detach().t() if net.skip is not None else None
 
     def __call__(self, z) -> torch.Tensor:
         """The network's output row (float32, shape ``(n_out,)``) at ``z``, rounded to
@@ -101,14 +104,16 @@ class Float32Forward:
         return self._row(z).item()
 
     def _row(self, z) -> torch.Tensor:
-        linear = torch.nn.functional.linear  # (detached weights: no autograd graph)
+        # F.linear(x, w, b) is addmm(b, x, w.t()) and F.linear(x, w) is mm(x, w.t()) for a
+        # two-dimensional x: called directly, without F.linear's own transpose per call.
+        addmm = torch.addmm
         x = torch.from_numpy(np.asarray(z, dtype=np.float32).reshape(1, -1))
         h = x
-        for w, b in self.layers:
-            h = torch.tanh(linear(h, w, b))
-        y = linear(h, *self.out)
+        for wt, b in self.layers:
+            h = torch.tanh(addmm(b, h, wt))
+        y = addmm(self.out[1], h, self.out[0])
         if self.skip is not None:
-            y = y + linear(x, self.skip)
+            y = y + torch.mm(x, self.skip)
         return y
 
 
