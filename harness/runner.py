@@ -253,23 +253,26 @@ class _PerAircraft:
         self.controllers = [self.controllers[i] for i in idx]
 
     def __call__(self, obs: Observation, dt_s: float) -> np.ndarray:
-        out = []
         c = obs.cmd
         self.raised = {}
         cols = [a.tolist() for a in (obs.dalpha_deg, obs.q_dps, obs.dtheta_deg, obs.x_ft,
                                      obs.h_ft, obs.hdot_fps, obs.xdot_fps, c.h_cmd_ft,
                                      c.hdot_cmd_fps, c.gamma_gs_deg, c.tau_x_ft)]
         v = None if obs.airspeed_fps is None else obs.airspeed_fps.tolist()
-        for i, ctl in enumerate(self.controllers):
-            cmd = Command(cols[7][i], cols[8][i], str(c.mode[i]), cols[9][i], cols[10][i])
-            try:
-                out.append(float(ctl(Observation(
-                    obs.t_s, cols[0][i], cols[1][i], cols[2][i], cols[3][i], cols[4][i],
-                    cols[5][i], cols[6][i], cmd, None if v is None else v[i]), dt_s)))
-            except Exception as exc:  # noqa: BLE001 - this aircraft's failed landing
-                out.append(math.nan)
-                self.raised[i] = raised(exc)
-        return np.array(out)
+        return np.array([self.one(i, Observation(
+            obs.t_s, cols[0][i], cols[1][i], cols[2][i], cols[3][i], cols[4][i], cols[5][i],
+            cols[6][i], Command(cols[7][i], cols[8][i], str(c.mode[i]), cols[9][i],
+                                cols[10][i]), None if v is None else v[i]), dt_s)
+            for i in range(len(self.controllers))])
+
+    def one(self, i: int, obs: Observation, dt_s: float) -> float:
+        """Aircraft ``i``'s elevator from its scalar observation (NaN, with the reason in
+        :attr:`raised`, if its controller raises)."""
+        try:
+            return float(self.controllers[i](obs, dt_s))
+        except Exception as exc:  # noqa: BLE001 - this aircraft's failed landing
+            self.raised[i] = raised(exc)
+            return math.nan
 
 
 def raised(exc: BaseException) -> tuple[str, str]:
@@ -712,6 +715,7 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
     t_max = r["sim"]["t_max_s"]
     ctl_extras = controller.extras if ctrl_columns else None
     plant_extras, interval_extras = plant.extras, getattr(plant, "interval_extras", None)
+    scalar_law = isinstance(law, _PerAircraft)
     errstate = np.errstate(all="ignore")
     errstate.__enter__()
     try:
@@ -742,32 +746,44 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                     set_mode(str(m))
                     mode = m
                 if k % hold == 0:
-                    v = np.array((s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
-                                  s.hdot_fps, s.xdot_fps,
-                                  math.nan if s.airspeed_fps is None else s.airspeed_fps))
-                    obs = Observation(t, v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6],
-                                      v[6:7], cmd, None if s.airspeed_fps is None else v[7:8])
-                    if law is None:  # asked from outside: the caller runs in its own errstate
-                        flight.asking, flight.ids = np.ones(1, dtype=bool), np.zeros(1, int)
-                        flight.live = np.ones(1, dtype=bool)
-                        errstate.__exit__(None, None, None)
-                        try:
-                            de_in = yield obs
-                        finally:
-                            errstate = np.errstate(all="ignore")
-                            errstate.__enter__()
-                        de_new, why_nan = np.array(de_in, dtype=float), {}
+                    if scalar_law:  # its own scalar observation, as _PerAircraft builds it
+                        law.raised = {}
+                        de = law.one(0, Observation(
+                            t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft, s.hdot_fps,
+                            s.xdot_fps, Command(float(cmd.h_cmd_ft[0]),
+                                                float(cmd.hdot_cmd_fps[0]), str(m),
+                                                float(cmd.gamma_gs_deg[0]),
+                                                float(cmd.tau_x_ft[0])), s.airspeed_fps),
+                            hold * period)
+                        why_nan = law.raised
                     else:
-                        try:
-                            de_new = np.array(law(obs, hold * period), dtype=float)
-                            why_nan = getattr(law, "raised", None) or {}
-                        except Exception as exc:  # noqa: BLE001 - this aircraft fails
-                            de_new, why_nan = np.full(1, math.nan), {0: raised(exc)}
-                    if de_new.size != 1:
-                        de_new, why_nan = np.full(1, math.nan), {0: (
-                            f"controller returned {de_new.size} elevator values for one "
-                            "aircraft", None)}
-                    de = float(de_new.reshape(-1)[0])
+                        v = np.array((s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
+                                      s.hdot_fps, s.xdot_fps,
+                                      math.nan if s.airspeed_fps is None else s.airspeed_fps))
+                        obs = Observation(t, v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6],
+                                          v[6:7], cmd,
+                                          None if s.airspeed_fps is None else v[7:8])
+                        if law is None:  # asked from outside: the caller's own errstate
+                            flight.asking = np.ones(1, dtype=bool)
+                            flight.ids, flight.live = np.zeros(1, int), np.ones(1, dtype=bool)
+                            errstate.__exit__(None, None, None)
+                            try:
+                                de_in = yield obs
+                            finally:
+                                errstate = np.errstate(all="ignore")
+                                errstate.__enter__()
+                            de_new, why_nan = np.array(de_in, dtype=float), {}
+                        else:
+                            try:
+                                de_new = np.array(law(obs, hold * period), dtype=float)
+                                why_nan = getattr(law, "raised", None) or {}
+                            except Exception as exc:  # noqa: BLE001 - this aircraft fails
+                                de_new, why_nan = np.full(1, math.nan), {0: raised(exc)}
+                        if de_new.size != 1:
+                            de_new, why_nan = np.full(1, math.nan), {0: (
+                                f"controller returned {de_new.size} elevator values for one "
+                                "aircraft", None)}
+                        de = float(de_new.reshape(-1)[0])
                 if not math.isfinite(de):
                     reason[0], trace[0] = why_nan.get(0, ("controller output NaN/inf", None))
                     live = False
