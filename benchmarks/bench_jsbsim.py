@@ -139,6 +139,38 @@ def bare_landing(rollout_s: float = 5.0) -> tuple[float, float]:
     return clock() - t0, t_td if t_td is not None else math.nan
 
 
+class _NumPyNetworks:
+    """For the ``dhp_best`` row "network in NumPy": :meth:`Float32Forward.scalar` replaced,
+    for the duration, by the same network in float64 NumPy, to show what the torch calls
+    cost. Not the product's numbers (float32 torch bits differ from it; see
+    docs/benchmarks.md), so that run's log is thrown away."""
+
+    def __enter__(self):
+        import numpy as np
+
+        from linear_model.dhp.networks import Float32Forward
+
+        def scalar(fwd, z):
+            if not hasattr(fwd, "_np"):
+                fwd._np = ([(w.double().numpy(), b.double().numpy()) for w, b in fwd.layers],
+                           fwd.out[0].double().numpy(), fwd.out[1].double().numpy(),
+                           None if fwd.skip is None else fwd.skip.double().numpy())
+            layers, wo, bo, sk = fwd._np
+            x = np.asarray(z, dtype=float)
+            h = x
+            for w, b in layers:
+                h = np.tanh(h @ w + b)
+            y = h @ wo + bo
+            return float((y + x @ sk)[0] if sk is not None else y[0])
+
+        self._cls, self._saved = Float32Forward, Float32Forward.scalar
+        Float32Forward.scalar = scalar
+        return self
+
+    def __exit__(self, *exc):
+        self._cls.scalar = self._saved
+
+
 def _timed_run(sc) -> tuple[float, dict]:
     t0 = clock()
     res = run(sc, "jsbsim")
@@ -261,13 +293,15 @@ def main(argv: list[str] | None = None) -> int:
     dhp = load_scenario(DHP_SCENARIO)
     cold, summ = _timed_run(base)
     _timed_run(dhp)  # its checkpoint and torch loaded
-    bares, longs, shorts, warm, dhps, bare_ld = [], [], [], [], [], []
+    bares, longs, shorts, warm, dhps, bare_ld, dhp_np = [], [], [], [], [], [], []
     for _ in range(a.repeats):
         bares.append(bare_loop(DURATION_S - period))
         longs.append(_timed_run(long_sc)[0])
         shorts.append(_timed_run(short_sc)[0])
         warm.append(_timed_run(base)[0])
         dhps.append(_timed_run(dhp)[0])
+        with _NumPyNetworks():
+            dhp_np.append(_timed_run(dhp)[0])
         bare_ld.append(bare_landing())
     bare = min(bares)
     loop = min(longs) - min(shorts)
@@ -291,6 +325,8 @@ def main(argv: list[str] | None = None) -> int:
         ("dhp_best landing (runner.run), warm", f"{min(dhps) * 1e3:8.2f} ms", "", ""),
         ("ratio dhp_best landing / bare landing", f"{min(dhps) / floor:8.3f}", "",
          "target <= 2 " + ("OK" if min(dhps) / floor <= 2.0 else "MISSED")),
+        ("  the same, network in NumPy float64", f"{min(dhp_np) * 1e3:8.2f} ms",
+         f"{min(dhp_np) / floor:.3f} x bare", "(not the product's bits: shows torch's share)"),
     ]
     if a.campaign:
         c = campaign_landing()
