@@ -14,7 +14,9 @@ commanded to the state and outputs ``de = de_prev + U_SCALE * action``; a speed 
 
 :meth:`DHPController.batch` is the same law for N aircraft at once (the runner's batch, also
 for one aircraft) for the designs without memory; an incremental, rate-limited or speed
-design flies one instance per aircraft (``batched`` is False): the networks evaluated in float64, one row per aircraft.
+design flies one instance per aircraft (``batched`` is False), its networks in float32 one row
+at a time (:class:`.networks.Float32Forward`, the module's bits); the batch evaluates them in
+float64.
 """
 
 from __future__ import annotations

@@ -75,8 +75,9 @@ class MLP(nn.Module):
 class Float32Forward:
     """:meth:`MLP.forward` of one input row without a module call: the same ATen operations
     (``F.linear``'s ``addmm`` and ``mm`` with the network's own weight tensors, ``torch.tanh``,
-    the skip added last) in the same order, so the same float32 bits, without ``nn.Module.__call__``'s hooks and
-    attribute lookups, which cost more than the arithmetic of these small networks.
+    the skip added last) in the same order, so the same float32 bits, without
+    ``nn.Module.__call__``'s hooks and attribute lookups, which cost more than the arithmetic
+    of these small networks.
 
     (A NumPy evaluation cannot give these bits: torch's float32 ``tanh`` is neither NumPy's
     nor the C library's, which differ from it on about 31 % and 20 % of random inputs, and
