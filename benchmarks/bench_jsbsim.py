@@ -15,6 +15,10 @@ the cases interleaved. Every ratio is of two figures measured in the same run.
   (x = -12491 ft) with ``t_max_s = 30``, so all 30 s are approach. Its setup
   (model load, trim, gust series, controller) is measured by the same call with
   ``t_max_s`` of one controller period and subtracted, so both columns are 30 s of loop.
+* **Plant alone**: ``JSBSimPlant.advance`` every controller period at the trim elevator in
+  calm air for the same 30 s, without the runner (no commands, controller, log or checks):
+  the plant's own per-step work (elevator rate limit, autothrottle, gear checks, state) over
+  the bare loop.
 * **Landing ratios** (targets: PID <= 1.5, DHP <= 2): :func:`harness.runner.run` of
   ``scenarios/pid_calm.yaml`` and of ``scenarios/dhp_best_calm.yaml`` (``dhp_best``) on the
   JSBSim plant, i.e. ``autoland run`` without its file writing (fresh ``FGFDMExec``, load,
@@ -22,6 +26,9 @@ the cases interleaved. Every ratio is of two figures measured in the same run.
   :func:`bare_landing`: the same fresh ``FGFDMExec``, trim and initial state, then a
   closed-loop landing in plain Python (a pitch-attitude PD law on the glideslope and the
   flare, a proportional throttle, the same 5 s rollout), nothing logged.
+* **dhp_best, network in NumPy float64**: the same landing with the action network evaluated
+  in NumPy instead of torch (not the product's numbers, see :class:`_NumPyNetworks`): the
+  share of the torch calls.
 * **Campaign landing** (``--campaign``): one PID JSBSim landing inside a campaign in this
   process (``workers=0``): the difference of a ``CAMPAIGN_N[1]``- and a
   ``CAMPAIGN_N[0]``-run ``campaigns/pid_jsbsim_small.yaml`` divided by the difference in runs,
@@ -71,6 +78,22 @@ def bare_loop(duration_s: float) -> float:
     t0 = clock()
     for _ in range(n):
         step()
+    return clock() - t0
+
+
+def plant_loop(sc, duration_s: float) -> float:
+    """CPU seconds of the JSBSim plant alone (``JSBSimPlant.advance`` every controller period
+    at the trim elevator, calm air: its rate limiter, autothrottle, gear checks and state)
+    for ``duration_s`` of flight from the scenario's start, the plant's setup excluded."""
+    from harness.runner import make_plant
+
+    plant = make_plant("jsbsim", sc)
+    plant.reset(sc.initial_state())
+    period = sc.resolved["sim"]["controller_period_s"]
+    advance = plant.advance
+    t0 = clock()
+    for _ in range(round(duration_s / period)):
+        advance(0.0, 0.0, 0.0, period)
     return clock() - t0
 
 
@@ -293,9 +316,10 @@ def main(argv: list[str] | None = None) -> int:
     dhp = load_scenario(DHP_SCENARIO)
     cold, summ = _timed_run(base)
     _timed_run(dhp)  # its checkpoint and torch loaded
-    bares, longs, shorts, warm, dhps, bare_ld, dhp_np = [], [], [], [], [], [], []
+    bares, longs, shorts, warm, dhps, bare_ld, dhp_np, plants = ([] for _ in range(8))
     for _ in range(a.repeats):
         bares.append(bare_loop(DURATION_S - period))
+        plants.append(plant_loop(long_sc, DURATION_S - period))
         longs.append(_timed_run(long_sc)[0])
         shorts.append(_timed_run(short_sc)[0])
         warm.append(_timed_run(base)[0])
@@ -311,6 +335,8 @@ def main(argv: list[str] | None = None) -> int:
     rows = [
         ("bare fdm.run() loop, 30 s", f"{bare * 1e3:8.2f} ms",
          f"{bare / steps * 1e6:6.2f} us/step", ""),
+        ("JSBSim plant alone, 30 s", f"{min(plants) * 1e3:8.2f} ms",
+         f"{min(plants) / steps * 1e6:6.2f} us/step", f"{min(plants) / bare:.3f} x bare"),
         ("harness.runner.run loop, 30 s", f"{loop * 1e3:8.2f} ms",
          f"{loop / steps * 1e6:6.2f} us/step",
          f"(run {min(longs) * 1e3:.1f} - setup {min(shorts) * 1e3:.1f} ms)"),
