@@ -96,6 +96,27 @@ def whole_vs_flying(n: int, tmp: Path) -> list[tuple]:
              f"{whole / fly:.2f} (target <= 1.5 {'OK' if whole / fly <= 1.5 else 'MISSED'})")]
 
 
+def profile_whole(n: int, tmp: Path, top: int) -> None:
+    """cProfile of a whole ``autoland campaign`` of 3 x ``n`` linear landings (1 worker,
+    plots off), in this process through the CLI's entry point: the functions by cumulative
+    and by own time."""
+    import cProfile
+    import contextlib
+    import io
+    import pstats
+
+    from harness.cli import main as cli
+
+    camp = campaign("compare_controllers_linear.yaml", n, tmp)
+    prof = cProfile.Profile()
+    with contextlib.redirect_stdout(io.StringIO()):
+        prof.runcall(cli, ["campaign", camp.file, "--out", str(tmp / "profiled"), "--workers",
+                           "1", "--quiet"])
+    st = pstats.Stats(prof, stream=sys.stdout)
+    st.sort_stats("cumulative").print_stats(top)
+    st.sort_stats("tottime").print_stats(top)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser()
     ap.add_argument("--jsbsim-n", type=int, default=1000)
@@ -103,10 +124,16 @@ def main() -> int:
     ap.add_argument("--linear-n", type=int, default=200)
     ap.add_argument("--whole-n", type=int, default=10000)
     ap.add_argument("--only-whole", action="store_true")
+    ap.add_argument("--profile-whole", action="store_true",
+                    help="cProfile the whole campaign of 3 x --whole-n (no timings)")
+    ap.add_argument("--top", type=int, default=40, help="rows of --profile-whole's tables")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
+        if a.profile_whole:
+            profile_whole(a.whole_n, tmp, a.top)
+            return 0
         rows += whole_vs_flying(a.whole_n, tmp)
         if a.only_whole:
             _print(rows)

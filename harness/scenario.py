@@ -105,10 +105,16 @@ def start_offset_warning(scenario: Scenario) -> str:
             "starts on the glideslope")
 
 
-def scenario_hash(resolved: dict) -> str:
-    """sha256 of the canonical JSON of a resolved scenario."""
-    blob = json.dumps(resolved, sort_keys=True, separators=(",", ":")).encode()
-    return hashlib.sha256(blob).hexdigest()
+#: The canonical JSON of a resolved scenario (sorted keys, no spaces: ``json.dumps`` with
+#: those options, one encoder for every call), the text its hash is of.
+canonical_json = json.JSONEncoder(sort_keys=True, separators=(",", ":")).encode
+
+
+def scenario_hash(resolved: dict, *, text: str | None = None) -> str:
+    """sha256 of the canonical JSON of a resolved scenario (``text``: that JSON, when the
+    caller has it)."""
+    return hashlib.sha256((canonical_json(resolved) if text is None else text).encode()
+                          ).hexdigest()
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -120,22 +126,40 @@ def load_scenario(path: str | Path) -> Scenario:
     return parse_scenario(raw, file=file, base_dir=p.parent)
 
 
+_AIRCRAFT_PATHS: dict[tuple, Path] = {}
+
+
 def resolve_aircraft_path(value: Any, *, file: str, base_dir: Path) -> Path:
     """A bare name means a packaged aircraft; anything else is relative to the scenario file
-    (``base_dir``), by the one rule of :func:`linear_model.paths.resolve_path`."""
-    return resolve_path(value, kind="aircraft", file=file, key="aircraft", base_dir=base_dir)
+    (``base_dir``), by the one rule of :func:`linear_model.paths.resolve_path` (its answer
+    kept per value and anchor: a campaign parses thousands of scenarios naming one aircraft,
+    and the rule's path arithmetic took 130 us of each)."""
+    key = (value, str(base_dir))
+    hit = _AIRCRAFT_PATHS.get(key) if isinstance(value, str) else None
+    if hit is None:
+        hit = resolve_path(value, kind="aircraft", file=file, key="aircraft",
+                           base_dir=base_dir)
+        if isinstance(value, str):
+            _AIRCRAFT_PATHS[key] = hit
+    return hit
 
 
 _AIRCRAFT_CACHE: dict[tuple, Aircraft] = {}
+_AIRCRAFT_BY_PATH: dict[str, tuple] = {}  # path as given -> (mtime, size, aircraft)
 
 
 def _load_aircraft_cached(path: Path) -> Aircraft:
     """:func:`aircraft.load_aircraft`, once per file version (a campaign parses thousands of
-    scenarios on the same aircraft; reading and validating its YAML takes ~60 ms)."""
+    scenarios on the same aircraft; reading and validating its YAML takes ~60 ms). A path
+    seen before costs one ``stat``, not a ``resolve``."""
     st = path.stat()
+    hit = _AIRCRAFT_BY_PATH.get(str(path))
+    if hit is not None and hit[0] == st.st_mtime_ns and hit[1] == st.st_size:
+        return hit[2]
     key = (str(path.resolve()), st.st_mtime_ns, st.st_size)
     if key not in _AIRCRAFT_CACHE:
         _AIRCRAFT_CACHE[key] = load_aircraft(path)
+    _AIRCRAFT_BY_PATH[str(path)] = (st.st_mtime_ns, st.st_size, _AIRCRAFT_CACHE[key])
     return _AIRCRAFT_CACHE[key]
 
 

@@ -33,8 +33,12 @@ def test_partial_run_resumes(tmp_path, monkeypatch):
     flown = []  # the runs flown again, on either path
     one, batch = ex.execute_job, ex.run_linear_batches
     monkeypatch.setattr(ex, "execute_job", lambda j: flown.append(j["run_id"]) or one(j))
-    monkeypatch.setattr(ex, "run_linear_batches", lambda jobs, on_record: flown.extend(
-        j["run_id"] for j in jobs) or batch(jobs, on_record))
+    def batches(jobs, on_record):  # the jobs come as a generator: the plan is made lazily
+        jobs = list(jobs)
+        flown.extend(j["run_id"] for j in jobs)
+        batch(jobs, on_record)
+
+    monkeypatch.setattr(ex, "run_linear_batches", batches)
     res = run_campaign(load_envelope(f), out, workers=0, quiet=True, finish=finish_envelope)
     assert sorted(flown) == sorted(r["run_id"] for i, r in enumerate(recs) if not i % 3)
     assert store.records() == recs

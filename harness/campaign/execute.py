@@ -18,6 +18,8 @@ data, so the same campaign gives the same records and summary whichever executor
 
 from __future__ import annotations
 
+import gc
+import itertools
 import json
 import os
 import signal
@@ -25,14 +27,14 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Iterable, Iterator
 
 from linear_model.validation import InputError
 from linear_model.atomic import write_atomic
 
-from harness.scenario import load_scenario, parse_scenario, scenario_hash
+from harness.scenario import canonical_json, load_scenario, parse_scenario, scenario_hash
 from harness.campaign.records import Store
-from harness.campaign.spec import Campaign, Job
+from harness.campaign.spec import DRAWN_SECTIONS, Campaign, Job
 
 #: Test hook: comma-separated run ids whose worker raises (to test crash recording).
 CRASH_ENV = "AUTOLAND_CAMPAIGN_CRASH"
@@ -42,16 +44,54 @@ def _jsonable(obj: Any) -> Any:
     return json.loads(json.dumps(obj, default=float))
 
 
-def record_head(job: dict) -> dict[str, Any]:
-    """The fields every run record starts with (an envelope's job adds its cell)."""
+class Record(dict):
+    """A run record that also carries its scenario's canonical JSON
+    (:func:`harness.scenario.canonical_json`, made for the scenario hash) in
+    ``scenario_text``, for the store to put into the record's text instead of encoding the
+    scenario again (:meth:`Store.write`)."""
+
+    scenario_text: str | None = None
+
+
+def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
+    """The fields every run record starts with (an envelope's job adds its cell).
+
+    ``scenario_text``: the job's scenario as canonical JSON (:func:`canonical_json`), when
+    the caller has it: its sha256 is the scenario hash."""
     rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
                                                 "gust_seed", "dispersions")}
     for k in ("cell", "axes"):
         if k in job:
             rec[k] = job[k]
-    rec["scenario_hash"] = scenario_hash(job["scenario"])
+    rec["scenario_hash"] = scenario_hash(job["scenario"], text=scenario_text)
     rec["scenario"] = job["scenario"]
     return rec
+
+
+class _Plans:
+    """What the jobs of one plan (a controller on a plant in a cell) share: the batch key.
+
+    :meth:`Campaign.iter_jobs` gives the jobs of a plan the same section objects, except
+    those their draws set (:data:`harness.campaign.spec.DRAWN_SECTIONS`), which hold only
+    per-run values of the flight (:data:`harness.runner.PER_RUN`) and sections not flown:
+    the jobs of a plan have one batch key. A plan is known by the identity of the shared
+    objects (held here, so an identity is not reused) and is made on its second job.
+    """
+
+    def __init__(self):
+        self._seen: dict[tuple, dict] = {}
+        self._plans: dict[tuple, dict] = {}
+
+    def of(self, raw: dict) -> dict | None:
+        key = tuple([id(v) for k, v in raw.items() if k not in DRAWN_SECTIONS])
+        plan = self._plans.get(key)
+        if plan is None:
+            first = self._seen.pop(key, None)
+            if first is None:
+                self._seen[key] = raw
+                return None
+            plan = self._plans[key] = {"raw": first, "batch_key": None}
+        return plan
 
 
 def execute_job(job: dict) -> dict:
@@ -90,40 +130,62 @@ def _fill_record(rec: dict, s: dict) -> dict:
 CHUNK = 2500
 
 
-def run_linear_batches(jobs: list[dict], on_record: "OnRecord", chunk: int = CHUNK) -> None:
+def run_linear_batches(jobs: Iterable[dict], on_record: "OnRecord",
+                       chunk: int = CHUNK) -> None:
     """Fly linear-plant jobs through :func:`harness.runner.run_batch` in this process.
 
     Jobs are grouped by :func:`harness.runner.batch_key` (they may differ in the per-run
-    values: initial state, glideslope, wind, gusts) and flown ``chunk`` at a time; the
-    records are those :func:`execute_job` gives (an aircraft's numbers do not depend on the
-    batch it flies in). A job that cannot be parsed, or a batch that raises, falls back to
-    :func:`execute_job` per job, which records the crash.
+    values: initial state, glideslope, wind, gusts) and a group flies as soon as it holds
+    ``chunk`` jobs (the rest at the end), so ``jobs`` may be a generator of any length: at
+    most ``chunk`` jobs a group are held. A group's k-th batch is its k-th ``chunk`` jobs in
+    the order given, whatever else the stream holds. The records are those
+    :func:`execute_job` gives (an aircraft's numbers do not depend on the batch it flies in).
+    A job that cannot be parsed, or a batch that raises, falls back to :func:`execute_job`
+    per job, which records the crash.
     """
     from harness.runner import batch_key, run_batch
 
     groups: dict[tuple, list] = {}
+    plans = _Plans()
     crash = set(os.environ.get(CRASH_ENV, "").split(","))
+
+    def fly(part: list) -> None:
+        try:
+            results = run_batch([sc for _, sc, _ in part], "linear", log=False)
+        except Exception:  # noqa: BLE001
+            for j, _, _ in part:
+                on_record(execute_job(j))
+            return
+        for (j, _, text), res in zip(part, results):
+            rec = Record(_fill_record(record_head(j, text), res.summary))  # the store: JSON
+            rec.scenario_text = text
+            on_record(rec)
+
     for j in jobs:
+        raw = j["scenario"]
         try:
             if j["run_id"] in crash:
                 raise RuntimeError("injected crash")
-            sc = parse_scenario(j["scenario"], file=j["scenario_file"],
-                                base_dir=Path(j["base_dir"]))
+            plan = plans.of(raw)
+            sc = parse_scenario(raw, file=j["scenario_file"], base_dir=Path(j["base_dir"]))
         except Exception:  # noqa: BLE001 - recorded by the per-run path
             on_record(execute_job(j))
             continue
-        groups.setdefault((batch_key(sc.resolved), str(sc.aircraft.path)), []).append((j, sc))
+        if plan is None:
+            key = (batch_key(sc.resolved), str(sc.aircraft.path))
+        else:
+            if plan["batch_key"] is None:
+                plan["batch_key"] = (batch_key(sc.resolved), str(sc.aircraft.path))
+            key = plan["batch_key"]
+        text = canonical_json(raw)  # hashed, and the record's text holds it
+        grp = groups.setdefault(key, [])
+        grp.append((j, sc, text))
+        if len(grp) >= chunk:
+            fly(grp)
+            groups[key] = []
     for grp in groups.values():
-        for a in range(0, len(grp), chunk):
-            part = grp[a:a + chunk]
-            try:
-                results = run_batch([sc for _, sc in part], "linear", log=False)
-            except Exception:  # noqa: BLE001
-                for j, _ in part:
-                    on_record(execute_job(j))
-                continue
-            for (j, _), res in zip(part, results):
-                on_record(_fill_record(record_head(j), res.summary))  # the store: JSON
+        if grp:
+            fly(grp)
 
 
 def _no_touchdown_verdicts(job: dict) -> dict:
@@ -153,18 +215,6 @@ def claim(store: Store, camp: Campaign, n_jobs: int) -> None:
                  "1 + j]))", "n_jobs": n_jobs}, file_hash=camp.hash)
 
 
-def finished(store: Store, jobs: list[Job]) -> dict[str, dict]:
-    """The folder's valid records of the planned jobs (a record of another scenario is
-    stale: flown again)."""
-    have = {r["run_id"]: r for r in store.records()}
-    out = {}
-    for j in jobs:
-        rec = have.get(j.run_id)
-        if rec is not None and rec.get("scenario_hash") == scenario_hash(j.scenario):
-            out[j.run_id] = rec
-    return out
-
-
 # ---------------------------------------------------------------- executors
 OnRecord = Callable[[dict], None]
 
@@ -174,47 +224,71 @@ def _ignore_sigint() -> None:
     os.environ.setdefault("JSBSIM_DEBUG", "0")
 
 
-def run_serial(jobs: list[dict], on_record: OnRecord) -> None:
+def run_serial(jobs: Iterable[dict], on_record: OnRecord) -> None:
     for j in jobs:
         on_record(execute_job(j))
 
 
-def run_process_pool(jobs: list[dict], on_record: OnRecord, workers: int) -> None:
-    """A local process pool; a worker death (BrokenProcessPool) restarts the pool and the
-    unfinished jobs are resubmitted; a job lost in two pool breaks is recorded as crashed."""
-    from concurrent.futures import ProcessPoolExecutor, as_completed
+#: Jobs in flight per worker of the pool or Dask: enough to keep every worker busy while the
+#: campaign process writes records, few enough that the plan is not held (a generator).
+IN_FLIGHT_PER_WORKER = 8
+
+
+def run_process_pool(jobs: Iterable[dict], on_record: OnRecord, workers: int) -> None:
+    """A local process pool fed ``workers`` x :data:`IN_FLIGHT_PER_WORKER` jobs at a time from
+    ``jobs`` (a generator is read as jobs finish); a worker death (BrokenProcessPool)
+    restarts the pool and the unfinished jobs are resubmitted; a job lost in two pool
+    breaks is recorded as crashed."""
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
-    pending = list(jobs)
+    source = iter(jobs)
+    retry: list[dict] = []
     strikes: dict[str, int] = {}
-    while pending:
-        pool = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint)
+    window = max(1, workers) * IN_FLIGHT_PER_WORKER
+    while True:
+        pending = sorted(retry, key=lambda j: j["run_id"])
         retry = []
+        pool = ProcessPoolExecutor(max_workers=workers, initializer=_ignore_sigint)
+        futs: dict = {}
+        broken = False
         try:
-            futs = {pool.submit(execute_job, j): j for j in pending}
-            for f in as_completed(futs):
-                j = futs[f]
-                try:
-                    rec = f.result()
-                except BrokenProcessPool:
-                    strikes[j["run_id"]] = strikes.get(j["run_id"], 0) + 1
-                    if strikes[j["run_id"]] >= 2:
-                        rec = crash_record(j, "worker process died (BrokenProcessPool)")
-                    else:
-                        retry.append(j)
-                        continue
-                on_record(rec)
+            while True:
+                while len(futs) < window and not broken:
+                    j = pending.pop(0) if pending else next(source, None)
+                    if j is None:
+                        break
+                    futs[pool.submit(execute_job, j)] = j
+                if not futs:
+                    break
+                finished, _ = wait(futs, return_when=FIRST_COMPLETED)
+                for f in sorted(finished, key=lambda f: futs[f]["run_id"]):
+                    j = futs.pop(f)
+                    try:
+                        rec = f.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        strikes[j["run_id"]] = strikes.get(j["run_id"], 0) + 1
+                        if strikes[j["run_id"]] >= 2:
+                            rec = crash_record(j, "worker process died (BrokenProcessPool)")
+                        else:
+                            retry.append(j)
+                            continue
+                    on_record(rec)
         except BaseException:
             for p in list(getattr(pool, "_processes", {}).values()):
                 p.terminate()
             pool.shutdown(wait=False, cancel_futures=True)
             raise
         pool.shutdown(wait=True)
-        pending = sorted(retry, key=lambda j: j["run_id"])
+        retry += pending  # taken from the plan but not submitted before the break
+        if not retry:
+            return
 
 
-def run_dask(jobs: list[dict], on_record: OnRecord, address: str) -> None:
-    """Through an existing Dask distributed scheduler at ``address``."""
+def run_dask(jobs: Iterable[dict], on_record: OnRecord, address: str) -> None:
+    """Through an existing Dask distributed scheduler at ``address``, fed
+    :data:`IN_FLIGHT_PER_WORKER` jobs per worker thread at a time from ``jobs``."""
     from dask.distributed import Client, as_completed
 
     try:
@@ -222,22 +296,33 @@ def run_dask(jobs: list[dict], on_record: OnRecord, address: str) -> None:
     except Exception as exc:  # noqa: BLE001
         raise InputError("<command line>", "--scheduler", "a reachable Dask scheduler address",
                          f"{address} ({type(exc).__name__}: {exc})") from None
-    futs = []
+    source = iter(jobs)
+    by_key: dict = {}
+    stamp = f"{os.getpid()}-{time.time_ns()}"
+
+    def submit(j: dict):
+        f = client.submit(execute_job, j, pure=False, key=f"autoland-{j['run_id']}-{stamp}")
+        by_key[f.key] = j
+        return f
+
     try:
-        futs = client.map(execute_job, jobs, pure=False,
-                          key=[f"autoland-{j['run_id']}-{os.getpid()}-{time.time_ns()}"
-                               for j in jobs])
-        by_key = {f.key: j for f, j in zip(futs, jobs)}
-        for f in as_completed(futs):
+        threads = sum((client.nthreads() or {}).values()) or 1
+        first = [submit(j) for j in itertools.islice(source, threads * IN_FLIGHT_PER_WORKER)]
+        done = as_completed(first)
+        for f in done:
+            j = by_key.pop(f.key)
             try:
                 rec = f.result()
             except Exception as exc:  # noqa: BLE001 - e.g. KilledWorker
-                rec = crash_record(by_key[f.key], f"dask: {type(exc).__name__}: {exc}")
+                rec = crash_record(j, f"dask: {type(exc).__name__}: {exc}")
             on_record(rec)
             f.release()
+            nxt = next(source, None)
+            if nxt is not None:
+                done.add(submit(nxt))
     except BaseException:
-        if futs:
-            client.cancel(futs)
+        if by_key:
+            client.cancel([k for k in by_key])
         raise
     finally:
         client.close()
@@ -256,67 +341,100 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     (:func:`run_linear_batches`); JSBSim jobs (one aircraft per run) go to the pool or Dask.
     ``batch=False`` sends every job to the pool/Dask one by one (the same records).
     ``finish``: what to make of the complete records (default :func:`finish_campaign`:
-    summary, statistics, report; an envelope passes its own).
+    summary, statistics, report; an envelope passes its own, which is given the records).
+
+    The plan is made as it flies (:meth:`Campaign.iter_jobs`: a job at a time), the records
+    go to the store as they come and are not held: what stays in memory is one batch a
+    group, the jobs in flight and the summary table (:class:`SummaryTable`, about 200 bytes
+    a run), whatever the number of runs.
     """
     from tqdm import tqdm
 
+    from harness.campaign.stats import SummaryTable
+
+    # What this process holds by now (modules, torch, the campaign) is never garbage the
+    # cycle collector must find: frozen, its full collections walk only what the campaign
+    # makes (they took 1.1 s of a 3 x 10,000 linear campaign, measured).
+    gc.freeze()
     store = Store(out_dir)
-    jobs = camp.jobs()
-    claim(store, camp, len(jobs))
-    done = set(finished(store, jobs))  # the run ids with a valid record
-    todo = [j.to_dict() for j in jobs if j.run_id not in done]
+    n_jobs = camp.n_jobs
+    claim(store, camp, n_jobs)
+    have = store.index()  # run_id -> scenario hash of its last record
+    kept: set[str] = set()  # the runs whose record holds (the plan's scenario)
+
+    def todo(plants: tuple[str, ...]) -> Iterator[dict]:
+        for j in camp.iter_jobs(plants):
+            h = have.get(j.run_id)
+            if h is not None and h == scenario_hash(j.scenario):
+                kept.add(j.run_id)
+                continue
+            yield j.to_dict()
+
     if progress is None:
         progress = not quiet and sys.stderr.isatty()
-    bar = tqdm(total=len(jobs), initial=len(done), unit="run", file=sys.stderr,
-               disable=not progress, smoothing=0.1, desc=camp.name)
-    n_new = 0
+    bar = tqdm(total=n_jobs, unit="run", file=sys.stderr, disable=not progress,
+               smoothing=0.1, desc=camp.name)
+    table = SummaryTable(list(camp.base.criteria)) if finish is None else None
+    n_done = 0
 
     def on_record(rec: dict) -> None:
-        nonlocal n_new
-        store.write(rec)  # read back, as JSON, at the end: the records are not held here
-        done.add(rec["run_id"])
-        n_new += 1
+        nonlocal n_done
+        store.write(rec, scenario_text=getattr(rec, "scenario_text", None))  # not held here
+        if table is not None:
+            table.add_record(rec)
+        n_done += 1
         bar.update(1)
 
+    plants = tuple(camp.resolved["plants"])
+    others = tuple(p for p in plants if p != "linear") if batch else plants
     try:
-        if batch:
-            vec = [j for j in todo if j["plant"] == "linear"]
-            todo = [j for j in todo if j["plant"] != "linear"]
-            if vec:
-                run_linear_batches(vec, on_record)
-        if todo:
+        if batch and "linear" in plants:
+            run_linear_batches(todo(("linear",)), on_record)
+        if others:
+            rest = todo(others)
             if scheduler:
-                run_dask(todo, on_record, scheduler)
+                run_dask(rest, on_record, scheduler)
             elif workers == 0:
-                run_serial(todo, on_record)
+                run_serial(rest, on_record)
             else:
-                run_process_pool(todo, on_record, workers or os.cpu_count() or 1)
+                run_process_pool(rest, on_record, workers or os.cpu_count() or 1)
     except KeyboardInterrupt:
         bar.close()
         store.close()
-        print(f"autoland: interrupted; {len(done)} of {len(jobs)} runs finished and "
+        print(f"autoland: interrupted; {len(store.index())} of {n_jobs} runs finished and "
               f"kept in {store.records_dir}; run the same command again to resume",
               file=sys.stderr)
         raise
     finally:
         store.close()
+    bar.update(len(kept))
     bar.close()
-    have = {r["run_id"]: r for r in store.records()}
-    return (finish or finish_campaign)(camp, out_dir, [have[j.run_id] for j in jobs])
+    if table is None:  # an envelope's finish: the records of the plan, in plan order
+        recs = {r["run_id"]: r for r in store.iter_records()}
+        return finish(camp, out_dir, [recs[j.run_id] for j in camp.iter_jobs()])
+    for rec in store.iter_records(kept):  # the runs flown before this process
+        table.add_record(rec)
+    return finish_campaign(camp, out_dir, table)
 
 
-def finish_campaign(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
-    """Summary CSV, statistics JSON and the report from the complete set of records."""
-    from harness.campaign.stats import statistics, write_summary
+def finish_campaign(camp: Campaign, out_dir: Path, records) -> dict:
+    """Summary CSV and Parquet, statistics JSON and the report from the complete set of
+    records (a list of records, or the :class:`SummaryTable` of their rows)."""
+    from harness.campaign.parquet import write_parquet_columns
+    from harness.campaign.stats import SummaryTable, statistics
 
     crit = camp.base.criteria
-    rows = write_summary(out_dir / "summary.csv", records, list(crit))
-    from harness.campaign.parquet import write_parquet
-    from harness.campaign.stats import summary_columns
-
-    write_parquet(out_dir / "summary.parquet", rows, summary_columns(list(crit)))
-    stats = statistics(rows, crit)
-    payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(records),
+    table = records
+    if not isinstance(table, SummaryTable):
+        table = SummaryTable(list(crit))
+        for r in records:
+            table.add_record(r)
+    order = table.order()
+    write_atomic(out_dir / "summary.csv", table.csv(order))
+    write_parquet_columns(out_dir / "summary.parquet",
+                          {c: table.column(c, order) for c in table.columns})
+    stats = statistics(table, crit)
+    payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(table),
                "criteria_bound": "two-sided 95 % Clopper-Pearson upper bound",
                "groups": stats, "files": {"summary_csv": str(out_dir / "summary.csv"),
                                           "summary_parquet": str(out_dir / "summary.parquet"),
@@ -324,8 +442,8 @@ def finish_campaign(camp: Campaign, out_dir: Path, records: list[dict]) -> dict:
     if camp.resolved["outputs"]["plots"]:
         from harness.campaign.report import write_report
 
-        payload["files"].update(write_report(camp, out_dir, rows, stats, crit,
-                                             html=camp.resolved["outputs"]["report"]))
+        payload["files"].update(write_report(camp, out_dir, list(table.rows(order)), stats,
+                                             crit, html=camp.resolved["outputs"]["report"]))
     write_atomic(out_dir / "statistics.json", json.dumps(payload, indent=2) + "\n")
     payload["files"]["statistics_json"] = str(out_dir / "statistics.json")
     return payload

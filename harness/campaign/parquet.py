@@ -30,10 +30,16 @@ def column_type(name: str):
 
 def write_parquet(path: str | Path, rows: list[dict], columns: list[str]) -> Path:
     """Write ``rows`` (dicts keyed by ``columns``) as one Parquet table at ``path``."""
+    return write_parquet_columns(path, {c: [r.get(c) for r in rows] for c in columns})
+
+
+def write_parquet_columns(path: str | Path, columns: dict[str, list]) -> Path:
+    """Write ``columns`` (name -> the values of every row, in order) as one Parquet table
+    at ``path``, each column typed by :func:`column_type`."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
     schema = pa.schema([(c, column_type(c)) for c in columns])
-    table = pa.table({c: pa.array([r.get(c) for r in rows], type=schema.field(c).type)
-                      for c in columns}, schema=schema)
+    table = pa.table({c: pa.array(v, type=schema.field(c).type) for c, v in columns.items()},
+                     schema=schema)
     return write_atomic(path, lambda tmp: pq.write_table(table, tmp))

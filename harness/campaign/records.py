@@ -30,7 +30,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Iterator
+from typing import Callable, Iterator
 
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
@@ -46,6 +46,26 @@ _COLUMNS = ("run_id", "index", "controller", "plant", "scenario_hash", "outcome"
 def _columns(rec: dict) -> tuple:
     """A record's values of the shard's own columns (:data:`_COLUMNS`)."""
     return tuple(rec.get(c) for c in _COLUMNS)
+
+
+#: The one encoder of record text (what ``json.dumps(obj, sort_keys=True,
+#: separators=(",", ":"), default=float)`` makes, without a new encoder each call).
+_dumps = json.JSONEncoder(sort_keys=True, separators=(",", ":"), default=float).encode
+
+
+def record_text(rec: dict, scenario_text: str | None = None) -> str:
+    """The JSON text a record is kept as: sorted keys, no spaces, NumPy numbers as floats.
+
+    With ``scenario_text`` (``rec["scenario"]`` in that form, which a campaign already made
+    for the scenario hash) the text is put together from the items before ``"scenario"``,
+    that text and the items after it: the text :func:`json.dumps` gives, a top-level item at
+    a time in key order."""
+    if scenario_text is None or "scenario" not in rec:
+        return _dumps(rec)
+    lo = _dumps({k: v for k, v in rec.items() if k < "scenario"})[1:-1]
+    hi = _dumps({k: v for k, v in rec.items() if k > "scenario"})[1:-1]
+    return ("{" + lo + ("," if lo else "") + '"scenario":' + scenario_text
+            + ("," if hi else "") + hi + "}")
 
 
 def _shard_name(i: int) -> str:
@@ -106,6 +126,50 @@ class Store:
         for line in self._journal_lines()[0]:
             yield json.loads(line)["run_id"], line
 
+    def _sources(self) -> Iterator[tuple[list[str], Callable[[], list[str]]]]:
+        """Per shard, then the journal: its run ids and a function reading its records'
+        JSON texts."""
+        import pyarrow.parquet as pq
+
+        for shard in self.shards():
+            ids = pq.read_table(shard, columns=["run_id"]).column("run_id").to_pylist()
+            yield ids, (lambda s=shard: pq.read_table(s, columns=["record"])
+                        .column("record").to_pylist())
+        lines = self._journal_lines()[0]
+        yield [json.loads(x)["run_id"] for x in lines], (lambda: lines)
+
+    def index(self) -> dict[str, str]:
+        """Every run's scenario hash (of its last record), read from the shards' columns
+        and the journal without reading the records (what a resumed campaign compares its
+        plan with)."""
+        import pyarrow.parquet as pq
+
+        out: dict[str, str] = {}
+        for shard in self.shards():
+            t = pq.read_table(shard, columns=["run_id", "scenario_hash"])
+            out.update(zip(t.column("run_id").to_pylist(),
+                           t.column("scenario_hash").to_pylist()))
+        for line in self._journal_lines()[0]:
+            rec = json.loads(line)
+            out[rec["run_id"]] = rec.get("scenario_hash")
+        return out
+
+    def iter_records(self, run_ids: set[str] | None = None) -> Iterator[dict]:
+        """The last record of every run (of those in ``run_ids``), one source at a time
+        (in the order they were written, not by ``run_id``): a folder of any size is read
+        in the memory of one shard."""
+        last: dict[str, tuple[int, int]] = {}
+        for src, (ids, _) in enumerate(self._sources()):
+            for row, rid in enumerate(ids):
+                if run_ids is None or rid in run_ids:
+                    last[rid] = (src, row)
+        for src, (ids, texts) in enumerate(self._sources()):
+            if not any(last.get(rid, (None,))[0] == src for rid in ids):
+                continue
+            for row, (rid, text) in enumerate(zip(ids, texts())):
+                if last.get(rid) == (src, row):
+                    yield json.loads(text)
+
     def records(self) -> list[dict]:
         """Every run's record once (its last), in ``run_id`` order."""
         seen: dict[str, str] = {}
@@ -164,14 +228,16 @@ class Store:
         if len(self._open) >= self.chunk_runs:
             self.seal()
 
-    def write(self, rec: dict) -> None:
+    def write(self, rec: dict, *, scenario_text: str | None = None) -> None:
         """Append ``rec`` (JSON-serialisable; NumPy numbers as floats). It reads back as the
-        JSON it was written as (:meth:`records`)."""
+        JSON it was written as (:meth:`records`). ``scenario_text``: ``rec["scenario"]`` as
+        canonical JSON (sorted keys, no spaces), when the caller has it (the record's text
+        is then put together around it instead of encoding the scenario again)."""
         if not isinstance(rec.get("run_id"), str):
             raise ValueError(f"a run record needs its run_id, got {rec.get('run_id')!r}")
         if self._journal is None:
             self.open()
-        text = json.dumps(rec, sort_keys=True, separators=(",", ":"), default=float)
+        text = record_text(rec, scenario_text)
         self._journal.write(text.encode("utf-8") + b"\n")
         self._journal.flush()  # in the kernel's hands: a killed process loses nothing
         self._open.append((text, _columns(rec)))

@@ -72,7 +72,7 @@ import math
 import pickle
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -88,6 +88,11 @@ from harness.controllers.registry import anchored_ref
 from harness.scenario import Scenario, load_scenario, parse_scenario
 
 JSBSIM_ONLY = ("weight_delta_lbs", "cg_delta_in")
+#: The scenario sections a run's draws set (:meth:`Campaign._with_draws`: copied for each
+#: run); a job shares every other section with the jobs of its controller, plant and cell.
+#: They hold only per-run values of the flight (:data:`harness.runner.PER_RUN`) and
+#: sections not flown (``tests/test_campaign_lazy.py`` checks it).
+DRAWN_SECTIONS = ("name", "gusts", "wind", "glideslope", "initial", "jsbsim")
 
 
 def draw(d: dict, rng: np.random.Generator) -> float:
@@ -151,7 +156,9 @@ class Campaign:
     dispersions: dict[str, dict]
     axes: list[tuple[str, list]] = field(default_factory=list)
     _jobs: list[Job] | None = field(default=None, repr=False)
-    _draws: dict = field(default_factory=dict, repr=False, compare=False)  # index -> draws
+    #: every index's draws as arrays (gust seeds, one float64 array per dispersed key),
+    #: made on the first :meth:`draws` of an index < runs: 8 bytes a value, not a dict a run
+    _draws: tuple | None = field(default=None, repr=False, compare=False)
     _base_blob: bytes | None = field(default=None, repr=False, compare=False)
 
     @property
@@ -183,31 +190,42 @@ class Campaign:
                           sort_keys=True, separators=(",", ":")).encode()
         return hashlib.sha256(blob).hexdigest()
 
+    def _draw(self, index: int) -> tuple[int, dict]:
+        seed = self.resolved["seed"]
+        return gust_seed_for(seed, index), {
+            key: draw(self.dispersions[key], dispersion_rng(seed, index, key))
+            for key in DISPERSION_KEYS if key in self.dispersions}
+
     def draws(self, index: int) -> tuple[int, dict]:
         """Run ``index``'s gust seed and dispersion values (a new dict each call); drawn once
-        per index, as every controller, plant and cell of the index shares them."""
-        memo = self._draws.get(index)
-        if memo is None or memo[0] is not self.dispersions:  # (validation swaps them)
-            seed = self.resolved["seed"]
-            memo = self._draws[index] = (self.dispersions, gust_seed_for(seed, index), {
-                key: draw(self.dispersions[key], dispersion_rng(seed, index, key))
-                for key in DISPERSION_KEYS if key in self.dispersions})
-        return memo[1], dict(memo[2])
+        per index, as every controller, plant and cell of the index shares them.
 
-    def scenario_for(self, index: int, controller: dict, plant: str,
-                     cell: dict | None = None) -> tuple[dict, int, dict]:
-        """The resolved-scenario mapping of one run (not yet re-validated).
-
-        Order: the base, the controller and its ``sim`` overrides, the campaign's and then the
-        controller's ``jsbsim`` keys, the cell's dotted scenario keys, the draws (a cell's
-        dispersion-key values replace them), ``on_path`` placement (it needs the final angle
-        and flare law), then the initial-state offsets.
+        The draws of every index below ``runs`` are made together on the first call and
+        kept as arrays (a dispersion value is a float: :class:`schemas.campaign.Dist`);
+        another index (a Gymnasium environment's seed), or dispersions other than the
+        campaign's (:func:`validate_up_front` swaps them), are drawn on each call.
         """
-        gust_seed, vals = self.draws(index)
-        cell = cell or {}
+        n = self.resolved["runs"]
+        if not 0 <= index < n or self.dispersions is not self.resolved.get("dispersions"):
+            return self._draw(index)
+        if self._draws is None:
+            keys = [k for k in DISPERSION_KEYS if k in self.dispersions]
+            seeds = np.empty(n, dtype=np.uint64)
+            vals = {k: np.empty(n, dtype=np.float64) for k in keys}
+            for i in range(n):
+                seeds[i], d = self._draw(i)
+                for k in keys:
+                    vals[k][i] = d[k]
+            self._draws = (seeds, vals)
+        seeds, vals = self._draws
+        return int(seeds[index]), {k: float(a[index]) for k, a in vals.items()}
+
+    def _template(self, controller: dict, plant: str, cell: dict) -> dict:
+        """The resolved-scenario mapping of ``controller`` on ``plant`` in ``cell``, before
+        the run's draws (:meth:`_with_draws`): the base, the controller and its ``sim``
+        overrides, the campaign's and then the controller's ``jsbsim`` keys, the cell's
+        dotted scenario keys and the campaign's gust model."""
         raw = pickle.loads(self._base_pickle)  # a deep copy at a fifth of copy.deepcopy's cost
-        raw["name"] = (run_id(index, controller["name"], plant) if not self.axes else
-                       envelope_run_id(self.cells.index(cell), index, controller["name"], plant))
         raw["plant"] = plant
         raw["controller"] = {"type": controller["type"], "params": copy.deepcopy(
             controller["params"]), **{k: controller[k] for k in SECTION_KEYS.values()
@@ -230,13 +248,27 @@ class Campaign:
             if "." in key:
                 section, sub = key.split(".", 1)
                 raw[section][sub] = v
-            else:
-                vals[key] = v
-        raw["gusts"]["seed"] = gust_seed
         if self.resolved["gust_model"] is not None:
             raw["gusts"]["model"] = self.resolved["gust_model"]
         if self.resolved.get("gust_components") is not None:
             raw["gusts"]["components"] = self.resolved["gust_components"]
+        return raw
+
+    def _with_draws(self, tpl: dict, name: str, index: int, controller: dict, plant: str,
+                    cell: dict) -> tuple[dict, int, dict]:
+        """One run's mapping from its :meth:`_template` (not changed: the sections the draws
+        set are copied, the others shared with ``tpl``): the name, the draws (a cell's
+        dispersion-key values replace them), ``on_path`` placement (it needs the final angle
+        and flare law), then the initial-state offsets."""
+        gust_seed, vals = self.draws(index)
+        raw = dict(tpl)
+        raw["name"] = name
+        for key, v in cell.items():
+            if "." not in key:
+                vals[key] = v
+        for sec in DRAWN_SECTIONS[1:]:
+            raw[sec] = dict(tpl[sec])
+        raw["gusts"]["seed"] = gust_seed
         if "w20_fps" in vals:
             raw["gusts"]["w20_fps"] = vals["w20_fps"]
         if "tailwind_fps" in vals:
@@ -254,23 +286,49 @@ class Campaign:
                 raw["jsbsim"][key] = vals[key]
         return raw, gust_seed, vals
 
+    def scenario_for(self, index: int, controller: dict, plant: str,
+                     cell: dict | None = None) -> tuple[dict, int, dict]:
+        """The resolved-scenario mapping of one run (not yet re-validated), a mapping of its
+        own: :meth:`_template`, then :meth:`_with_draws`."""
+        cell = cell or {}
+        name = (run_id(index, controller["name"], plant) if not self.axes else
+                envelope_run_id(self.cells.index(cell), index, controller["name"], plant))
+        return self._with_draws(self._template(controller, plant, cell), name, index,
+                                controller, plant, cell)
+
+    @property
+    def n_jobs(self) -> int:
+        """How many jobs :meth:`iter_jobs` yields (without making them)."""
+        cells = self.cells
+        return self.resolved["runs"] * len(self.resolved["plants"]) * sum(
+            self.flies(c, cell) for cell in cells for c in self.controllers)
+
+    def iter_jobs(self, plants: tuple[str, ...] | None = None) -> Iterator[Job]:
+        """Every (cell, index, controller, plant) of the campaign, in :meth:`jobs` order,
+        made one at a time (``plants``: only those). A job's scenario shares the sections
+        its draws do not set with the other jobs of its controller, plant and cell: read it,
+        do not change it."""
+        base_dir = str(Path(self.base.file).parent)
+        flown = [p for p in self.resolved["plants"] if plants is None or p in plants]
+        for n, cell in enumerate(self.cells):
+            mine = [c for c in self.controllers if self.flies(c, cell)]
+            tpls = {(c["name"], p): self._template(c, p, cell) for c in mine for p in flown}
+            axes = dict(cell)
+            for i in range(self.resolved["runs"]):
+                for c in mine:
+                    for p in flown:
+                        rid = (run_id(i, c["name"], p) if not self.axes else
+                               envelope_run_id(n, i, c["name"], p))
+                        raw, gs, vals = self._with_draws(tpls[c["name"], p], rid, i, c, p, cell)
+                        yield Job(rid, i, c["name"], p, gs, vals, raw, self.base.file,
+                                  base_dir, n if self.axes else None, axes)
+
     def jobs(self) -> list[Job]:
-        """Every (cell, index, controller, plant) of the campaign, in run_id order."""
+        """Every (cell, index, controller, plant) of the campaign, in run_id order within a
+        cell's index (the cell, then the index, then the controllers and plants in file
+        order): :meth:`iter_jobs` as a list."""
         if self._jobs is None:
-            out = []
-            base_dir = str(Path(self.base.file).parent)
-            cells = self.cells
-            for n, cell in enumerate(cells):
-                for i in range(self.resolved["runs"]):
-                    for c in self.controllers:
-                        if not self.flies(c, cell):
-                            continue
-                        for p in self.resolved["plants"]:
-                            raw, gs, vals = self.scenario_for(i, c, p, cell)
-                            out.append(Job(raw["name"], i, c["name"], p, gs, vals, raw,
-                                           self.base.file, base_dir,
-                                           n if self.axes else None, dict(cell)))
-            self._jobs = out
+            self._jobs = list(self.iter_jobs())
         return self._jobs
 
 
@@ -507,13 +565,17 @@ def validate_up_front(camp: Campaign) -> None:
         resolve_jsbsim_options(camp.base.resolved["jsbsim"], scenario_file=camp.base.file)
     if not camp.dispersions:
         return
-    values = {k: [] for k in camp.dispersions}
+    lo: dict[str, float] = {}  # the smallest and largest draw of each key (the first, as
+    hi: dict[str, float] = {}  # min() and max() of every draw would give)
     for i in range(camp.resolved["runs"]):
         for k, v in camp.draws(i)[1].items():
-            values[k].append(v)
-    for k, vs in values.items():
+            if k not in lo or v < lo[k]:
+                lo[k] = v
+            if k not in hi or v > hi[k]:
+                hi[k] = v
+    for k in lo:
         plant = "jsbsim" if k in JSBSIM_ONLY else plant0
-        for v in (min(vs), max(vs)):
+        for v in (lo[k], hi[k]):
             saved = camp.dispersions
             camp.dispersions = {k: {"dist": "constant", "value": v}}
             try:

@@ -8,8 +8,10 @@ in 1000 runs it is 0.00368 (the one-sided 95 % bound would be 0.00299).
 
 from __future__ import annotations
 
+import json
 import math
-from typing import Any
+from array import array
+from typing import Any, Iterator
 
 import numpy as np
 
@@ -60,6 +62,132 @@ def summary_row(rec: dict, criteria: list[str]) -> dict[str, Any]:
     return row
 
 
+def as_json_value(v: Any) -> Any:
+    """``v`` as it reads back from a record's JSON (``json.dumps(..., default=float)``): a
+    NumPy float or integer becomes a float, the built-in types stay what they are."""
+    t = type(v)
+    if v is None or t is float or t is int or t is str or t is bool:
+        return v
+    if isinstance(v, str):
+        return str(v)
+    if isinstance(v, (list, tuple, dict)):
+        return json.loads(json.dumps(v, default=float))
+    return float(v)
+
+
+_FLOAT = tuple(DISPERSION_KEYS) + STAT_METRICS
+
+
+class SummaryTable:
+    """The summary rows of a campaign (:func:`summary_row`), kept by column.
+
+    A row costs about 200 bytes instead of a dict of Python objects (about 2 KB), so a
+    campaign of 10^6 runs keeps its summary, and the values its exact percentiles need, in a
+    few hundred MB while the records stay on disk. Floats are kept in ``array('d')`` (a
+    ``None`` as a mask bit), the few distinct texts of a column as codes; a value of another
+    type than its column's is kept as it is, so :meth:`rows` gives back exactly the rows
+    added (checked by ``tests/test_campaign_stats.py``).
+
+    Parameters
+    ----------
+    criteria : list of str
+        The criteria names (the ``pass_<name>`` columns).
+    """
+
+    def __init__(self, criteria: list[str]):
+        self.criteria = list(criteria)
+        self.columns = summary_columns(self.criteria)
+        self._run_ids: list[str] = []
+        self._ints = {c: array("q") for c in ("index",)}
+        self._seeds: list[int] = []  # gust seeds fill 63 bits: any int
+        self._floats = {c: array("d") for c in _FLOAT}
+        self._none = {c: bytearray() for c in _FLOAT}
+        self._bools = {f"pass_{c}": bytearray() for c in self.criteria}
+        self._texts = {c: (array("l"), {}, []) for c in ("controller", "plant", "outcome",
+                                                          "reason")}
+        self._odd: dict[tuple[str, int], Any] = {}  # (column, row) -> a value of another type
+
+    def __len__(self) -> int:
+        return len(self._run_ids)
+
+    def add_record(self, rec: dict) -> None:
+        """Add the row of the run record ``rec`` (as written, or as read back)."""
+        self.add(summary_row(rec, self.criteria))
+
+    def add(self, row: dict) -> None:
+        """Add one summary row (its values as :func:`as_json_value` gives them; a column it
+        lacks is ``None``)."""
+        n = len(self._run_ids)
+        self._run_ids.append(row.get("run_id"))
+        v = as_json_value(row.get("index"))
+        if type(v) is int:
+            self._ints["index"].append(v)
+        else:
+            self._ints["index"].append(0)
+            self._odd["index", n] = v
+        self._seeds.append(as_json_value(row.get("gust_seed")))
+        for c in _FLOAT:
+            v = as_json_value(row.get(c))
+            if type(v) is float:
+                self._floats[c].append(v)
+                self._none[c].append(0)
+            else:
+                self._floats[c].append(math.nan)
+                self._none[c].append(1 if v is None else 2)
+                if v is not None:
+                    self._odd[c, n] = v
+        for c, col in self._bools.items():
+            col.append(1 if row.get(c) else 0)
+        for c, (codes, index, values) in self._texts.items():
+            v = as_json_value(row.get(c))
+            k = index.get(v) if type(v) is str else None
+            if k is None:
+                if type(v) is str:
+                    k = index[v] = len(values)
+                    values.append(v)
+                else:
+                    k = -1
+                    self._odd[c, n] = v
+            codes.append(k)
+
+    def order(self) -> list[int]:
+        """Row numbers in ``run_id`` order."""
+        return sorted(range(len(self._run_ids)), key=lambda i: self._run_ids[i] or "")
+
+    def column(self, c: str, order: list[int]) -> list:
+        """Column ``c`` of the rows ``order``, as the rows hold it."""
+        odd = self._odd
+        if c == "run_id":
+            return [self._run_ids[i] for i in order]
+        if c == "gust_seed":
+            return [self._seeds[i] for i in order]
+        if c in self._ints:
+            a = self._ints[c]
+            return [odd[c, i] if (c, i) in odd else a[i] for i in order]
+        if c in self._floats:
+            a, none = self._floats[c], self._none[c]
+            return [a[i] if not none[i] else (None if none[i] == 1 else odd[c, i])
+                    for i in order]
+        if c in self._bools:
+            a = self._bools[c]
+            return [bool(a[i]) for i in order]
+        codes, _, values = self._texts[c]
+        return [values[codes[i]] if codes[i] >= 0 else odd[c, i] for i in order]
+
+    def rows(self, order: list[int] | None = None) -> Iterator[dict]:
+        """The rows (dicts keyed by :attr:`columns`), in ``run_id`` order by default."""
+        order = self.order() if order is None else order
+        cols = [self.column(c, order) for c in self.columns]
+        for vals in zip(*cols):
+            yield dict(zip(self.columns, vals))
+
+    def csv(self, order: list[int] | None = None) -> str:
+        """The summary as CSV text (:func:`summary_csv` of :meth:`rows`)."""
+        order = self.order() if order is None else order
+        cols = [[_cell(v) for v in self.column(c, order)] for c in self.columns]
+        return "\n".join([",".join(self.columns)] + [",".join(r) for r in zip(*cols)]) + "\n"
+
+
 def _cell(v) -> str:
     if v is None:
         return ""
@@ -85,7 +213,7 @@ def write_summary(path, records: list[dict], criteria: list[str]) -> list[dict]:
     return rows
 
 
-def _describe(vals: list[float]) -> dict[str, Any]:
+def _describe(vals) -> dict[str, Any]:
     a = np.asarray([v for v in vals if v is not None and math.isfinite(v)], dtype=float)
     if a.size == 0:
         return {"n": 0}
@@ -97,26 +225,41 @@ def _describe(vals: list[float]) -> dict[str, Any]:
     return out
 
 
-def statistics(rows: list[dict], criteria: dict[str, tuple[float, float]]) -> dict[str, Any]:
+def statistics(rows, criteria: dict[str, tuple[float, float]]) -> dict[str, Any]:
     """Per ``controller/plant`` group: outcomes, metric moments and percentiles, failure
-    fraction and Clopper-Pearson bound per criterion and for "any criterion"."""
-    groups: dict[str, list[dict]] = {}
-    for r in rows:
-        groups.setdefault(f"{r['controller']}/{r['plant']}", []).append(r)
+    fraction and Clopper-Pearson bound per criterion and for "any criterion".
+
+    ``rows``: the summary rows (a list of dicts, in ``run_id`` order; or a
+    :class:`SummaryTable`, whose columns are read in ``run_id`` order without making the
+    rows)."""
+    if isinstance(rows, SummaryTable):
+        table, order = rows, rows.order()
+    else:
+        table = SummaryTable(list(criteria))
+        for r in rows:
+            table.add(r)
+        order = list(range(len(table)))
+    ctrl, plant = table.column("controller", order), table.column("plant", order)
+    groups: dict[str, list[int]] = {}
+    for n, (c, p) in enumerate(zip(ctrl, plant)):
+        groups.setdefault(f"{c}/{p}", []).append(n)
+    cols = {c: table.column(c, order) for c in ("outcome",) + STAT_METRICS}
+    passed = {c: table.column(f"pass_{c}", order) for c in criteria}
     out = {}
     for g in sorted(groups):
         rs = groups[g]
         n = len(rs)
-        st: dict[str, Any] = {"controller": rs[0]["controller"], "plant": rs[0]["plant"],
-                              "n": n, "outcomes": {o: sum(r["outcome"] == o for r in rs)
+        outcome = [cols["outcome"][i] for i in rs]
+        st: dict[str, Any] = {"controller": ctrl[rs[0]], "plant": plant[rs[0]],
+                              "n": n, "outcomes": {o: sum(x == o for x in outcome)
                                                    for o in OUTCOMES}}
-        st["metrics"] = {m: _describe([r[m] for r in rs]) for m in STAT_METRICS}
+        st["metrics"] = {m: _describe([cols[m][i] for i in rs]) for m in STAT_METRICS}
         crit = {}
         for c, (lo, hi) in criteria.items():
-            k = sum(not r[f"pass_{c}"] for r in rs)
+            k = sum(not passed[c][i] for i in rs)
             crit[c] = {"lo": lo, "hi": hi, "failures": k, "n": n, "fraction": k / n,
                        "cp95_upper": clopper_pearson(k, n)[1]}
-        k = sum(r["outcome"] != "landed" for r in rs)
+        k = sum(x != "landed" for x in outcome)
         crit["any"] = {"failures": k, "n": n, "fraction": k / n,
                        "cp95_upper": clopper_pearson(k, n)[1]}
         st["criteria"] = crit
