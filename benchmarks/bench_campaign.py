@@ -5,6 +5,8 @@ the vectorised linear batch and the per-run linear path, printed as one table; a
     .venv/bin/python benchmarks/bench_campaign.py [--jsbsim-n 1000] [--batch-n 10000]
                                                   [--linear-n 200] [--whole-n 10000]
     .venv/bin/python benchmarks/bench_campaign.py --only-whole   # the last comparison only
+    .venv/bin/python benchmarks/bench_campaign.py --profile-whole  # where that campaign's time goes
+    .venv/bin/python benchmarks/bench_campaign.py --largest 100000 # 3 x N landings: time, memory
 
 **Whole campaign against flying** (target <= 1.5): ``autoland campaign`` of
 ``campaigns/compare_controllers_linear.yaml`` (PID, LQR, DHP; Dryden gusts and dispersions)
@@ -96,6 +98,34 @@ def whole_vs_flying(n: int, tmp: Path) -> list[tuple]:
              f"{whole / fly:.2f} (target <= 1.5 {'OK' if whole / fly <= 1.5 else 'MISSED'})")]
 
 
+def largest(n: int, tmp: Path) -> list[tuple]:
+    """A whole ``autoland campaign`` of 3 x ``n`` linear landings (1 worker, plots off) as a
+    child process: wall and CPU seconds, peak resident memory (``getrusage`` maxrss), and
+    the records it left (read back through the store's index)."""
+    import resource
+    import subprocess
+
+    from harness.campaign.records import Store
+
+    camp = campaign("compare_controllers_linear.yaml", n, tmp)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "harness.cli", "campaign", camp.file, "--out",
+                        str(tmp / "largest"), "--workers", "1", "--quiet"], cwd=REPO,
+                       capture_output=True, text=True)
+    wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    if p.returncode not in (0, 1):
+        raise RuntimeError(p.stderr)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    store = Store(tmp / "largest")
+    n_rec, n_shards = len(store.index()), len(store.shards())
+    return [(f"3 x {n:,} linear landings, whole autoland campaign, 1 worker: wall", wall, ""),
+            ("  the same: CPU (user + system)", cpu,
+             f"peak RSS {after.ru_maxrss / 1024:.0f} MiB; {n_rec:,} records in "
+             f"{n_shards} shards; {cpu / (3 * n) * 1e3:.2f} ms CPU a landing")]
+
+
 def profile_whole(n: int, tmp: Path, top: int) -> None:
     """cProfile of a whole ``autoland campaign`` of 3 x ``n`` linear landings (1 worker,
     plots off), in this process through the CLI's entry point: the functions by cumulative
@@ -127,12 +157,17 @@ def main() -> int:
     ap.add_argument("--profile-whole", action="store_true",
                     help="cProfile the whole campaign of 3 x --whole-n (no timings)")
     ap.add_argument("--top", type=int, default=40, help="rows of --profile-whole's tables")
+    ap.add_argument("--largest", type=int, metavar="N",
+                    help="only a whole campaign of 3 x N linear landings: time and memory")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
         if a.profile_whole:
             profile_whole(a.whole_n, tmp, a.top)
+            return 0
+        if a.largest:
+            _print(largest(a.largest, tmp))
             return 0
         rows += whole_vs_flying(a.whole_n, tmp)
         if a.only_whole:

@@ -33,10 +33,10 @@ def test_partial_run_resumes(tmp_path, monkeypatch):
     flown = []  # the runs flown again, on either path
     one, batch = ex.execute_job, ex.run_linear_batches
     monkeypatch.setattr(ex, "execute_job", lambda j: flown.append(j["run_id"]) or one(j))
-    def batches(jobs, on_record):  # the jobs come as a generator: the plan is made lazily
+    def batches(jobs, on_record, *chunk):  # the jobs come as a generator (a lazy plan)
         jobs = list(jobs)
         flown.extend(j["run_id"] for j in jobs)
-        batch(jobs, on_record)
+        batch(jobs, on_record, *chunk)
 
     monkeypatch.setattr(ex, "run_linear_batches", batches)
     res = run_campaign(load_envelope(f), out, workers=0, quiet=True, finish=finish_envelope)

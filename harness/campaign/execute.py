@@ -88,6 +88,8 @@ class _Plans:
         if plan is None:
             first = self._seen.pop(key, None)
             if first is None:
+                if len(self._seen) >= 64:  # jobs that share nothing (not from a plan)
+                    self._seen.clear()
                 self._seen[key] = raw
                 return None
             plan = self._plans[key] = {"raw": first, "batch_key": None}
@@ -389,7 +391,7 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     others = tuple(p for p in plants if p != "linear") if batch else plants
     try:
         if batch and "linear" in plants:
-            run_linear_batches(todo(("linear",)), on_record)
+            run_linear_batches(todo(("linear",)), on_record, CHUNK)
         if others:
             rest = todo(others)
             if scheduler:
