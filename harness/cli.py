@@ -15,6 +15,10 @@ import sys
 from pathlib import Path
 
 os.environ.setdefault("JSBSIM_DEBUG", "0")  # before any jsbsim import: silences the banner
+# Before torch loads OpenMP: idle OpenMP threads sleep instead of spinning. With other work on
+# the cores, spinning threads slowed DHP training over ten times (benchmarks/bench_dhp.py);
+# the work each thread does, so every result, is the same.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 from harness.outputs import default_out  # noqa: E402
 from linear_model.validation import InputError  # noqa: E402

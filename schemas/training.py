@@ -82,6 +82,11 @@ class Training(Schema):
     critic_target: Literal["eq39", "full"] = Field("eq39", description="eq. 3.9, or + "
                                                    "(du/dz)^T (dU/du + B^T lambda')")
     target_steps: int = Field(1, ge=1, le=1000, description="n-step full target")
+    engine: Literal["reference", "fused"] = Field("reference", description="reference: "
+                                                  "autograd on the whole batch; fused: "
+                                                  "analytic gradients chunk by chunk (the "
+                                                  "same algorithm, other float32 rounding, "
+                                                  "faster)")
     trajectory_bound: float | None = Field(None, gt=0.0, le=1000.0, description="single "
                                            "trajectory: end it where a scaled state exceeds "
                                            "this (a closed loop the action destabilises)")
@@ -91,6 +96,9 @@ class Training(Schema):
         if self.target_steps > 1 and self.critic_target != "full":
             raise fail("1 unless critic_target: full", key="target_steps",
                        found=self.target_steps)
+        if self.engine == "fused" and self.target_steps > 1:
+            raise fail("reference (the fused engine has the one-step target)", key="engine",
+                       found=self.engine)
         return self
 
 

@@ -117,6 +117,7 @@ def run_train(config_path: str, out_dir: str | None, *, quiet: bool = False,
             "cycles", "points", "horizon_steps", "flare_horizon_steps", "tube", "tube_sigma",
             "critic_sweeps", "fit_iters", "init_iters", "threads", "l2", "critic_target")
             + (("target_steps",) if cfg.t("target_steps") > 1 else ())
+            + (("engine",) if cfg.t("engine") != "reference" else ())
             + (("trajectory_bound",) if cfg.t("trajectory_bound") is not None else ())},
         "training_time_s": seconds, "modes": results,
         "final_errors": {m: {k: results[m]["final"].get(k) for k in

@@ -31,7 +31,10 @@ Keys (a bare name is packaged data, a path is relative to this file: linear_mode
                l2: 1.0e-6,           # penalty on the tanh branch's output weights (L-BFGS)
                critic_target: eq39,  # or "full": + (du/dz)^T (dU/du + B^T lambda'), needed
                                      # for critic_sweeps > 1
-               target_steps: 1}      # n-step full target (short sample times)
+               target_steps: 1,      # n-step full target (short sample times)
+               engine: reference}    # or "fused": analytic gradients chunk by chunk, the
+                                     # same algorithm in another float32 rounding, faster
+                                     # (linear_model.dhp.fused)
 """
 
 from __future__ import annotations

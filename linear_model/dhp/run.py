@@ -32,7 +32,7 @@ def settings(cfg: TrainConfig) -> TrainSettings:
                          critic_steps=it, action_steps=it, init_steps=cfg.t("init_iters"),
                          optimizer="lbfgs", batch=0, l2=cfg.t("l2"),
                          full_target=cfg.t("critic_target") == "full",
-                         target_steps=cfg.t("target_steps"))
+                         target_steps=cfg.t("target_steps"), engine=cfg.t("engine"))
 
 
 def design(cfg: TrainConfig, model6: LongitudinalModel | None, throttle_trim: float

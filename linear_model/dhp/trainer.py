@@ -46,8 +46,12 @@ import numpy as np
 import torch
 from torch.func import jvp
 
+from . import fused
 from .networks import MLP
 from .problems import ScaledProblem, U_SCALE, fixed_point, gamma_feature
+
+
+ENGINES = ("reference", "fused")
 
 
 @dataclass
@@ -67,6 +71,15 @@ class TrainSettings:
     optimizer: str = "adam"  # or "lbfgs" (full batch)
     l2: float = 0.0  # penalty on the tanh branch's output weights
     target_steps: int = 1  # n-step critic target (full target only; see critic_targets)
+    #: ``reference``: autograd on the whole batch; ``fused``: analytic gradients chunk by
+    #: chunk (:mod:`.fused`; same algorithm, other float32 rounding, several times faster)
+    engine: str = "reference"
+
+    def __post_init__(self):
+        if self.engine not in ENGINES:
+            raise ValueError(f"engine {self.engine!r}: expected one of {ENGINES}")
+        if self.engine == "fused" and (self.optimizer != "lbfgs" or self.target_steps > 1):
+            raise ValueError("the fused engine fits by L-BFGS with the one-step target")
 
 
 @dataclass
@@ -135,6 +148,15 @@ class DHPTrainer:
         self.out_scale = torch.ones(prob.n)
         self.sc = torch.tensor(prob.scale, dtype=torch.float32)
         self._eq38 = False
+        self._fused = settings.engine == "fused"
+        self._workers = 1  # fused: Python threads over the chunks (see train)
+        self._data_inp = None  # (zs, g, network input) of the current training set
+
+    def _use_data(self, zs, g):
+        """Build the network input of the training set once (every fit and target of a cycle
+        evaluates the networks on it; the same tensor, so the same bits, as building it anew)."""
+        self._data_inp = (zs, g, self._inp(zs, g) if not self._fused else
+                          self._inp(zs, g).t().contiguous())
 
     # -- network evaluation in problem units ------------------------------------------
     def _inp(self, zs, g):
@@ -142,13 +164,31 @@ class DHPTrainer:
             return zs
         return torch.cat([zs, gamma_feature(g)[:, None]], 1)
 
+    def _net_inp(self, zs, g):
+        """``_inp``, taken from the training set's when ``zs, g`` are that set."""
+        d = self._data_inp
+        if d is not None and d[0] is zs and d[1] is g and not self._fused:
+            return d[2]
+        return self._inp(zs, g)
+
+    def _cols(self, zs, g):
+        """The network input feature-major, ``(n_in, N)`` (fused engine)."""
+        d = self._data_inp
+        if d is not None and d[0] is zs and d[1] is g:
+            return d[2]
+        return self._inp(zs, g).t().contiguous()
+
     def lam(self, net, zs, g):
-        return net(self._inp(zs, g)) * self.out_scale
+        if self._fused:
+            return fused.forward(net, self._cols(zs, g)).t() * self.out_scale
+        return net(self._net_inp(zs, g)) * self.out_scale
 
     def act(self, zs, g):
         if self._eq38:
             return self.eq38(zs)
-        return self.action(self._inp(zs, g))
+        if self._fused:
+            return fused.forward(self.action, self._cols(zs, g)).t()
+        return self.action(self._net_inp(zs, g))
 
     def eq38(self, zs):
         """Eq. 3.8, ``dE = -2e-4 sum_i z_i`` (physical units), as a scaled action."""
@@ -201,6 +241,8 @@ class DHPTrainer:
         """
         if self.s.target_steps > 1:
             return self._n_step_targets(zs, g, critic_frozen)
+        if self._fused and self.s.full_target and not self._eq38:
+            return self._fused_critic_targets(zs, g, critic_frozen)
         if not self.s.full_target:
             with torch.no_grad():
                 z1 = self.p.step(zs, self.act(zs, g), g)
@@ -217,6 +259,19 @@ class DHPTrainer:
             (du_term,) = torch.autograd.grad((us[:, 0] * resid).sum(), zg)
         with torch.no_grad():
             return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs, g) + du_term
+
+    @torch.no_grad()
+    def _fused_critic_targets(self, zs, g, critic_frozen):
+        """The full target of :meth:`critic_targets` by :mod:`.fused` (the action's input
+        Jacobian applied analytically to the residual)."""
+        X = self._cols(zs, g)
+        us = fused.forward(self.action, X).t()
+        z1 = self.p.step(zs, us, g)
+        lam1 = self.lam(critic_frozen, z1, g)
+        resid = 2.0 * self.p.Rs * us[:, 0] + (lam1 * self.p.b_col(g)).sum(1)
+        _, xbar = fused.input_vjp(self.action, X, resid[None])
+        du_term = xbar[:self.p.n].t()
+        return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs, g) + du_term
 
     def _n_step_targets(self, zs, g, critic_frozen):
         """``d/dz [sum_{k<n} U(z_k, a(z_k)) + lambda(z_n) . z_n]`` along the model's rollout
@@ -244,6 +299,8 @@ class DHPTrainer:
         B = self.p.b_col(g)  # (N, n): per sample, the family's B depends on gamma
         with torch.no_grad():
             u = self.act(zs, g)[:, 0]
+        if self._fused:
+            return self._fused_newton(zs, g, B, u)
         for _ in range(self.s.newton_steps):
             z1 = self.p.step(zs, u[:, None], g)
             f = lambda z: (self.lam(self.critic, z, g) * B).sum(1)  # noqa: E731
@@ -254,8 +311,27 @@ class DHPTrainer:
                 u = (u - gval / dg).detach()
         return u[:, None]
 
+    @torch.no_grad()
+    def _fused_newton(self, zs, g, B, u):
+        """:meth:`action_targets`' Newton steps, the critic's derivative along ``B`` by
+        :func:`.fused.forward_tangent`."""
+        dX = torch.zeros(self.critic.n_in, len(zs))
+        dX[:self.p.n] = B.t()
+        sB = (self.out_scale * B).t()  # (n, N): lambda . B = sum_j s_j B_j y_j
+        for _ in range(self.s.newton_steps):
+            z1 = self.p.step(zs, u[:, None], g)
+            y, dy = fused.forward_tangent(self.critic, self._inp(z1, g).t().contiguous(), dX)
+            val, dval = (y * sB).sum(0), (dy * sB).sum(0)
+            gval = 2.0 * self.p.Rs * u + val
+            dg = (2.0 * self.p.Rs + dval).clamp_min(2.0 * self.p.Rs)  # J convex in u
+            u = u - gval / dg
+        return u[:, None]
+
     # -- fitting ---------------------------------------------------------------------
     def _fit(self, net, x_fn, zs, g, target, steps, weight):
+        if self._fused:
+            return self._fused_fit(net, x_fn, zs, g, target, steps, weight)
+        inp = self._net_inp(zs, g)  # built once: every closure call evaluates net on it
         if self.s.optimizer == "lbfgs":  # full batch, for the small single-trajectory sets
             opt = torch.optim.LBFGS(net.parameters(), lr=1.0, max_iter=steps, history_size=50,
                                     line_search_fn="strong_wolfe", tolerance_grad=1e-12,
@@ -263,33 +339,45 @@ class DHPTrainer:
 
             def closure():
                 opt.zero_grad(set_to_none=True)
-                loss = (((x_fn(net, zs, g) - target) * weight) ** 2).mean()
+                loss = (((x_fn(net, inp) - target) * weight) ** 2).mean()
                 loss = loss + self.s.l2 * net.nonlinear_norm2()
                 loss.backward()
                 return loss
 
             opt.step(closure)
             with torch.no_grad():
-                    return float((((x_fn(net, zs, g) - target) * weight) ** 2).mean())
+                    return float((((x_fn(net, inp) - target) * weight) ** 2).mean())
         opt = torch.optim.Adam(net.parameters(), lr=self.s.lr)
         n, b = len(zs), self.s.batch
         for _ in range(steps):
             if b and b < n:
                 idx = torch.randint(0, n, (b,), generator=self.gen)
-                zb, gb, tb = zs[idx], g[idx], target[idx]
+                xb, tb = inp[idx], target[idx]
             else:
-                zb, gb, tb = zs, g, target
+                xb, tb = inp, target
             opt.zero_grad(set_to_none=True)
-            loss = (((x_fn(net, zb, gb) - tb) * weight) ** 2).mean()
+            loss = (((x_fn(net, xb) - tb) * weight) ** 2).mean()
             loss.backward()
             opt.step()
         return float(loss.detach())
 
-    def _lam_net(self, net, zb, gb):
-        return self.lam(net, zb, gb)
+    def _fused_fit(self, net, x_fn, zs, g, target, steps, weight):
+        """:meth:`_fit` (L-BFGS, the same settings) on :class:`.fused.LeastSquares`."""
+        scale = self.out_scale if x_fn == self._lam_net else torch.ones(target.shape[1])
+        v = (scale * torch.as_tensor(weight, dtype=torch.float32)).expand(target.shape[1])
+        ls = fused.LeastSquares(net, self._cols(zs, g), (target / scale).t().contiguous(), v,
+                                self.s.l2, workers=self._workers)
+        opt = torch.optim.LBFGS(net.parameters(), lr=1.0, max_iter=steps, history_size=50,
+                                line_search_fn="strong_wolfe", tolerance_grad=1e-12,
+                                tolerance_change=1e-16)
+        opt.step(ls.closure)
+        return ls.evaluate(grad=False)
 
-    def _act_net(self, net, zb, gb):
-        return net(self._inp(zb, gb))
+    def _lam_net(self, net, inp):
+        return net(inp) * self.out_scale
+
+    def _act_net(self, net, inp):
+        return net(inp)
 
     @torch.no_grad()
     def contracting(self, zs, g, steps: int = 40, factor: float = 0.1) -> bool:
@@ -306,8 +394,10 @@ class DHPTrainer:
     @torch.no_grad()
     def errors(self, zs, g) -> dict:
         lam_opt, u_opt = fixed_point(self.p, zs.double().numpy(), g.double().numpy())
-        lam_net = self.lam(self.critic, zs, g).double().numpy()
-        u_net = self.act(zs, g).double().numpy()
+        # the modules themselves (what is flown), whichever engine trained them
+        inp = self._inp(zs, g)
+        lam_net = (self.critic(inp) * self.out_scale).double().numpy()
+        u_net = self.action(inp).double().numpy()
         ce = np.linalg.norm(lam_net - lam_opt) / np.linalg.norm(lam_opt)
         ge = np.linalg.norm(u_net - u_opt) / np.linalg.norm(u_opt)
         Z = zs.double().numpy()
@@ -340,11 +430,25 @@ class DHPTrainer:
 
     # -- the loop --------------------------------------------------------------------
     def train(self, *, log=None) -> TrainResult:
+        if not self._fused:
+            return self._train(log)
+        # The fused engine's operations are a chunk's size, too small to split across
+        # threads: it runs the chunks on torch's thread count of Python threads instead
+        # (torch releases the GIL inside each operation), each operation on one thread.
+        self._workers = torch.get_num_threads()
+        torch.set_num_threads(1)
+        try:
+            return self._train(log)
+        finally:
+            torch.set_num_threads(self._workers)
+
+    def _train(self, log) -> TrainResult:
         t0 = time.perf_counter()
         s = self.s
         self._eq38 = True  # the first trajectory is flown with eq. 3.8 itself
         zs, g = self.data()
         self._eq38 = False
+        self._use_data(zs, g)
         self._fit(self.action, self._act_net, zs, g, self.eq38(zs), s.init_steps, 1.0)
         # output scale of the critic: RMS of the first targets dU/dz (critic starts at zero)
         with torch.no_grad():
@@ -357,6 +461,7 @@ class DHPTrainer:
         for cycle in range(1, s.cycles + 1):
             if cycle > 1:
                 zs, g = self.data()
+                self._use_data(zs, g)
             w = 1.0 / self.out_scale
             # One sweep (value iteration) until the action is seen to stabilise the model;
             # then critic_sweeps sweeps (modified policy iteration). Evaluating a destabilising

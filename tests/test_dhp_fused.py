@@ -1,0 +1,86 @@
+"""The fused training engine (training.engine: fused, linear_model/dhp/fused.py): its analytic
+network derivatives equal autograd's on the module, it trains to the reference engine's errors
+on a small problem, and it is deterministic."""
+
+import pytest
+import torch
+from torch.func import jvp
+
+from aircraft.model import load_aircraft
+from linear_model.dhp import fused
+from linear_model.dhp import problems as P
+from linear_model.dhp.networks import MLP
+from linear_model.dhp.trainer import DHPTrainer, Distribution, TrainSettings
+from linear_model.dynamics import model_for_aircraft
+
+MODEL = model_for_aircraft(load_aircraft("aircraft/b737_approach.yaml"))
+
+
+def _net(n_in, hidden, n_out, seed=0, skip=True):
+    g = torch.Generator().manual_seed(seed)
+    net = MLP(n_in, hidden, n_out, linear_skip=skip, zero_output=False, generator=g)
+    return net.double()  # compared in float64: the differences are the method's, not rounding
+
+
+@pytest.mark.parametrize("hidden,skip", [([2, 2], True), ([3], False), ([], True)])
+def test_gradients_equal_autograd(hidden, skip):
+    torch.set_default_dtype(torch.float64)
+    try:
+        net = _net(5, hidden, 4, skip=skip)
+        g = torch.Generator().manual_seed(1)
+        X = torch.randn(5, 1000, generator=g)
+        T = torch.randn(4, 1000, generator=g)
+        v = torch.tensor([1.0, 2.0, 0.5, 3.0])
+        net.zero_grad()
+        loss = (((net(X.t()) - T.t()) * v) ** 2).mean() + 1e-3 * net.nonlinear_norm2()
+        loss.backward()
+        want = [p.grad.clone() for p in net.parameters()]
+        ls = fused.LeastSquares(net, X, T, v, 1e-3, chunk=300)  # several chunks, one short
+        got_loss = float(ls.closure())
+        assert got_loss == pytest.approx(float(loss), rel=1e-6)
+        for w, p in zip(want, net.parameters()):
+            assert torch.allclose(p.grad.double(), w, rtol=1e-5, atol=1e-7)
+
+        dX = torch.randn(5, 1000, generator=g)
+        y, dy = fused.forward_tangent(net, X, dX, chunk=300)
+        y_ref, dy_ref = jvp(lambda x: net(x), (X.t(),), (dX.t(),))
+        assert torch.allclose(y, y_ref.t().detach(), atol=1e-6)
+        assert torch.allclose(dy, dy_ref.t().detach(), atol=1e-6)
+
+        xg = X.t().clone().requires_grad_(True)
+        ybar = torch.randn(4, 1000, generator=g)
+        (net(xg) * ybar.t()).sum().backward()
+        y2, xbar = fused.input_vjp(net, X, ybar, chunk=300)
+        assert torch.allclose(xbar, xg.grad.t(), atol=1e-6)
+        assert torch.allclose(fused.forward(net, X, chunk=300), y_ref.t().detach(), atol=1e-6)
+    finally:
+        torch.set_default_dtype(torch.float32)
+
+
+def _train(engine, seed=0):
+    torch.set_num_threads(1)
+    prob = P.make_problem("glideslope", MODEL, 1.0, (0.01, 1.0, 0.009))
+    dist = Distribution("random", lo=-P.GS_SCALE, hi=P.GS_SCALE, points=4000,
+                        gamma_range=(2.0, 7.0), eval_points=2000)
+    s = TrainSettings(cycles=6, critic_sweeps=2, critic_steps=30, action_steps=30,
+                      init_steps=50, optimizer="lbfgs", l2=1e-6, full_target=True,
+                      engine=engine)
+    g = torch.Generator().manual_seed(0)
+    action = MLP(5, [2, 2], 1, linear_skip=True, zero_output=False, generator=g)
+    critic = MLP(5, [2, 2], 4, linear_skip=True, zero_output=True, generator=g)
+    return DHPTrainer(prob, action, critic, dist, s, with_gamma=True, seed=seed).train()
+
+
+def test_fused_engine_matches_reference_errors_and_is_deterministic():
+    ref, a, b = _train("reference"), _train("fused"), _train("fused")
+    for k in ("costate_error", "gain_error"):
+        assert a.final[k] == pytest.approx(ref.final[k], rel=0.1, abs=2e-3), (a.final, ref.final)
+    for p, q in zip(a.action.state_dict().values(), b.action.state_dict().values()):
+        assert torch.equal(p, q)
+    for p, q in zip(a.critic.state_dict().values(), b.critic.state_dict().values()):
+        assert torch.equal(p, q)
+
+
+def test_unknown_engine_is_refused():
+    with pytest.raises(ValueError, match="engine"):
+        TrainSettings(engine="gpu")
