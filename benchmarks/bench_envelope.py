@@ -7,7 +7,8 @@ envelope through a Dask ``LocalCluster`` on this machine, with the verdicts comp
 
 Each run is ``autoland envelope envelopes/paper_designs.yaml --workers 2 --quiet`` as a child
 process into a temporary folder: wall-clock time, and the CPU time (user + system) and largest
-resident memory of the processes it ran. ``--dask`` starts a ``LocalCluster`` of 2 worker
+resident memory of the processes it ran (the largest of all the runs so far: the
+``RUSAGE_CHILDREN`` maximum). ``--dask`` starts a ``LocalCluster`` of 2 worker
 processes with one thread each in this process (ports on 127.0.0.1 only) and runs the same
 command with ``--scheduler`` at its address; the JSBSim landings then fly on the cluster's
 workers, the linear batches and the records in the command's process. The two runs'
@@ -45,18 +46,18 @@ def flown(out: Path, seeds: int, workers: int, scheduler: str | None = None) -> 
         cmd += ["--seeds", str(seeds)]
     if scheduler:
         cmd += ["--scheduler", scheduler]
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
     proc = subprocess.run(cmd, capture_output=True, text=True, env=dict(
         os.environ, JSBSIM_DEBUG="0"))
     wall = time.perf_counter() - t0
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
         raise SystemExit(f"{' '.join(cmd)} exited {proc.returncode}:\n{proc.stderr[-2000:]}")
-    return {"wall_s": wall,
-            "cpu_s": (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime),
-            "maxrss_mib": after.ru_maxrss / 1024.0,
-            "verdicts": (out / "verdicts.md").read_text()}
+    return {"wall_s": wall, "verdicts": (out / "verdicts.md").read_text()}
+
+
+def _children_cpu_s() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -67,14 +68,22 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     rows = []
     with tempfile.TemporaryDirectory() as d:
+        # CPU and memory of the processes run, reaped: the command's (with its pool), and
+        # for Dask also the cluster's worker processes (children of this one).
+        c0 = _children_cpu_s()
         pool = flown(Path(d) / "pool", a.seeds, a.workers)
+        pool["cpu_s"] = _children_cpu_s() - c0
+        pool["maxrss_mib"] = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.0
         rows.append(("local pool", pool))
         if a.dask:
             from dask.distributed import LocalCluster
 
+            c0 = _children_cpu_s()
             with LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
                               host="127.0.0.1", dashboard_address=None) as cluster:
                 dask = flown(Path(d) / "dask", a.seeds, a.workers, cluster.scheduler_address)
+            dask["cpu_s"] = _children_cpu_s() - c0
+            dask["maxrss_mib"] = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024.
             rows.append(("Dask LocalCluster", dask))
     landings = "9900" if a.seeds == 30 else f"{a.seeds} seeds a cell"
     print(f"autoland envelope envelopes/paper_designs.yaml ({landings}), {a.workers} workers; "
