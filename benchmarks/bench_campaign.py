@@ -7,6 +7,7 @@ the vectorised linear batch and the per-run linear path, printed as one table; a
     .venv/bin/python benchmarks/bench_campaign.py --only-whole   # the last comparison only
     .venv/bin/python benchmarks/bench_campaign.py --profile-whole  # where that campaign's time goes
     .venv/bin/python benchmarks/bench_campaign.py --largest 100000 # 3 x N landings: time, memory
+    .venv/bin/python benchmarks/bench_campaign.py --dask [N]       # pool vs Dask scheduler/workers
 
 **Whole campaign against flying** (target <= 1.5): ``autoland campaign`` of
 ``campaigns/compare_controllers_linear.yaml`` (PID, LQR, DHP; Dryden gusts and dispersions)
@@ -126,6 +127,95 @@ def largest(n: int, tmp: Path) -> list[tuple]:
              f"{n_shards} shards; {cpu / (3 * n) * 1e3:.2f} ms CPU a landing")]
 
 
+def _free_port() -> int:
+    import socket
+
+    with socket.socket() as sk:
+        sk.bind(("127.0.0.1", 0))
+        return sk.getsockname()[1]
+
+
+def _cli_campaign(camp, out: Path, *args: str) -> tuple[float, int]:
+    """Wall seconds of ``autoland campaign`` of ``camp`` into ``out`` as a child process."""
+    import subprocess
+
+    t = time.perf_counter()
+    p = subprocess.run([sys.executable, "-m", "harness.cli", "campaign", camp.file, "--out",
+                        str(out), "--quiet", *args], cwd=REPO, capture_output=True, text=True,
+                       env=dict(os.environ, JSBSIM_DEBUG="0"))
+    if p.returncode not in (0, 1):
+        raise RuntimeError(p.stderr)
+    return time.perf_counter() - t, p.returncode
+
+
+def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
+    """The JSBSim campaign ``campaigns/pid_jsbsim_small.yaml`` with ``runs`` = ``n`` as
+    ``autoland campaign`` processes: on the local pool with 1 and 2 workers, and through
+    ``--scheduler`` on a Dask scheduler and 1, then 2, single-threaded worker processes
+    started with Dask's own command line (``dask scheduler`` / ``dask worker``, bound to
+    127.0.0.1) as a cluster's machines would run them. Every run's records must equal the
+    local pool's; prints wall seconds, landings a second and the parallel efficiency
+    t1 / (2 t2) of each executor. The scheduler and workers are stopped at the end."""
+    import signal
+    import subprocess
+
+    from dask.distributed import Client
+
+    from harness.campaign.records import Store
+
+    camp = campaign("pid_jsbsim_small.yaml", n, tmp)
+    dask = str(Path(sys.executable).with_name("dask"))
+    port = _free_port()
+    addr = f"tcp://127.0.0.1:{port}"
+    env = dict(os.environ, JSBSIM_DEBUG="0")
+    procs: list[subprocess.Popen] = []
+
+    def start(*args: str) -> subprocess.Popen:
+        p = subprocess.Popen([dask, *args], cwd=REPO, env=env, stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL, start_new_session=True)
+        procs.append(p)
+        return p
+
+    def stop(p: subprocess.Popen) -> None:
+        if p.poll() is None:
+            os.killpg(p.pid, signal.SIGTERM)  # its own session: the nanny and its worker
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(p.pid, signal.SIGKILL)
+                p.wait()
+
+    times: dict[str, float] = {}
+    try:
+        times["pool 1"], _ = _cli_campaign(camp, tmp / "pool1", "--workers", "1")
+        times["pool 2"], _ = _cli_campaign(camp, tmp / "pool2", "--workers", "2")
+        start("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")
+        for k in (1, 2):
+            w = start("worker", addr, "--nworkers", str(k), "--nthreads", "1", "--host",
+                      "127.0.0.1", "--no-dashboard", "--local-directory", str(tmp / "dask"))
+            with Client(addr, timeout="60s") as c:
+                c.wait_for_workers(k, timeout=120)
+            times[f"dask {k}"], _ = _cli_campaign(camp, tmp / f"dask{k}", "--scheduler", addr)
+            stop(w)
+    finally:
+        for p in reversed(procs):
+            stop(p)
+    ref = Store(tmp / "pool1").records()
+    same = {k: Store(tmp / k.replace(" ", "")).records() == ref for k in times}
+    if not all(same.values()):
+        raise AssertionError(f"records differ from the 1-worker pool's: {same}")
+    rows = []
+    for ex in ("pool", "dask"):
+        t1, t2 = times[f"{ex} 1"], times[f"{ex} 2"]
+        what = "local process pool" if ex == "pool" else f"Dask --scheduler {addr}"
+        rows += [(f"{n} JSBSim landings, {what}, 1 worker", t1, f"{n / t1:.2f} landings/s"),
+                 (f"{n} JSBSim landings, {what}, 2 workers", t2, f"{n / t2:.2f} landings/s"),
+                 (f"  parallel efficiency t1/(2 t2), {ex}", None, f"{t1 / (2 * t2):.1%}")]
+    rows.append(("records of every run equal the 1-worker pool's", None,
+                 f"{len(ref)} records: yes"))
+    return rows
+
+
 def profile_whole(n: int, tmp: Path, top: int) -> None:
     """cProfile of a whole ``autoland campaign`` of 3 x ``n`` linear landings (1 worker,
     plots off), in this process through the CLI's entry point: the functions by cumulative
@@ -159,6 +249,9 @@ def main() -> int:
     ap.add_argument("--top", type=int, default=40, help="rows of --profile-whole's tables")
     ap.add_argument("--largest", type=int, metavar="N",
                     help="only a whole campaign of 3 x N linear landings: time and memory")
+    ap.add_argument("--dask", type=int, nargs="?", const=150, metavar="N",
+                    help="only the JSBSim campaign of N runs (default 150) on the local pool "
+                    "and on Dask scheduler/worker processes, 1 and 2 workers")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as d:
@@ -168,6 +261,9 @@ def main() -> int:
             return 0
         if a.largest:
             _print(largest(a.largest, tmp))
+            return 0
+        if a.dask:
+            _print(dask_scale_out(a.dask, tmp))
             return 0
         rows += whole_vs_flying(a.whole_n, tmp)
         if a.only_whole:

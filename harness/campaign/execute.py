@@ -289,8 +289,10 @@ def run_process_pool(jobs: Iterable[dict], on_record: OnRecord, workers: int) ->
 
 
 def run_dask(jobs: Iterable[dict], on_record: OnRecord, address: str) -> None:
-    """Through an existing Dask distributed scheduler at ``address``, fed
-    :data:`IN_FLIGHT_PER_WORKER` jobs per worker thread at a time from ``jobs``."""
+    """Through an existing Dask distributed scheduler at ``address``: up to
+    :data:`IN_FLIGHT_PER_WORKER` jobs per worker thread in flight, taken from ``jobs`` and
+    submitted as one ``map`` each time half of them have finished (a submission per job cost
+    the scheduler about 20 ms each, measured: a worker's share of a 2-core machine)."""
     from dask.distributed import Client, as_completed
 
     try:
@@ -302,15 +304,18 @@ def run_dask(jobs: Iterable[dict], on_record: OnRecord, address: str) -> None:
     by_key: dict = {}
     stamp = f"{os.getpid()}-{time.time_ns()}"
 
-    def submit(j: dict):
-        f = client.submit(execute_job, j, pure=False, key=f"autoland-{j['run_id']}-{stamp}")
-        by_key[f.key] = j
-        return f
+    def submit(n: int) -> list:
+        part = list(itertools.islice(source, n))
+        if not part:
+            return []
+        futs = client.map(execute_job, part, pure=False,
+                          key=[f"autoland-{j['run_id']}-{stamp}" for j in part])
+        by_key.update({f.key: j for f, j in zip(futs, part)})
+        return futs
 
     try:
-        threads = sum((client.nthreads() or {}).values()) or 1
-        first = [submit(j) for j in itertools.islice(source, threads * IN_FLIGHT_PER_WORKER)]
-        done = as_completed(first)
+        window = max(1, sum((client.nthreads() or {}).values())) * IN_FLIGHT_PER_WORKER
+        done = as_completed(submit(window))
         for f in done:
             j = by_key.pop(f.key)
             try:
@@ -319,12 +324,11 @@ def run_dask(jobs: Iterable[dict], on_record: OnRecord, address: str) -> None:
                 rec = crash_record(j, f"dask: {type(exc).__name__}: {exc}")
             on_record(rec)
             f.release()
-            nxt = next(source, None)
-            if nxt is not None:
-                done.add(submit(nxt))
+            if len(by_key) <= window // 2:
+                done.update(submit(window - len(by_key)))
     except BaseException:
         if by_key:
-            client.cancel([k for k in by_key])
+            client.cancel(list(by_key))
         raise
     finally:
         client.close()
@@ -432,9 +436,9 @@ def finish_campaign(camp: Campaign, out_dir: Path, records) -> dict:
         for r in records:
             table.add_record(r)
     order = table.order()
-    write_atomic(out_dir / "summary.csv", table.csv(order))
+    table.write_csv(out_dir / "summary.csv", order)
     write_parquet_columns(out_dir / "summary.parquet",
-                          {c: table.column(c, order) for c in table.columns})
+                          ((c, table.column(c, order)) for c in table.columns))
     stats = statistics(table, crit)
     payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(table),
                "criteria_bound": "two-sided 95 % Clopper-Pearson upper bound",

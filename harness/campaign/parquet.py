@@ -33,13 +33,18 @@ def write_parquet(path: str | Path, rows: list[dict], columns: list[str]) -> Pat
     return write_parquet_columns(path, {c: [r.get(c) for r in rows] for c in columns})
 
 
-def write_parquet_columns(path: str | Path, columns: dict[str, list]) -> Path:
-    """Write ``columns`` (name -> the values of every row, in order) as one Parquet table
-    at ``path``, each column typed by :func:`column_type`."""
+def write_parquet_columns(path: str | Path, columns) -> Path:
+    """Write ``columns`` (a mapping, or pairs, of name and the values of every row, in
+    order; taken one at a time, so a list of values may be made as it is asked for) as one
+    Parquet table at ``path``, each column typed by :func:`column_type`."""
     import pyarrow as pa
     import pyarrow.parquet as pq
 
-    schema = pa.schema([(c, column_type(c)) for c in columns])
-    table = pa.table({c: pa.array(v, type=schema.field(c).type) for c, v in columns.items()},
-                     schema=schema)
+    names, arrays = [], []
+    for c, v in (columns.items() if isinstance(columns, dict) else columns):
+        names.append(c)
+        arrays.append(pa.array(v, type=column_type(c)))
+        del v
+    schema = pa.schema([(c, column_type(c)) for c in names])
+    table = pa.table(dict(zip(names, arrays)), schema=schema)
     return write_atomic(path, lambda tmp: pq.write_table(table, tmp))

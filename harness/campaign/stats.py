@@ -183,9 +183,26 @@ class SummaryTable:
 
     def csv(self, order: list[int] | None = None) -> str:
         """The summary as CSV text (:func:`summary_csv` of :meth:`rows`)."""
+        return "".join(self.csv_lines(order))
+
+    def csv_lines(self, order: list[int] | None = None, block: int = 20000) -> Iterator[str]:
+        """:meth:`csv` in pieces of ``block`` rows (a large summary is written without its
+        whole text in memory)."""
         order = self.order() if order is None else order
-        cols = [[_cell(v) for v in self.column(c, order)] for c in self.columns]
-        return "\n".join([",".join(self.columns)] + [",".join(r) for r in zip(*cols)]) + "\n"
+        yield ",".join(self.columns) + "\n"
+        for a in range(0, len(order), block):
+            part = order[a:a + block]
+            cols = [[_cell(v) for v in self.column(c, part)] for c in self.columns]
+            yield "".join(",".join(r) + "\n" for r in zip(*cols))
+
+    def write_csv(self, path, order: list[int] | None = None) -> None:
+        """Write :meth:`csv` to ``path`` atomically, a block of rows at a time."""
+        def write(tmp: str) -> None:
+            with open(tmp, "w", encoding="utf-8", newline="") as f:
+                for piece in self.csv_lines(order):
+                    f.write(piece)
+
+        write_atomic(path, write)
 
 
 def _cell(v) -> str:
@@ -243,23 +260,32 @@ def statistics(rows, criteria: dict[str, tuple[float, float]]) -> dict[str, Any]
     groups: dict[str, list[int]] = {}
     for n, (c, p) in enumerate(zip(ctrl, plant)):
         groups.setdefault(f"{c}/{p}", []).append(n)
-    cols = {c: table.column(c, order) for c in ("outcome",) + STAT_METRICS}
-    passed = {c: table.column(f"pass_{c}", order) for c in criteria}
+    metrics: dict[str, dict] = {g: {} for g in groups}
+    for m in STAT_METRICS:  # a column at a time: one column's values in memory
+        col = table.column(m, order)
+        for g, rs in groups.items():
+            metrics[g][m] = _describe([col[i] for i in rs])
+        del col
+    failures = {g: {} for g in groups}
+    for c in criteria:
+        col = table.column(f"pass_{c}", order)
+        for g, rs in groups.items():
+            failures[g][c] = sum(not col[i] for i in rs)
+    outcome = table.column("outcome", order)
     out = {}
     for g in sorted(groups):
         rs = groups[g]
         n = len(rs)
-        outcome = [cols["outcome"][i] for i in rs]
         st: dict[str, Any] = {"controller": ctrl[rs[0]], "plant": plant[rs[0]],
-                              "n": n, "outcomes": {o: sum(x == o for x in outcome)
+                              "n": n, "outcomes": {o: sum(outcome[i] == o for i in rs)
                                                    for o in OUTCOMES}}
-        st["metrics"] = {m: _describe([cols[m][i] for i in rs]) for m in STAT_METRICS}
+        st["metrics"] = metrics[g]
         crit = {}
         for c, (lo, hi) in criteria.items():
-            k = sum(not passed[c][i] for i in rs)
+            k = failures[g][c]
             crit[c] = {"lo": lo, "hi": hi, "failures": k, "n": n, "fraction": k / n,
                        "cp95_upper": clopper_pearson(k, n)[1]}
-        k = sum(x != "landed" for x in outcome)
+        k = sum(outcome[i] != "landed" for i in rs)
         crit["any"] = {"failures": k, "n": n, "fraction": k / n,
                        "cp95_upper": clopper_pearson(k, n)[1]}
         st["criteria"] = crit
