@@ -1,8 +1,12 @@
 """Run every ``bench_*.py`` in this folder in turn (``make bench``); each prints its own table."""
 
+import os
 import runpy
 import sys
 from pathlib import Path
+
+# Before any script loads torch's OpenMP (as the autoland command does): idle threads sleep.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
 here = Path(__file__).parent
 only = sys.argv[1:]

@@ -84,3 +84,41 @@ def test_fused_engine_matches_reference_errors_and_is_deterministic():
 def test_unknown_engine_is_refused():
     with pytest.raises(ValueError, match="engine"):
         TrainSettings(engine="gpu")
+
+
+def test_config_names_the_engine(tmp_path):
+    from linear_model.dhp.config import load_config
+    from linear_model.dhp.run import settings
+    from linear_model.validation import InputError
+
+    base = ("aircraft: b737_approach\noutput: out\nkind: multi\n"
+            "training: {points: 1000, engine: %s}\n")
+    good = tmp_path / "good.yaml"
+    good.write_text(base % "fused")
+    assert settings(load_config(str(good))).engine == "fused"
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(base % "gpu")
+    with pytest.raises(InputError, match="engine"):
+        load_config(str(bad))
+
+
+def test_fused_targets_equal_the_reference_targets():
+    prob = P.make_problem("flare", MODEL, 1.0, (0.01, 1.0, 0.009), tau_x_ft=1178.0)
+    dist = Distribution("random", lo=-P.FLARE_SCALE, hi=P.FLARE_SCALE, points=3000,
+                        gamma_range=(2.0, 7.0), flare_r=True)
+    g = torch.Generator().manual_seed(3)
+    action = MLP(6, [2, 2], 1, linear_skip=True, zero_output=False, generator=g)
+    critic = MLP(6, [2, 2], 5, linear_skip=True, zero_output=False, generator=g)
+    with torch.no_grad():  # a convex critic: the Newton derivative is above its floor 2 Rs
+        critic.skip.weight[:, :5] += 20.0 * torch.eye(5)
+    out = {}
+    for engine in ("reference", "fused"):
+        tr = DHPTrainer(prob, action, critic, dist, TrainSettings(
+            full_target=True, optimizer="lbfgs", engine=engine, newton_steps=1),
+            with_gamma=True, seed=0)  # one Newton step: its derivative shows in the target
+        tr.out_scale = torch.tensor([3.0, 1.0, 2.0, 0.5, 4.0])
+        zs, gam = tr.data()
+        tr._use_data(zs, gam)
+        out[engine] = (tr.critic_targets(zs, gam, critic), tr.action_targets(zs, gam))
+    for ref, got in zip(out["reference"], out["fused"]):
+        assert torch.allclose(got, ref, rtol=1e-4, atol=1e-5 * float(ref.abs().max()))
