@@ -24,6 +24,7 @@ import json
 import os
 import signal
 import sys
+import threading
 import time
 import traceback
 from pathlib import Path
@@ -335,6 +336,11 @@ def run_dask(jobs: Iterable[dict], on_record: OnRecord, address: str) -> None:
 
 
 # ---------------------------------------------------------------- the campaign
+class _Stopped(BaseException):
+    """Raised in the linear batches' thread by a record that comes after the campaign was
+    stopped (an interrupt, or the other executor failing)."""
+
+
 def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                  scheduler: str | None = None, batch: bool = True, quiet: bool = False,
                  progress: bool | None = None,
@@ -381,20 +387,35 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     bar = tqdm(total=n_jobs, unit="run", file=sys.stderr, disable=not progress,
                smoothing=0.1, desc=camp.name)
     table = SummaryTable(list(camp.base.criteria)) if finish is None else None
-    n_done = 0
+    lock = threading.Lock()  # the linear batches may record from their own thread
+    stopped = False
 
     def on_record(rec: dict) -> None:
-        nonlocal n_done
-        store.write(rec, scenario_text=getattr(rec, "scenario_text", None))  # not held here
-        if table is not None:
-            table.add_record(rec)
-        n_done += 1
-        bar.update(1)
+        with lock:
+            if stopped:
+                raise _Stopped
+            store.write(rec, scenario_text=getattr(rec, "scenario_text", None))  # not held
+            if table is not None:
+                table.add_record(rec)
+            bar.update(1)
 
     plants = tuple(camp.resolved["plants"])
     others = tuple(p for p in plants if p != "linear") if batch else plants
+    linear = batch and "linear" in plants
+    thread, failed = None, []
     try:
-        if batch and "linear" in plants:
+        if linear and others and (scheduler or workers != 0):
+            # the linear batches fly in this process while the pool's or Dask's workers fly
+            # the other runs (else a core waits while they fly, before the pool starts)
+            def fly_linear() -> None:
+                try:
+                    run_linear_batches(todo(("linear",)), on_record, CHUNK)
+                except BaseException as exc:  # noqa: BLE001 - re-raised by the caller
+                    failed.append(exc)
+
+            thread = threading.Thread(target=fly_linear, name="linear batches", daemon=True)
+            thread.start()
+        elif linear:
             run_linear_batches(todo(("linear",)), on_record, CHUNK)
         if others:
             rest = todo(others)
@@ -404,15 +425,26 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                 run_serial(rest, on_record)
             else:
                 run_process_pool(rest, on_record, workers or os.cpu_count() or 1)
+        if thread is not None:
+            thread.join()
+            if failed and not isinstance(failed[0], _Stopped):
+                raise failed[0]
     except KeyboardInterrupt:
-        bar.close()
-        store.close()
+        with lock:
+            stopped = True  # the linear thread's next record ends it; nothing more is written
+            bar.close()
+            store.close()
         print(f"autoland: interrupted; {len(store.index())} of {n_jobs} runs finished and "
               f"kept in {store.records_dir}; run the same command again to resume",
               file=sys.stderr)
         raise
+    except BaseException:
+        with lock:
+            stopped = True
+        raise
     finally:
-        store.close()
+        with lock:
+            store.close()
     bar.update(len(kept))
     bar.close()
     if table is None:  # an envelope's finish: the records of the plan, in plan order
