@@ -360,14 +360,24 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     group, the jobs in flight and the summary table (:class:`SummaryTable`, about 200 bytes
     a run), whatever the number of runs.
     """
+    # What this process holds by now (modules, torch, the campaign) is not garbage the
+    # cycle collector must find while the campaign flies: frozen, its full collections walk
+    # only what the campaign makes (they took 1.1 s of a 3 x 10,000 linear campaign,
+    # measured); unfrozen at the end, so a caller's own garbage is collected as before.
+    gc.freeze()
+    try:
+        return _run_campaign(camp, out_dir, workers=workers, scheduler=scheduler, batch=batch,
+                             quiet=quiet, progress=progress, finish=finish)
+    finally:
+        gc.unfreeze()
+
+
+def _run_campaign(camp: Campaign, out_dir: Path, *, workers, scheduler, batch, quiet,
+                  progress, finish) -> dict:
     from tqdm import tqdm
 
     from harness.campaign.stats import SummaryTable
 
-    # What this process holds by now (modules, torch, the campaign) is never garbage the
-    # cycle collector must find: frozen, its full collections walk only what the campaign
-    # makes (they took 1.1 s of a 3 x 10,000 linear campaign, measured).
-    gc.freeze()
     store = Store(out_dir)
     n_jobs = camp.n_jobs
     claim(store, camp, n_jobs)
