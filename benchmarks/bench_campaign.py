@@ -154,8 +154,11 @@ def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
     ``--scheduler`` on a Dask scheduler and 1, then 2, single-threaded worker processes
     started with Dask's own command line (``dask scheduler`` / ``dask worker``, bound to
     127.0.0.1) as a cluster's machines would run them. Every run's records must equal the
-    local pool's; prints wall seconds, landings a second and the parallel efficiency
-    t1 / (2 t2) of each executor. The scheduler and workers are stopped at the end."""
+    local pool's; prints wall seconds, landings a second, the CPU seconds of the processes
+    that ran (the campaign process and its pool, or it and the Dask workers with their
+    start-up) and the parallel efficiency t1 / (2 t2) of each executor. The scheduler and
+    workers are stopped at the end (each started in its own session, stopped by its process
+    group)."""
     import signal
     import subprocess
 
@@ -185,18 +188,29 @@ def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
                 os.killpg(p.pid, signal.SIGKILL)
                 p.wait()
 
+    import resource
+
+    def children_cpu() -> float:
+        r = resource.getrusage(resource.RUSAGE_CHILDREN)
+        return r.ru_utime + r.ru_stime
+
     times: dict[str, float] = {}
+    cpu: dict[str, float] = {}  # the campaign process, its pool or its Dask workers
     try:
-        times["pool 1"], _ = _cli_campaign(camp, tmp / "pool1", "--workers", "1")
-        times["pool 2"], _ = _cli_campaign(camp, tmp / "pool2", "--workers", "2")
+        for k in (1, 2):
+            c0 = children_cpu()
+            times[f"pool {k}"], _ = _cli_campaign(camp, tmp / f"pool{k}", "--workers", str(k))
+            cpu[f"pool {k}"] = children_cpu() - c0
         start("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")
         for k in (1, 2):
+            c0 = children_cpu()
             w = start("worker", addr, "--nworkers", str(k), "--nthreads", "1", "--host",
                       "127.0.0.1", "--no-dashboard", "--local-directory", str(tmp / "dask"))
             with Client(addr, timeout="60s") as c:
                 c.wait_for_workers(k, timeout=120)
             times[f"dask {k}"], _ = _cli_campaign(camp, tmp / f"dask{k}", "--scheduler", addr)
-            stop(w)
+            stop(w)  # its CPU (start-up included) is counted once it has exited
+            cpu[f"dask {k}"] = children_cpu() - c0
     finally:
         for p in reversed(procs):
             stop(p)
@@ -208,8 +222,11 @@ def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
     for ex in ("pool", "dask"):
         t1, t2 = times[f"{ex} 1"], times[f"{ex} 2"]
         what = "local process pool" if ex == "pool" else f"Dask --scheduler {addr}"
-        rows += [(f"{n} JSBSim landings, {what}, 1 worker", t1, f"{n / t1:.2f} landings/s"),
-                 (f"{n} JSBSim landings, {what}, 2 workers", t2, f"{n / t2:.2f} landings/s"),
+        c1, c2 = cpu[f"{ex} 1"], cpu[f"{ex} 2"]
+        rows += [(f"{n} JSBSim landings, {what}, 1 worker", t1,
+                  f"{n / t1:.2f} landings/s; CPU {c1:.1f} s"),
+                 (f"{n} JSBSim landings, {what}, 2 workers", t2,
+                  f"{n / t2:.2f} landings/s; CPU {c2:.1f} s"),
                  (f"  parallel efficiency t1/(2 t2), {ex}", None, f"{t1 / (2 * t2):.1%}")]
     rows.append(("records of every run equal the 1-worker pool's", None,
                  f"{len(ref)} records: yes"))
