@@ -16,6 +16,14 @@ system, ``getrusage``) and peak resident memory. *Flying alone*: the same jobs' 
 parsed beforehand, flown through :func:`harness.runner.run_batch` in the campaign's chunks
 in this process, CPU time of the ``run_batch`` calls only.
 
+``--profile-whole``: cProfile of that whole campaign (in this process, through the CLI's
+entry point), by cumulative and by own time. ``--largest N``: a whole campaign of 3 x ``N``
+linear landings as a child process, wall and CPU seconds and peak memory (3 x 100,000 takes
+about 4 minutes here, so it is not part of the default run). ``--dask [N]``: the JSBSim
+campaign of ``N`` runs on the local pool and through ``--scheduler`` on ``dask scheduler`` /
+``dask worker`` processes on 127.0.0.1, 1 and 2 workers, records compared
+(:func:`dask_scale_out`).
+
 Each figure is a whole ``run_campaign`` (plan, up-front validation, flying, atomic per-run
 records, summary and statistics; plots off) of campaigns/pid_jsbsim_small.yaml or
 campaigns/pid_linear_1000.yaml with ``runs`` overridden. A smaller N is scaled linearly to the
