@@ -125,3 +125,15 @@ def test_summary_table_gives_back_the_rows_added():
             assert type(b[c]) is type(w[c]), c
             assert b[c] == w[c] or (b[c] != b[c] and w[c] != w[c]), c
     assert t.csv() == summary_csv(want, cols)
+
+
+def test_summary_parquet_by_row_groups_is_the_same_table(tmp_path, monkeypatch):
+    pq = pytest.importorskip("pyarrow.parquet")
+    f = write_campaign(tmp_path / "c.yaml", runs=6)
+    ex.run_campaign(load_campaign(f), tmp_path / "one", workers=0, quiet=True)
+    monkeypatch.setattr(ex, "SUMMARY_BLOCK", 5)
+    ex.run_campaign(load_campaign(f), tmp_path / "groups", workers=0, quiet=True)
+    a = pq.read_table(tmp_path / "one" / "summary.parquet")
+    b = pq.read_table(tmp_path / "groups" / "summary.parquet")
+    assert pq.ParquetFile(tmp_path / "groups" / "summary.parquet").metadata.num_row_groups == 3
+    assert a.num_rows == 12 and a.equals(b)

@@ -465,10 +465,14 @@ def _run_campaign(camp: Campaign, out_dir: Path, *, workers, scheduler, batch, q
     return finish_campaign(camp, out_dir, table)
 
 
+#: Rows of the summary Parquet a row group (written a group at a time).
+SUMMARY_BLOCK = 100_000
+
+
 def finish_campaign(camp: Campaign, out_dir: Path, records) -> dict:
     """Summary CSV and Parquet, statistics JSON and the report from the complete set of
     records (a list of records, or the :class:`SummaryTable` of their rows)."""
-    from harness.campaign.parquet import write_parquet_columns
+    from harness.campaign.parquet import write_parquet_blocks
     from harness.campaign.stats import SummaryTable, statistics
 
     crit = camp.base.criteria
@@ -479,8 +483,9 @@ def finish_campaign(camp: Campaign, out_dir: Path, records) -> dict:
             table.add_record(r)
     order = table.order()
     table.write_csv(out_dir / "summary.csv", order)
-    write_parquet_columns(out_dir / "summary.parquet",
-                          ((c, table.column(c, order)) for c in table.columns))
+    write_parquet_blocks(out_dir / "summary.parquet", table.columns,
+                         ({c: table.column(c, order[a:a + SUMMARY_BLOCK]) for c in table.columns}
+                          for a in range(0, max(len(order), 1), SUMMARY_BLOCK)))
     stats = statistics(table, crit)
     payload = {"campaign": camp.name, "campaign_hash": camp.hash, "n_runs": len(table),
                "criteria_bound": "two-sided 95 % Clopper-Pearson upper bound",

@@ -48,3 +48,22 @@ def write_parquet_columns(path: str | Path, columns) -> Path:
     schema = pa.schema([(c, column_type(c)) for c in names])
     table = pa.table(dict(zip(names, arrays)), schema=schema)
     return write_atomic(path, lambda tmp: pq.write_table(table, tmp))
+
+
+def write_parquet_blocks(path: str | Path, columns: list[str], blocks) -> Path:
+    """Write the row blocks ``blocks`` (each a mapping of every name in ``columns`` to that
+    block's values) as one Parquet table at ``path``, a row group a block: a table of any
+    length is written in the memory of one block. The same rows and types as
+    :func:`write_parquet_columns` of the blocks put together."""
+    import pyarrow as pa
+    import pyarrow.parquet as pq
+
+    schema = pa.schema([(c, column_type(c)) for c in columns])
+
+    def write(tmp: str) -> None:
+        with pq.ParquetWriter(tmp, schema) as w:
+            for block in blocks:
+                w.write_table(pa.table({c: pa.array(block[c], type=schema.field(c).type)
+                                        for c in columns}, schema=schema))
+
+    return write_atomic(path, write)
