@@ -165,8 +165,8 @@ def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
     local pool's; prints wall seconds, landings a second, the CPU seconds of the processes
     that ran (the campaign process and its pool, or it and the Dask workers with their
     start-up) and the parallel efficiency t1 / (2 t2) of each executor. The scheduler and
-    workers are stopped at the end (each started in its own session, stopped by its process
-    group)."""
+    workers are stopped at the end (each started as the leader of its own process group,
+    stopped by it)."""
     import signal
     import subprocess
 
@@ -183,13 +183,13 @@ def dask_scale_out(n: int, tmp: Path) -> list[tuple]:
 
     def start(*args: str) -> subprocess.Popen:
         p = subprocess.Popen([dask, *args], cwd=REPO, env=env, stdout=subprocess.DEVNULL,
-                             stderr=subprocess.DEVNULL, start_new_session=True)
+                             stderr=subprocess.DEVNULL, process_group=0)
         procs.append(p)
         return p
 
     def stop(p: subprocess.Popen) -> None:
         if p.poll() is None:
-            os.killpg(p.pid, signal.SIGTERM)  # its own session: the nanny and its worker
+            os.killpg(p.pid, signal.SIGTERM)  # its process group: the nanny and its worker
             try:
                 p.wait(timeout=30)
             except subprocess.TimeoutExpired:
