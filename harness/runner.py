@@ -523,9 +523,7 @@ def _fly_batch(flight: Flight, scenarios: list[Scenario], plant_name: str, log: 
                and hasattr(gusts, "select"))
     final_max_de, final_max_step = np.zeros(N), np.zeros(N)
     events_of: list = [None] * N
-    # A diverging aircraft's inf/NaN is a result (it fails with its reason), not a warning.
-    errstate = np.errstate(all="ignore")
-    errstate.__enter__()
+    quiet = _Quiet()  # a diverging aircraft's inf/NaN is a result, not a warning
     try:
         s = plant.reset([sc.initial_state() for sc in scenarios])
         try:
@@ -570,15 +568,9 @@ def _fly_batch(flight: Flight, scenarios: list[Scenario], plant_name: str, log: 
                 if k % hold == 0:
                     obs = Observation(t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                       s.hdot_fps, s.xdot_fps, cmd, s.airspeed_fps)
-                    if law is None:  # asked from outside: the caller runs in its own errstate
+                    if law is None:  # asked from outside
                         flight.asking, flight.ids, flight.live = air, ids, live
-                        errstate.__exit__(None, None, None)
-                        try:
-                            de_in = yield obs
-                        finally:
-                            errstate = np.errstate(all="ignore")
-                            errstate.__enter__()
-                        de_new, why_nan = np.array(de_in, dtype=float), {}  # a copy
+                        de_new, why_nan = (yield from quiet.ask(obs)), {}
                     else:
                         try:
                             de_new = np.array(law(obs, hold * period), dtype=float)  # a copy
@@ -667,11 +659,34 @@ def _fly_batch(flight: Flight, scenarios: list[Scenario], plant_name: str, log: 
             for j, i in enumerate(ids):
                 details[i] = plant.touchdown_details(j)
     finally:
-        errstate.__exit__(None, None, None)
+        quiet.close()
         plant.close()
 
     return _results(flight, scenarios, plant_name, log, controller, columns, rows, contact,
                     reason, trace, details, events_of, final_max_de, final_max_step, info)
+
+
+class _Quiet:
+    """NumPy's floating-point warnings off while a loop body runs (an aircraft's inf/NaN is a
+    result, its failed landing), and back to the caller's own while the caller holds the
+    flight (:meth:`ask`)."""
+
+    def __init__(self):
+        self._state = np.errstate(all="ignore")
+        self._state.__enter__()
+
+    def ask(self, obs: Observation):
+        """Yield ``obs`` to the caller; the elevator it sends, as a float array (a copy)."""
+        self._state.__exit__(None, None, None)
+        try:
+            de_in = yield obs
+        finally:
+            self._state = np.errstate(all="ignore")
+            self._state.__enter__()
+        return np.array(de_in, dtype=float)
+
+    def close(self) -> None:
+        self._state.__exit__(None, None, None)
 
 
 def _npmax(a: float, b: float) -> float:
@@ -716,8 +731,7 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
     ctl_extras = controller.extras if ctrl_columns else None
     plant_extras, interval_extras = plant.extras, getattr(plant, "interval_extras", None)
     scalar_law = isinstance(law, _PerAircraft)
-    errstate = np.errstate(all="ignore")
-    errstate.__enter__()
+    quiet = _Quiet()
     try:
         s = plant.reset(sc.initial_state())
         try:
@@ -763,16 +777,10 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                         obs = Observation(t, v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6],
                                           v[6:7], cmd,
                                           None if s.airspeed_fps is None else v[7:8])
-                        if law is None:  # asked from outside: the caller's own errstate
+                        if law is None:  # asked from outside
                             flight.asking = np.ones(1, dtype=bool)
                             flight.ids, flight.live = np.zeros(1, int), np.ones(1, dtype=bool)
-                            errstate.__exit__(None, None, None)
-                            try:
-                                de_in = yield obs
-                            finally:
-                                errstate = np.errstate(all="ignore")
-                                errstate.__enter__()
-                            de_new, why_nan = np.array(de_in, dtype=float), {}
+                            de_new, why_nan = (yield from quiet.ask(obs)), {}
                         else:
                             try:
                                 de_new = np.array(law(obs, hold * period), dtype=float)
@@ -841,7 +849,7 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
         info = plant.info()
         details = [getattr(plant, "touchdown_details", dict)()]
     finally:
-        errstate.__exit__(None, None, None)
+        quiet.close()
         plant.close()
     return _results(flight, [sc], plant_name, log, controller, columns, [rows], contact,
                     reason, trace, details, events_of, final_max_de, final_max_step, info)

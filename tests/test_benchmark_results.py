@@ -1,0 +1,71 @@
+"""The speed figures of docs/benchmarks.md are the committed benchmark outputs'.
+
+Each published figure is paired with the line of its run's output in ``benchmarks/results/``
+(written by the command at the top of each file); a figure edited on the page without its
+run, or a run committed without updating the page, fails here. Timings are not re-measured:
+no test times anything. Watched failing: with the in-process campaign landing on the page
+changed from 87.66 to 87.67 ms.
+"""
+
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+RESULTS = REPO / "benchmarks" / "results"
+PAGE = REPO / "docs" / "benchmarks.md"
+
+#: (result file, text of its output, text on the page)
+FIGURES = [
+    ("bench_jsbsim_before.txt", "30.56 us/step", "30.56 / 7.26 us a step, **4.207x**"),
+    ("bench_jsbsim_before.txt", "4.207", "**4.207x**"),
+    ("bench_jsbsim_before.txt", "8.99 us/step", "8.99 us a step, 1.238x"),
+    ("bench_jsbsim_before.txt", "130.51 ms", "130.51 / 38.62 ms, **3.380x**"),
+    ("bench_jsbsim_before.txt", "245.74 ms", "245.74 / 38.62 ms, **6.364x**"),
+    ("bench_jsbsim_before.txt", "121.84 ms", "| 121.84 ms |"),
+    ("bench_jsbsim.txt", "17.67 us/step", "17.67 / 7.26 us a step, **2.434x**"),
+    ("bench_jsbsim.txt", "2.434", "**2.434x**"),
+    ("bench_jsbsim.txt", "9.03 us/step", "9.03 us a step, 1.245x"),
+    ("bench_jsbsim.txt", "78.10 ms", "78.10 / 38.76 ms, **2.015x**"),
+    ("bench_jsbsim.txt", "2.015", "**2.015x**"),
+    ("bench_jsbsim.txt", "117.49 ms", "117.49 / 38.76 ms, **3.031x**"),
+    ("bench_jsbsim.txt", "3.031", "**3.031x**"),
+    ("bench_jsbsim.txt", "91.55 ms  2.362 x bare", "91.55 ms against 117.49 ms, 2.362x"),
+    ("bench_jsbsim.txt", "87.66 ms", "| 87.66 ms |"),
+    ("bench_campaign_whole.txt", "flying alone (run_batch)               11.3",
+     "22.3 / 11.3 CPU s, **1.98x**, peak 521 MiB"),
+    ("bench_campaign_whole.txt", "1 worker      22.3  peak RSS 521 MiB", "**1.98x**"),
+    ("bench_campaign_whole.txt", "1.98 (target <= 1.5 MISSED)", "1.5x: missed"),
+    ("bench_campaign_largest.txt", "1 worker: wall     207.1", "207.1 s wall, 206.5 CPU s"),
+    ("bench_campaign_largest.txt", "206.5  peak RSS 643 MiB; 300,000 records in 300 shards",
+     "peak 643 MiB, 300 shards"),
+    ("bench_campaign_largest.txt", "0.69 ms CPU a landing", "3 x 100,000 at 643 MiB"),
+    ("bench_envelope_full.txt", "local pool             273.7s     535.6s          718 MiB",
+     "**4 min 34 s** wall, 536 CPU s, largest process 718 MiB"),
+    ("bench_envelope_full.txt", "Dask LocalCluster      320.6s     599.4s",
+     "5 min 21 s wall, 599 CPU s"),
+    ("bench_envelope_full.txt", "= committed", "verdicts identical to the committed"),
+    ("bench_campaign_dask.txt", "local process pool, 1 worker                           14.8",
+     "| 14.8 s | 8.3 s | 88.9 % |"),
+    ("bench_campaign_dask.txt", "pool                                             88.9%",
+     "88.9 %"),
+    ("bench_campaign_dask.txt", "1 worker       16.1", "| 16.1 s | 9.5 s | 84.5 % |"),
+    ("bench_campaign_dask.txt", "150 records: yes", "equal the one-worker pool's"),
+    ("bench_dhp.txt", "wall  677.0 s  cpu  557.7 s", "default engine 677 s / 558 CPU s"),
+    ("bench_dhp.txt", "wall  125.2 s  cpu  133.6 s", "`training.engine: fused` 125 s / 134 CPU s"),
+    ("bench_dhp.txt", "wall  135.3 s  cpu  139.2 s", "135 s / 139 CPU s"),
+]
+
+
+@pytest.mark.parametrize("result, output, page", FIGURES, ids=lambda v: str(v)[:40])
+def test_page_figure_is_the_committed_output(result, output, page):
+    text = (RESULTS / result).read_text()
+    assert text.startswith("# "), f"{result}: the command that made it comes first"
+    assert output in text, f"{result} does not hold {output!r}"
+    assert page in PAGE.read_text(), f"docs/benchmarks.md does not say {page!r}"
+
+
+def test_every_result_names_its_command():
+    for f in sorted(RESULTS.glob("*.txt")):
+        first = f.read_text().splitlines()[0]
+        assert "benchmarks/bench_" in first, f"{f.name}: {first!r}"
