@@ -195,6 +195,7 @@ class CommandGenerator:
         self._tau = np.full(n, np.inf)
         self._events = [[] for _ in range(n)]
         self.events = self._events[0] if self._scalar else self._events
+        self._h_f_one = None  # the one aircraft's flare height at its angle (_update_one)
 
     def flare_height_ft(self, gamma_deg):
         """Engagement height: ``h_f_ft``, or the tangent height for ``tau_x_ft`` if it is None."""
@@ -289,14 +290,16 @@ class CommandGenerator:
                     self._h_a[0] = self._h_a[0] - (x - self._x_a[0]) * self._tan[0]
                     self._x_a[0] = x
                     self._gamma[0] = change.gamma_deg
+                    self._h_f_one = None
                     self._tan[0] = np.tan(np.radians(self._gamma[0]))
                     self._next[0] = j + 1
                     self._events[0].append((t_s, "glideslope_change", float(x), float(h)))
             if self.flare_enabled:
-                if self.h_f_ft is not None:
-                    h_f = self.h_f_ft + 0.0 * float(self._gamma[0])
-                else:
-                    h_f = float(self.flare_height_ft(self._gamma)[0])
+                h_f = self._h_f_one  # a function of the glideslope angle alone
+                if h_f is None:
+                    h_f = (self.h_f_ft + 0.0 * float(self._gamma[0]) if self.h_f_ft is not None
+                           else float(self.flare_height_ft(self._gamma)[0]))
+                    self._h_f_one = h_f
                 if h <= h_f:
                     self._engage(t_s, np.zeros(1, dtype=np.intp), np.array((h_f,)),
                                  np.array((x,)), np.array((h,)))
@@ -315,6 +318,7 @@ class CommandGenerator:
         self._events = [self._events[i] for i in idx]
         self.events = self._events
         self.n = len(idx)
+        self._h_f_one = None
 
     def nominal_heights(self, x0_ft, h0_ft, xdot_fps, dt_s: float, n: int) -> np.ndarray:
         """Commanded heights along ``x = x0 + xdot t`` with perfect tracking, shape (n,) or

@@ -487,10 +487,10 @@ def _last_change(h: np.ndarray) -> int:
     """``kc``: every row from kc on has the (clipped) heights of the last row."""
     last = np.clip(h[-1], H_MIN_FT, H_MAX_FT)
     k = h.shape[0] - 1
-    if np.all(last == H_MIN_FT):  # the usual case, on the ground at the end: scan back
-        while k > 0 and not np.any(h[k - 1] > H_MIN_FT):
-            k -= 1
-        return k
+    if np.all(last == H_MIN_FT):  # the usual case, on the ground at the end: the row after
+        # the last one (before the end) with a height above the clip
+        above = np.flatnonzero(np.any(h[:k] > H_MIN_FT, axis=1))
+        return int(above[-1]) + 1 if above.size else 0
     varying = np.flatnonzero(np.any(np.clip(h, H_MIN_FT, H_MAX_FT) != last, axis=1))
     return int(varying[-1]) + 1 if varying.size else 0
 
