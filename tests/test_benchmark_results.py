@@ -4,7 +4,7 @@ Each published figure is paired with the line of its run's output in ``benchmark
 (written by the command at the top of each file); a figure edited on the page without its
 run, or a run committed without updating the page, fails here. Timings are not re-measured:
 no test times anything. Watched failing: with the in-process campaign landing on the page
-changed from 87.66 to 87.67 ms.
+changed by one hundredth of a millisecond.
 """
 
 from pathlib import Path
@@ -23,15 +23,15 @@ FIGURES = [
     ("bench_jsbsim_before.txt", "130.51 ms", "130.51 / 38.62 ms, **3.380x**"),
     ("bench_jsbsim_before.txt", "245.74 ms", "245.74 / 38.62 ms, **6.364x**"),
     ("bench_jsbsim_before.txt", "121.84 ms", "| 121.84 ms |"),
-    ("bench_jsbsim.txt", "17.67 us/step", "17.67 / 7.26 us a step, **2.434x**"),
-    ("bench_jsbsim.txt", "2.434", "**2.434x**"),
-    ("bench_jsbsim.txt", "9.03 us/step", "9.03 us a step, 1.245x"),
-    ("bench_jsbsim.txt", "78.10 ms", "78.10 / 38.76 ms, **2.015x**"),
-    ("bench_jsbsim.txt", "2.015", "**2.015x**"),
-    ("bench_jsbsim.txt", "117.49 ms", "117.49 / 38.76 ms, **3.031x**"),
-    ("bench_jsbsim.txt", "3.031", "**3.031x**"),
-    ("bench_jsbsim.txt", "91.55 ms  2.362 x bare", "91.55 ms against 117.49 ms, 2.362x"),
-    ("bench_jsbsim.txt", "87.66 ms", "| 87.66 ms |"),
+    ("bench_jsbsim.txt", "17.14 us/step", "17.14 / 7.35 us a step, **2.332x**"),
+    ("bench_jsbsim.txt", "2.332", "**2.332x**"),
+    ("bench_jsbsim.txt", "8.92 us/step", "8.92 us a step, 1.214x"),
+    ("bench_jsbsim.txt", "78.16 ms", "78.16 / 39.07 ms, **2.001x**"),
+    ("bench_jsbsim.txt", "2.001", "**2.001x**"),
+    ("bench_jsbsim.txt", "111.44 ms", "111.44 / 39.07 ms, **2.852x**"),
+    ("bench_jsbsim.txt", "2.852", "**2.852x**"),
+    ("bench_jsbsim.txt", "89.17 ms  2.282 x bare", "89.17 ms against 111.44 ms, 2.282x"),
+    ("bench_jsbsim.txt", "79.19 ms", "| 79.19 ms |"),
     ("bench_campaign_whole.txt", "flying alone (run_batch)               11.3",
      "22.3 / 11.3 CPU s, **1.98x**, peak 521 MiB"),
     ("bench_campaign_whole.txt", "1 worker      22.3  peak RSS 521 MiB", "**1.98x**"),
@@ -40,10 +40,11 @@ FIGURES = [
     ("bench_campaign_largest.txt", "206.5  peak RSS 643 MiB; 300,000 records in 300 shards",
      "peak 643 MiB, 300 shards"),
     ("bench_campaign_largest.txt", "0.69 ms CPU a landing", "3 x 100,000 at 643 MiB"),
-    ("bench_envelope_full.txt", "local pool             273.7s     535.6s          718 MiB",
-     "**4 min 34 s** wall, 536 CPU s, largest process 718 MiB"),
-    ("bench_envelope_full.txt", "Dask LocalCluster      320.6s     599.4s",
-     "5 min 21 s wall, 599 CPU s"),
+    ("bench_envelope_full.txt", "local pool             228.7s     447.2s          711 MiB",
+     "**3 min 49 s** wall, 447 CPU s, largest process 711 MiB"),
+    ("bench_envelope_full.txt", "Dask LocalCluster      278.9s     521.3s",
+     "4 min 39 s wall, 521 CPU s"),
+    ("bench_envelope_full.txt", "within 4 min on 2 workers OK", "| 4 min: met |"),
     ("bench_envelope_full.txt", "= committed", "verdicts identical to the committed"),
     ("bench_campaign_dask.txt", "local process pool, 1 worker                           14.8",
      "| 14.8 s | 8.3 s | 88.9 % |"),
