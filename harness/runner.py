@@ -753,9 +753,8 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
             if air:
                 cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
                 m = cmd.mode[0]
-                if log:
-                    cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
-                    cmd_mode, cmd_g = str(m), float(cmd.gamma_gs_deg[0])
+                cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
+                cmd_mode, cmd_g = str(m), float(cmd.gamma_gs_deg[0])
                 if set_mode is not None and m != mode:
                     set_mode(str(m))
                     mode = m
@@ -764,9 +763,7 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                         law.raised = {}
                         de = law.one(0, Observation(
                             t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft, s.hdot_fps,
-                            s.xdot_fps, Command(float(cmd.h_cmd_ft[0]),
-                                                float(cmd.hdot_cmd_fps[0]), str(m),
-                                                float(cmd.gamma_gs_deg[0]),
+                            s.xdot_fps, Command(cmd_h, cmd_hd, cmd_mode, cmd_g,
                                                 float(cmd.tau_x_ft[0])), s.airspeed_fps),
                             hold * period)
                         why_nan = law.raised
