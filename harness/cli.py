@@ -395,6 +395,10 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # e.g. piped into `head`: not an error of ours
         sys.stderr.close()
         return 0
+    except OSError as exc:  # a folder or file the user named that cannot be made or read
+        where = exc.filename if exc.filename is not None else "a file"
+        print(f"autoland: error: {where}: {exc.strerror or exc}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("autoland: interrupted", file=sys.stderr)
         return 130

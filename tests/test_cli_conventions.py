@@ -117,3 +117,15 @@ def test_train_does_not_write_into_the_committed_checkpoint(tmp_path, monkeypatc
     seen.clear()
     cmd_train(build_parser().parse_args(["train", "dhp_single_2p75", "--in-place"]))
     assert seen["out"] is None  # the config's own output key, only when told
+
+
+@pytest.mark.parametrize("argv", [["run", "pid_calm", "--plant", "linear"],
+                                  ["campaign", "pid_linear_1000"]])
+def test_an_output_folder_that_cannot_be_made_is_a_one_line_error(argv, tmp_path, capsys):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("")
+    assert main(argv + ["--out", str(blocker / "sub")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and "Traceback" not in err, err
+    assert err.startswith("autoland: error: ") and str(blocker / "sub") in err, err
+    assert "Not a directory" in err, err
