@@ -21,7 +21,9 @@ from aircraft import Aircraft, load_aircraft
 from linear_model.commands import CommandGenerator, GlideslopeChange
 from linear_model.gusts import H_MIN_FT, dryden_parameters
 from linear_model.validation import InputError, read_yaml
+from pydantic import create_model
 from schemas import validate
+from schemas._base import Schema
 from schemas.scenario import GUST_MODELS, PLANTS, JSBSimOptions, ScenarioFile
 from linear_model.paths import resolve_path
 
@@ -30,7 +32,7 @@ from harness.verify.criteria import resolve_criteria
 from harness.plants import InitialState
 
 __all__ = ["DEFAULTS", "GUST_MODELS", "PLANTS", "START_OFFSET_WARN_FT", "Scenario",
-           "load_scenario", "parse_scenario", "scenario_hash", "start_offset_ft",
+           "load_scenario", "parse_run", "parse_scenario", "scenario_hash", "start_offset_ft",
            "start_offset_warning"]
 
 #: Every key a scenario may have, with its default (:class:`schemas.scenario.ScenarioFile`'s;
@@ -180,9 +182,48 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
             raise InputError(file, "faults", "plant: jsbsim (the linear plant is the design "
                              "model: it cannot apply a fault)", r["plant"])
         r["faults"] = faults
+    _resolve_run_sections(r, raw, r.pop("on_path"), file)
+    ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)
+    if not ac_path.is_file():
+        raise InputError(file, "aircraft", "an existing aircraft file", str(ac_path))
+    aircraft = _load_aircraft_cached(ac_path)
+    _check_run_sections(r, aircraft, file)
+    resolve_criteria(r["criteria"], file=file)
+    parse_checks(r, file=file)  # agreement:, checks:, golden: (InputError naming file and key)
+    return Scenario(file=file, resolved=r, aircraft=aircraft)
+
+
+#: The sections in which the runs of one campaign plan differ (a run's name and its draws):
+#: :func:`parse_run` validates these alone.
+RUN_SECTIONS = ("name", "gusts", "wind", "glideslope", "initial", "jsbsim")
+_RunSections = create_model("RunSections", __base__=Schema, **{
+    k: (ScenarioFile.model_fields[k].annotation, ScenarioFile.model_fields[k])
+    for k in RUN_SECTIONS})
+
+
+def parse_run(template: Scenario, raw: dict) -> Scenario:
+    """:func:`parse_scenario` of ``raw`` (its file and anchor ``template``'s), for a ``raw``
+    equal to the mapping ``template`` was parsed from but in :data:`RUN_SECTIONS`.
+
+    A campaign parses thousands of such mappings a plan: the other sections, and what is made
+    of them alone (the aircraft, the criteria, the checks), are ``template``'s, shared with
+    it; the run's sections go through the scenario's own field schemas and every check that
+    reads them, in :func:`parse_scenario`'s order, so the same mapping is refused with the
+    same error and accepted as the same resolved scenario (a fifth of the time)."""
+    file = template.file
+    part = ScenarioFile._null_sections({k: v for k, v in raw.items() if k in RUN_SECTIONS})
+    r = {**template.resolved, **validate(_RunSections, part, file=file).model_dump()}
+    _resolve_run_sections(r, raw, raw.get("on_path", False), file)
+    _check_run_sections(r, template.aircraft, file)
+    return Scenario(file=file, resolved=r, aircraft=template.aircraft)
+
+
+def _resolve_run_sections(r: dict, raw: Any, on_path: bool, file: str) -> None:
+    """What :func:`parse_scenario` makes of the run sections beyond their schema, without
+    the aircraft (in place on the dumped mapping ``r``)."""
     if r["gusts"]["components"] == "uw":  # resolved only when given: earlier hashes hold
         del r["gusts"]["components"]
-    if r.pop("on_path"):  # resolved as the start it places (earlier hashes hold)
+    if on_path:  # resolved as the start it places (earlier hashes hold)
         if "x_ft" in (raw.get("initial") or {}):
             raise InputError(file, "initial.x_ft", "no initial.x_ft with on_path: true (the "
                              "start is placed on the glideslope)", raw["initial"]["x_ft"])
@@ -200,10 +241,10 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
         raise InputError(file, "gusts.components", "uw with jsbsim.turbulence: milspec (the "
                          "components split the harness's Dryden series only)",
                          r["gusts"]["components"])
-    ac_path = resolve_aircraft_path(r["aircraft"], file=file, base_dir=base_dir)
-    if not ac_path.is_file():
-        raise InputError(file, "aircraft", "an existing aircraft file", str(ac_path))
-    aircraft = _load_aircraft_cached(ac_path)
+
+
+def _check_run_sections(r: dict, aircraft: Aircraft, file: str) -> None:
+    """The checks of :func:`parse_scenario` that read a run section and the aircraft."""
     g, f = r["glideslope"], r["flare"]
     v = aircraft.condition.vt_fps
     for gam_key, gam in [("glideslope.gamma_deg", g["gamma_deg"])] + [
@@ -213,9 +254,6 @@ def parse_scenario(raw: Any, *, file: str, base_dir: Path) -> Scenario:
             raise InputError(file, gam_key, "a glideslope whose sink rate V tan(gamma) exceeds "
                              "-flare.hdot_td_fps", gam)
     _check_gust_period(r, v, file)
-    resolve_criteria(r["criteria"], file=file)
-    parse_checks(r, file=file)  # agreement:, checks:, golden: (InputError naming file and key)
-    return Scenario(file=file, resolved=r, aircraft=aircraft)
 
 
 def _check_gust_period(r: dict, v_fps: float, file: str) -> None:

@@ -33,7 +33,8 @@ from typing import Any, Callable, Iterable, Iterator
 from linear_model.validation import InputError
 from linear_model.atomic import write_atomic
 
-from harness.scenario import canonical_json, load_scenario, parse_scenario, scenario_hash
+from harness.scenario import (Scenario, canonical_json, load_scenario, parse_run,
+                              parse_scenario, scenario_hash)
 from harness.campaign.records import Store
 from harness.campaign.spec import DRAWN_SECTIONS, Campaign, Job
 
@@ -69,32 +70,56 @@ def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
     return rec
 
 
+class _Plan:
+    """What the jobs of one plan (a controller on a plant in a cell) share: the scenario of
+    its first job, parsed in full (the others are parsed from it: :func:`parse_run`), its
+    group key (batch key and aircraft) and the canonical JSON of its shared sections."""
+
+    def __init__(self, raw: dict, template: Scenario):
+        from harness.runner import batch_key
+
+        self.raw = raw  # held, so the identities that name the plan are not reused
+        self.template = template
+        self.group = (batch_key(template.resolved), str(template.aircraft.path))
+        # (key's JSON and ":", the value's JSON or None for a drawn section), in key order:
+        # the canonical JSON of a mapping is its items' in sorted key order, so a run's text
+        # is these with its drawn sections' JSON put in
+        self._items = [(canonical_json(k) + ":", None if k in DRAWN_SECTIONS else
+                        canonical_json(v), k) for k, v in sorted(raw.items())]
+
+    def text(self, raw: dict) -> str:
+        """``canonical_json(raw)`` of a job of this plan."""
+        return "{" + ",".join(head + (canonical_json(raw[k]) if fixed is None else fixed)
+                              for head, fixed, k in self._items) + "}"
+
+
 class _Plans:
-    """What the jobs of one plan (a controller on a plant in a cell) share: the batch key.
+    """The plans of the jobs flown (:class:`_Plan`).
 
     :meth:`Campaign.iter_jobs` gives the jobs of a plan the same section objects, except
     those their draws set (:data:`harness.campaign.spec.DRAWN_SECTIONS`), which hold only
     per-run values of the flight (:data:`harness.runner.PER_RUN`) and sections not flown:
-    the jobs of a plan have one batch key. A plan is known by the identity of the shared
-    objects (held here, so an identity is not reused) and is made on its second job.
+    the jobs of a plan have one batch key and are parsed from its first. A plan is known by
+    the identity of the shared objects (and the job's file and anchor).
     """
 
     def __init__(self):
-        self._seen: dict[tuple, dict] = {}
-        self._plans: dict[tuple, dict] = {}
+        self._plans: dict[tuple, _Plan] = {}
 
-    def of(self, raw: dict) -> dict | None:
-        key = tuple([id(v) for k, v in raw.items() if k not in DRAWN_SECTIONS])
+    def parse(self, job: dict) -> tuple[Scenario, tuple, str]:
+        """The job's parsed scenario, its group key and its scenario's canonical JSON."""
+        raw = job["scenario"]
+        key = (job["scenario_file"], job["base_dir"],
+               *[id(v) for k, v in raw.items() if k not in DRAWN_SECTIONS])
         plan = self._plans.get(key)
         if plan is None:
-            first = self._seen.pop(key, None)
-            if first is None:
-                if len(self._seen) >= 64:  # jobs that share nothing (not from a plan)
-                    self._seen.clear()
-                self._seen[key] = raw
-                return None
-            plan = self._plans[key] = {"raw": first, "batch_key": None}
-        return plan
+            sc = parse_scenario(raw, file=job["scenario_file"], base_dir=Path(job["base_dir"]))
+            if len(self._plans) >= 64:  # jobs that share nothing (not from a plan)
+                self._plans.clear()
+            plan = self._plans[key] = _Plan(raw, sc)
+        else:
+            sc = parse_run(plan.template, raw)
+        return sc, plan.group, plan.text(raw)
 
 
 def execute_job(job: dict) -> dict:
@@ -146,7 +171,7 @@ def run_linear_batches(jobs: Iterable[dict], on_record: "OnRecord",
     A job that cannot be parsed, or a batch that raises, falls back to :func:`execute_job`
     per job, which records the crash.
     """
-    from harness.runner import batch_key, run_batch
+    from harness.runner import run_batch
 
     groups: dict[tuple, list] = {}
     plans = _Plans()
@@ -165,22 +190,13 @@ def run_linear_batches(jobs: Iterable[dict], on_record: "OnRecord",
             on_record(rec)
 
     for j in jobs:
-        raw = j["scenario"]
         try:
             if j["run_id"] in crash:
                 raise RuntimeError("injected crash")
-            plan = plans.of(raw)
-            sc = parse_scenario(raw, file=j["scenario_file"], base_dir=Path(j["base_dir"]))
+            sc, key, text = plans.parse(j)  # the text is hashed, and the record holds it
         except Exception:  # noqa: BLE001 - recorded by the per-run path
             on_record(execute_job(j))
             continue
-        if plan is None:
-            key = (batch_key(sc.resolved), str(sc.aircraft.path))
-        else:
-            if plan["batch_key"] is None:
-                plan["batch_key"] = (batch_key(sc.resolved), str(sc.aircraft.path))
-            key = plan["batch_key"]
-        text = canonical_json(raw)  # hashed, and the record's text holds it
         grp = groups.setdefault(key, [])
         grp.append((j, sc, text))
         if len(grp) >= chunk:

@@ -85,14 +85,15 @@ from schemas.controller_types import SECTION_KEYS
 from schemas.envelope import EnvelopeCampaign
 
 from harness.controllers.registry import anchored_ref
-from harness.scenario import Scenario, load_scenario, parse_scenario
+from harness.scenario import RUN_SECTIONS, Scenario, load_scenario, parse_scenario
 
 JSBSIM_ONLY = ("weight_delta_lbs", "cg_delta_in")
 #: The scenario sections a run's draws set (:meth:`Campaign._with_draws`: copied for each
 #: run); a job shares every other section with the jobs of its controller, plant and cell.
 #: They hold only per-run values of the flight (:data:`harness.runner.PER_RUN`) and
-#: sections not flown (``tests/test_campaign_lazy.py`` checks it).
-DRAWN_SECTIONS = ("name", "gusts", "wind", "glideslope", "initial", "jsbsim")
+#: sections not flown (``tests/test_campaign_lazy.py`` checks it), and are the sections a
+#: run is parsed in from its plan's first (:func:`harness.scenario.parse_run`).
+DRAWN_SECTIONS = RUN_SECTIONS
 
 
 def draw(d: dict, rng: np.random.Generator) -> float:
@@ -119,6 +120,96 @@ def dispersion_rng(campaign_seed: int, index: int, key: str) -> np.random.Genera
     """The generator dispersion ``key`` of run ``index`` is drawn from."""
     j = DISPERSION_KEYS.index(key)
     return np.random.default_rng(np.random.SeedSequence([campaign_seed, index, 1 + j]))
+
+
+# NumPy's SeedSequence (numpy/random/bit_generator.pyx) hashes its entropy words with these
+# constants; :func:`_seed_states` is that hash for many entropies at once.
+_M32 = 0xFFFFFFFF
+_INIT_A, _MULT_A, _INIT_B, _MULT_B = 0x43B0D7E5, 0x931E8875, 0x8B51F9DD, 0x58F38DED
+_MIX_L, _MIX_R = 0xCA01F9DD, 0x4973F715
+_PCG64_MULT = (2549297995355413924 << 64) + 4865540595714422341
+_M128 = (1 << 128) - 1
+
+
+def _uint32_words(n: int) -> list[int]:
+    """The entropy words SeedSequence makes of the integer ``n >= 0`` (least significant
+    first; 0 is one word)."""
+    words = [n & _M32]
+    while n > _M32:
+        n >>= 32
+        words.append(n & _M32)
+    return words
+
+
+def _seed_states(campaign_seed: int, indices: np.ndarray, tail: tuple[int, ...],
+                 n_uint64: int) -> list[np.ndarray]:
+    """``SeedSequence([campaign_seed, i, *tail]).generate_state(n_uint64, np.uint64)`` of
+    every ``i`` of ``indices`` (each below 2**32, one entropy word), word by word: one array
+    per uint64 of the state. The hash's constants are the same for every entropy (they
+    advance with the word position only), so each step is one array operation."""
+    n = len(indices)
+    cols = [np.full(n, w, np.uint32) for w in _uint32_words(campaign_seed)]
+    cols.append(indices.astype(np.uint32))
+    for t in tail:
+        cols += [np.full(n, w, np.uint32) for w in _uint32_words(t)]
+    h = _INIT_A
+    s16 = np.uint32(16)
+
+    def hashmix(v: np.ndarray) -> np.ndarray:
+        nonlocal h
+        v = v ^ np.uint32(h)
+        h = (h * _MULT_A) & _M32
+        v = v * np.uint32(h)
+        return v ^ (v >> s16)
+
+    def mix(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        r = np.uint32(_MIX_L) * x - np.uint32(_MIX_R) * y
+        return r ^ (r >> s16)
+
+    pool = [hashmix(cols[i] if i < len(cols) else np.zeros(n, np.uint32)) for i in range(4)]
+    for src in range(4):
+        for dst in range(4):
+            if src != dst:
+                pool[dst] = mix(pool[dst], hashmix(pool[src]))
+    for col in cols[4:]:
+        for dst in range(4):
+            pool[dst] = mix(pool[dst], hashmix(col))
+    h = _INIT_B
+    words = []
+    for k in range(2 * n_uint64):
+        v = pool[k % 4] ^ np.uint32(h)
+        h = (h * _MULT_B) & _M32
+        v = v * np.uint32(h)
+        words.append((v ^ (v >> s16)).astype(np.uint64))
+    return [words[2 * k] | (words[2 * k + 1] << np.uint64(32)) for k in range(n_uint64)]
+
+
+def gust_seeds(campaign_seed: int, n: int) -> np.ndarray:
+    """:func:`gust_seed_for` of runs ``0 .. n - 1`` (``n <= 2**32``), as uint64."""
+    return _seed_states(campaign_seed, np.arange(n), (), 1)[0] >> np.uint64(1)
+
+
+def dispersion_draws(campaign_seed: int, n: int, key: str, d: dict) -> np.ndarray:
+    """``draw(d, dispersion_rng(campaign_seed, i, key))`` of runs ``i = 0 .. n - 1``
+    (``n <= 2**32``), as float64.
+
+    The SeedSequence hash is vectorised (:func:`_seed_states`); each run's PCG64 state is
+    put into one generator, as ``PCG64(SeedSequence(...))`` seeds it (PCG's ``srandom``:
+    the increment from the last two words, the state stepped in around the first two), and
+    drawn from by :func:`draw` itself."""
+    w = _seed_states(campaign_seed, np.arange(n), (1 + DISPERSION_KEYS.index(key),), 4)
+    state0 = [(int(a) << 64) | int(b) for a, b in zip(w[0], w[1])]
+    seq = [(int(a) << 64) | int(b) for a, b in zip(w[2], w[3])]
+    bits = np.random.PCG64()
+    rng = np.random.Generator(bits)
+    out = np.empty(n, dtype=np.float64)
+    for i in range(n):
+        inc = ((seq[i] << 1) | 1) & _M128
+        state = (((inc + state0[i]) & _M128) * _PCG64_MULT + inc) & _M128
+        bits.state = {"bit_generator": "PCG64", "state": {"state": state, "inc": inc},
+                      "has_uint32": 0, "uinteger": 0}
+        out[i] = draw(d, rng)
+    return out
 
 
 @dataclass(frozen=True)
@@ -209,14 +300,10 @@ class Campaign:
         if not 0 <= index < n or self.dispersions is not self.resolved.get("dispersions"):
             return self._draw(index)
         if self._draws is None:
-            keys = [k for k in DISPERSION_KEYS if k in self.dispersions]
-            seeds = np.empty(n, dtype=np.uint64)
-            vals = {k: np.empty(n, dtype=np.float64) for k in keys}
-            for i in range(n):
-                seeds[i], d = self._draw(i)
-                for k in keys:
-                    vals[k][i] = d[k]
-            self._draws = (seeds, vals)
+            seed = self.resolved["seed"]
+            self._draws = (gust_seeds(seed, n), {
+                k: dispersion_draws(seed, n, k, self.dispersions[k])
+                for k in DISPERSION_KEYS if k in self.dispersions})
         seeds, vals = self._draws
         return int(seeds[index]), {k: float(a[index]) for k, a in vals.items()}
 
