@@ -33,9 +33,8 @@ from typing import Any, Callable, Iterable, Iterator
 from linear_model.validation import InputError
 from linear_model.atomic import write_atomic
 
-from harness.scenario import (Scenario, canonical_json, load_scenario, parse_run,
-                              parse_scenario, scenario_hash)
-from harness.campaign.records import Store
+from harness.scenario import Scenario, load_scenario, parse_run, parse_scenario, scenario_hash
+from harness.campaign.records import Store, compact_json
 from harness.campaign.spec import DRAWN_SECTIONS, Campaign, Job
 
 #: Test hook: comma-separated run ids whose worker raises (to test crash recording).
@@ -58,7 +57,7 @@ class Record(dict):
 def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
     """The fields every run record starts with (an envelope's job adds its cell).
 
-    ``scenario_text``: the job's scenario as canonical JSON (:func:`canonical_json`), when
+    ``scenario_text``: the job's scenario as canonical JSON (:func:`harness.scenario.canonical_json`), when
     the caller has it: its sha256 is the scenario hash."""
     rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
                                                 "gust_seed", "dispersions")}
@@ -68,6 +67,10 @@ def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
     rec["scenario_hash"] = scenario_hash(job["scenario"], text=scenario_text)
     rec["scenario"] = job["scenario"]
     return rec
+
+
+#: :func:`harness.scenario.canonical_json` (one C encoder for every call)
+_canonical = compact_json()
 
 
 class _Plan:
@@ -81,16 +84,21 @@ class _Plan:
         self.raw = raw  # held, so the identities that name the plan are not reused
         self.template = template
         self.group = (batch_key(template.resolved), str(template.aircraft.path))
-        # (key's JSON and ":", the value's JSON or None for a drawn section), in key order:
-        # the canonical JSON of a mapping is its items' in sorted key order, so a run's text
-        # is these with its drawn sections' JSON put in
-        self._items = [(canonical_json(k) + ":", None if k in DRAWN_SECTIONS else
-                        canonical_json(v), k) for k, v in sorted(raw.items())]
+        # The canonical JSON of a mapping is its items' in sorted key order: a run's text is
+        # the shared sections' items, made once, and its drawn sections' between them, each
+        # stretch of consecutive drawn keys encoded as one mapping (its items without the
+        # braces): (items' JSON, None) or (None, drawn keys), in key order.
+        self._parts: list[tuple[str | None, tuple[str, ...] | None]] = []
+        for drawn, keys in itertools.groupby(sorted(raw), key=DRAWN_SECTIONS.__contains__):
+            keys = tuple(keys)
+            self._parts.append((None, keys) if drawn else
+                               (_canonical({k: raw[k] for k in keys})[1:-1], None))
 
     def text(self, raw: dict) -> str:
-        """``canonical_json(raw)`` of a job of this plan."""
-        return "{" + ",".join(head + (canonical_json(raw[k]) if fixed is None else fixed)
-                              for head, fixed, k in self._items) + "}"
+        """:func:`harness.scenario.canonical_json` of ``raw``, a job of this plan."""
+        return "{" + ",".join(fixed if keys is None else
+                              _canonical({k: raw[k] for k in keys})[1:-1]
+                              for fixed, keys in self._parts) + "}"
 
 
 class _Plans:
@@ -357,6 +365,10 @@ class _Stopped(BaseException):
     stopped (an interrupt, or the other executor failing)."""
 
 
+#: New objects between collections of the youngest generation while a campaign flies.
+GC_YOUNG_OBJECTS = 50_000
+
+
 def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                  scheduler: str | None = None, batch: bool = True, quiet: bool = False,
                  progress: bool | None = None,
@@ -380,11 +392,18 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     # cycle collector must find while the campaign flies: frozen, its full collections walk
     # only what the campaign makes (they took 1.1 s of a 3 x 10,000 linear campaign,
     # measured); unfrozen at the end, so a caller's own garbage is collected as before.
+    # The youngest generation is collected every 50,000 new objects instead of 700: the
+    # campaign's jobs and records are dicts without cycles (the 848 collections of a
+    # 3 x 10,000 linear campaign took 0.3 to 0.4 s and freed 57 objects; 44 collections
+    # now, 0.1 s, measured).
     gc.freeze()
+    threshold = gc.get_threshold()
+    gc.set_threshold(max(threshold[0], GC_YOUNG_OBJECTS), *threshold[1:])
     try:
         return _run_campaign(camp, out_dir, workers=workers, scheduler=scheduler, batch=batch,
                              quiet=quiet, progress=progress, finish=finish)
     finally:
+        gc.set_threshold(*threshold)
         gc.unfreeze()
 
 

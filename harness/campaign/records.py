@@ -29,8 +29,9 @@ from __future__ import annotations
 
 import json
 import os
+from json.encoder import c_make_encoder, encode_basestring_ascii
 from pathlib import Path
-from typing import Callable, Iterator
+from typing import Any, Callable, Iterator
 
 from linear_model.atomic import write_atomic
 from linear_model.validation import InputError
@@ -48,9 +49,20 @@ def _columns(rec: dict) -> tuple:
     return tuple(rec.get(c) for c in _COLUMNS)
 
 
+def compact_json(default: Callable[[Any], Any] | None = None) -> Callable[[Any], str]:
+    """``json.JSONEncoder(sort_keys=True, separators=(",", ":"), default=default).encode``
+    of a mapping: the C encoder that method makes on each call, made once (its set-up was a
+    third of the time of encoding a run's wind section, measured). Without the check for
+    circular references, which records and scenarios do not have (a mapping that did would
+    end in RecursionError)."""
+    enc = c_make_encoder(None, default, encode_basestring_ascii, None, ":", ",", True, False,
+                         True)
+    return lambda obj: "".join(enc(obj, 0))
+
+
 #: The one encoder of record text (what ``json.dumps(obj, sort_keys=True,
-#: separators=(",", ":"), default=float)`` makes, without a new encoder each call).
-_dumps = json.JSONEncoder(sort_keys=True, separators=(",", ":"), default=float).encode
+#: separators=(",", ":"), default=float)`` makes).
+_dumps = compact_json(default=float)
 
 
 def record_text(rec: dict, scenario_text: str | None = None) -> str:

@@ -111,23 +111,39 @@ class SummaryTable:
         return len(self._run_ids)
 
     def add_record(self, rec: dict) -> None:
-        """Add the row of the run record ``rec`` (as written, or as read back)."""
-        self.add(summary_row(rec, self.criteria))
+        """Add the row of the run record ``rec`` (as written, or as read back): what
+        ``add(summary_row(rec, criteria))`` adds, without making the row."""
+        disp, td = rec["dispersions"], rec.get("touchdown") or {}
+        crit = rec.get("criteria") or {}
+        self._append(rec["run_id"], rec["index"], rec["gust_seed"],
+                     [disp.get(k) for k in DISPERSION_KEYS] + [td.get(m) for m in STAT_METRICS],
+                     [crit.get(c, {}).get("pass", False) for c in self.criteria],
+                     (rec["controller"], rec["plant"], rec["outcome"], rec.get("reason", "")))
 
     def add(self, row: dict) -> None:
         """Add one summary row (its values as :func:`as_json_value` gives them; a column it
         lacks is ``None``)."""
+        self._append(row.get("run_id"), row.get("index"), row.get("gust_seed"),
+                     [row.get(c) for c in _FLOAT], [row.get(c) for c in self._bools],
+                     [row.get(c) for c in self._texts])
+
+    def _append(self, run_id, index, gust_seed, floats: list, passes: list, texts) -> None:
+        """Add a row: ``floats`` in :data:`_FLOAT` order, ``passes`` (true or false) in
+        criteria order, ``texts`` in the text columns' (controller, plant, outcome, reason)."""
         n = len(self._run_ids)
-        self._run_ids.append(row.get("run_id"))
-        v = as_json_value(row.get("index"))
+        self._run_ids.append(run_id)
+        v = index
+        if type(v) is not int:
+            v = as_json_value(v)
         if type(v) is int:
             self._ints["index"].append(v)
         else:
             self._ints["index"].append(0)
             self._odd["index", n] = v
-        self._seeds.append(as_json_value(row.get("gust_seed")))
-        for c in _FLOAT:
-            v = as_json_value(row.get(c))
+        self._seeds.append(as_json_value(gust_seed))
+        for c, v in zip(_FLOAT, floats):  # a float, int or text is its own as_json_value
+            if type(v) is not float:
+                v = as_json_value(v)
             if type(v) is float:
                 self._floats[c].append(v)
                 self._none[c].append(0)
@@ -136,14 +152,15 @@ class SummaryTable:
                 self._none[c].append(1 if v is None else 2)
                 if v is not None:
                     self._odd[c, n] = v
-        for c, col in self._bools.items():
-            col.append(1 if row.get(c) else 0)
-        for c, (codes, index, values) in self._texts.items():
-            v = as_json_value(row.get(c))
-            k = index.get(v) if type(v) is str else None
+        for col, v in zip(self._bools.values(), passes):
+            col.append(1 if v else 0)
+        for (c, (codes, index_of, values)), v in zip(self._texts.items(), texts):
+            if type(v) is not str:
+                v = as_json_value(v)
+            k = index_of.get(v) if type(v) is str else None
             if k is None:
                 if type(v) is str:
-                    k = index[v] = len(values)
+                    k = index_of[v] = len(values)
                     values.append(v)
                 else:
                     k = -1
@@ -205,17 +222,31 @@ class SummaryTable:
         write_atomic(path, write)
 
 
-def _cell(v) -> str:
+def _text_cell(s: str) -> str:
+    if "," in s or '"' in s or "\n" in s:
+        return '"' + s.replace('"', '""') + '"'
+    return s
+
+
+#: A cell's text by the exact type of its value (one look-up instead of a chain of
+#: isinstance; a csv of 3 x 10,000 runs is 750,000 cells): what :func:`_other_cell` gives.
+_CELLS = {type(None): lambda v: "", bool: lambda v: "true" if v else "false",
+          float: float.__repr__, int: int.__repr__, str: _text_cell}
+
+
+def _other_cell(v) -> str:
     if v is None:
         return ""
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, float):
         return repr(v)
-    s = str(v)
-    if any(ch in s for ch in ',"\n'):
-        s = '"' + s.replace('"', '""') + '"'
-    return s
+    return _text_cell(str(v))
+
+
+def _cell(v) -> str:
+    f = _CELLS.get(type(v))
+    return _other_cell(v) if f is None else f(v)
 
 
 def summary_csv(rows: list[dict], columns: list[str]) -> str:
