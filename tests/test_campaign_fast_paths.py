@@ -6,12 +6,15 @@
   :func:`parse_scenario` of its mapping (the same resolved dict, key order and types too), or
   the same refusal;
 * the plan's scenario text (:class:`harness.campaign.execute._Plans`) is the mapping's
-  :func:`canonical_json`.
+  :func:`canonical_json`, and :func:`compact_json` is ``json.dumps``;
+* a summary row added from its record (:meth:`SummaryTable.add_record`) is
+  :func:`summary_row`'s, and a CSV cell made by its value's type the generic cell.
 """
 
 import copy
 import json
 
+import numpy as np
 import pytest
 
 from _campaign_util import write_campaign
@@ -137,3 +140,48 @@ def test_plan_text_and_scenario_are_the_per_job_ones(tmp_path):
             assert text == canonical_json(j["scenario"])
             _same(sc, parse_scenario(j["scenario"], file=j["scenario_file"],
                                      base_dir=Path(j["base_dir"])))
+
+
+def test_summary_row_of_a_record_is_the_row_added(tmp_path):
+    """:meth:`SummaryTable.add_record` adds what ``add(summary_row(rec))`` adds, for records
+    as flown (NumPy numbers, a crash without touchdown) and as read back."""
+    from harness.campaign.execute import run_campaign
+    from harness.campaign.records import Store
+    from harness.campaign.stats import SummaryTable, summary_row
+
+    camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=8))
+    run_campaign(camp, tmp_path / "out", workers=0, quiet=True)
+    recs = Store(tmp_path / "out").records()
+    crashed = dict(recs[0], run_id="000099-pid-linear", outcome="crashed", touchdown=None,
+                   criteria={}, reason="RuntimeError: x, \"y\"\n")
+    odd = dict(recs[1], run_id="000098-pid-linear", index=np.int64(98),
+               dispersions={k: np.float64(v) for k, v in recs[1]["dispersions"].items()},
+               touchdown={k: np.float32(v) for k, v in recs[1]["touchdown"].items()})
+    crit = list(camp.base.criteria)
+    fast, slow = SummaryTable(crit), SummaryTable(crit)
+    for r in recs + [crashed, odd]:
+        fast.add_record(r)
+        slow.add(summary_row(r, crit))
+    assert fast.csv() == slow.csv()
+    assert [json.dumps(r) for r in fast.rows()] == [json.dumps(r) for r in slow.rows()]
+
+
+def test_csv_cells_are_the_generic_cells():
+    from harness.campaign.stats import _cell, _other_cell
+
+    for v in [None, True, False, 0, -3, 2**63, 1.5, -0.0, float("nan"), float("inf"), "a",
+              "a,b", 'say "x"', "two\nlines", np.float64(2.5), np.int64(4), np.bool_(True),
+              np.float32(0.1), [1, 2], {"a": 1}]:
+        assert _cell(v) == _other_cell(v), v
+
+
+def test_compact_json_is_json_dumps():
+    from harness.campaign.records import compact_json
+
+    obj = {"b": [1, 2.5, None, True, "é\n\"q\""], "a": {"z": -0.0, "y": float("nan"),
+                                                       "x": 1e-7, "w": 2**70},
+           "c": np.float64(0.1), "d": np.float32(0.1), "e": (1, 2), "": {}}
+    assert compact_json(default=float)(obj) == json.dumps(obj, sort_keys=True,
+                                                          separators=(",", ":"), default=float)
+    plain = {k: v for k, v in obj.items() if k not in ("d",)}
+    assert compact_json()(plain) == canonical_json(plain)
