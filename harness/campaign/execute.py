@@ -33,8 +33,8 @@ from typing import Any, Callable, Iterable, Iterator
 from linear_model.validation import InputError
 from linear_model.atomic import write_atomic
 
-from harness.scenario import canonical_json, load_scenario, parse_scenario, scenario_hash
-from harness.campaign.records import Store
+from harness.scenario import Scenario, load_scenario, parse_run, parse_scenario, scenario_hash
+from harness.campaign.records import Store, compact_json
 from harness.campaign.spec import DRAWN_SECTIONS, Campaign, Job
 
 #: Test hook: comma-separated run ids whose worker raises (to test crash recording).
@@ -57,7 +57,7 @@ class Record(dict):
 def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
     """The fields every run record starts with (an envelope's job adds its cell).
 
-    ``scenario_text``: the job's scenario as canonical JSON (:func:`canonical_json`), when
+    ``scenario_text``: the job's scenario as canonical JSON (:func:`harness.scenario.canonical_json`), when
     the caller has it: its sha256 is the scenario hash."""
     rec: dict[str, Any] = {k: job[k] for k in ("run_id", "index", "controller", "plant",
                                                 "gust_seed", "dispersions")}
@@ -69,32 +69,65 @@ def record_head(job: dict, scenario_text: str | None = None) -> dict[str, Any]:
     return rec
 
 
+#: :func:`harness.scenario.canonical_json` (one C encoder for every call)
+_canonical = compact_json()
+
+
+class _Plan:
+    """What the jobs of one plan (a controller on a plant in a cell) share: the scenario of
+    its first job, parsed in full (the others are parsed from it: :func:`parse_run`), its
+    group key (batch key and aircraft) and the canonical JSON of its shared sections."""
+
+    def __init__(self, raw: dict, template: Scenario):
+        from harness.runner import batch_key
+
+        self.raw = raw  # held, so the identities that name the plan are not reused
+        self.template = template
+        self.group = (batch_key(template.resolved), str(template.aircraft.path))
+        # The canonical JSON of a mapping is its items' in sorted key order: a run's text is
+        # the shared sections' items, made once, and its drawn sections' between them, each
+        # stretch of consecutive drawn keys encoded as one mapping (its items without the
+        # braces): (items' JSON, None) or (None, drawn keys), in key order.
+        self._parts: list[tuple[str | None, tuple[str, ...] | None]] = []
+        for drawn, keys in itertools.groupby(sorted(raw), key=DRAWN_SECTIONS.__contains__):
+            keys = tuple(keys)
+            self._parts.append((None, keys) if drawn else
+                               (_canonical({k: raw[k] for k in keys})[1:-1], None))
+
+    def text(self, raw: dict) -> str:
+        """:func:`harness.scenario.canonical_json` of ``raw``, a job of this plan."""
+        return "{" + ",".join(fixed if keys is None else
+                              _canonical({k: raw[k] for k in keys})[1:-1]
+                              for fixed, keys in self._parts) + "}"
+
+
 class _Plans:
-    """What the jobs of one plan (a controller on a plant in a cell) share: the batch key.
+    """The plans of the jobs flown (:class:`_Plan`).
 
     :meth:`Campaign.iter_jobs` gives the jobs of a plan the same section objects, except
     those their draws set (:data:`harness.campaign.spec.DRAWN_SECTIONS`), which hold only
     per-run values of the flight (:data:`harness.runner.PER_RUN`) and sections not flown:
-    the jobs of a plan have one batch key. A plan is known by the identity of the shared
-    objects (held here, so an identity is not reused) and is made on its second job.
+    the jobs of a plan have one batch key and are parsed from its first. A plan is known by
+    the identity of the shared objects (and the job's file and anchor).
     """
 
     def __init__(self):
-        self._seen: dict[tuple, dict] = {}
-        self._plans: dict[tuple, dict] = {}
+        self._plans: dict[tuple, _Plan] = {}
 
-    def of(self, raw: dict) -> dict | None:
-        key = tuple([id(v) for k, v in raw.items() if k not in DRAWN_SECTIONS])
+    def parse(self, job: dict) -> tuple[Scenario, tuple, str]:
+        """The job's parsed scenario, its group key and its scenario's canonical JSON."""
+        raw = job["scenario"]
+        key = (job["scenario_file"], job["base_dir"],
+               *[id(v) for k, v in raw.items() if k not in DRAWN_SECTIONS])
         plan = self._plans.get(key)
         if plan is None:
-            first = self._seen.pop(key, None)
-            if first is None:
-                if len(self._seen) >= 64:  # jobs that share nothing (not from a plan)
-                    self._seen.clear()
-                self._seen[key] = raw
-                return None
-            plan = self._plans[key] = {"raw": first, "batch_key": None}
-        return plan
+            sc = parse_scenario(raw, file=job["scenario_file"], base_dir=Path(job["base_dir"]))
+            if len(self._plans) >= 64:  # jobs that share nothing (not from a plan)
+                self._plans.clear()
+            plan = self._plans[key] = _Plan(raw, sc)
+        else:
+            sc = parse_run(plan.template, raw)
+        return sc, plan.group, plan.text(raw)
 
 
 def execute_job(job: dict) -> dict:
@@ -146,7 +179,7 @@ def run_linear_batches(jobs: Iterable[dict], on_record: "OnRecord",
     A job that cannot be parsed, or a batch that raises, falls back to :func:`execute_job`
     per job, which records the crash.
     """
-    from harness.runner import batch_key, run_batch
+    from harness.runner import run_batch
 
     groups: dict[tuple, list] = {}
     plans = _Plans()
@@ -165,22 +198,13 @@ def run_linear_batches(jobs: Iterable[dict], on_record: "OnRecord",
             on_record(rec)
 
     for j in jobs:
-        raw = j["scenario"]
         try:
             if j["run_id"] in crash:
                 raise RuntimeError("injected crash")
-            plan = plans.of(raw)
-            sc = parse_scenario(raw, file=j["scenario_file"], base_dir=Path(j["base_dir"]))
+            sc, key, text = plans.parse(j)  # the text is hashed, and the record holds it
         except Exception:  # noqa: BLE001 - recorded by the per-run path
             on_record(execute_job(j))
             continue
-        if plan is None:
-            key = (batch_key(sc.resolved), str(sc.aircraft.path))
-        else:
-            if plan["batch_key"] is None:
-                plan["batch_key"] = (batch_key(sc.resolved), str(sc.aircraft.path))
-            key = plan["batch_key"]
-        text = canonical_json(raw)  # hashed, and the record's text holds it
         grp = groups.setdefault(key, [])
         grp.append((j, sc, text))
         if len(grp) >= chunk:
@@ -341,6 +365,10 @@ class _Stopped(BaseException):
     stopped (an interrupt, or the other executor failing)."""
 
 
+#: New objects between collections of the youngest generation while a campaign flies.
+GC_YOUNG_OBJECTS = 50_000
+
+
 def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
                  scheduler: str | None = None, batch: bool = True, quiet: bool = False,
                  progress: bool | None = None,
@@ -364,11 +392,18 @@ def run_campaign(camp: Campaign, out_dir: Path, *, workers: int | None = None,
     # cycle collector must find while the campaign flies: frozen, its full collections walk
     # only what the campaign makes (they took 1.1 s of a 3 x 10,000 linear campaign,
     # measured); unfrozen at the end, so a caller's own garbage is collected as before.
+    # The youngest generation is collected every 50,000 new objects instead of 700: the
+    # campaign's jobs and records are dicts without cycles (the 848 collections of a
+    # 3 x 10,000 linear campaign took 0.3 to 0.4 s and freed 57 objects; 44 collections
+    # now, 0.1 s, measured).
     gc.freeze()
+    threshold = gc.get_threshold()
+    gc.set_threshold(max(threshold[0], GC_YOUNG_OBJECTS), *threshold[1:])
     try:
         return _run_campaign(camp, out_dir, workers=workers, scheduler=scheduler, batch=batch,
                              quiet=quiet, progress=progress, finish=finish)
     finally:
+        gc.set_threshold(*threshold)
         gc.unfreeze()
 
 
