@@ -16,10 +16,19 @@ mathematics is :meth:`.networks.MLP.forward` and its derivatives,
 .. math:: \delta_L = W_o^T \bar y,\quad
           \bar a_k = \delta_k \odot (1 - h_k^2),\quad \delta_{k-1} = W_k^T \bar a_k,
 
-with ``dL/dW_k = sum_i abar_k h_{k-1}^T``; only the order of the float32 operations differs
-from the module's, so the trained weights are not bit-identical to the reference engine's
-(``tests/test_dhp_fused.py`` checks the values against autograd on the module). The networks
-flown are the :class:`.networks.MLP` modules themselves; nothing here is used in flight.
+with ``dL/dW_k = sum_i abar_k h_{k-1}^T``.
+
+Each hidden layer is carried as ``s_k = sigmoid(2 a_k)``, so ``h_k = 2 s_k - 1`` and
+``1 - h_k^2 = 4 s_k (1 - s_k)``: torch's float32 ``tanh`` kernel takes about three times as
+long as its ``sigmoid`` (benchmarks/bench_dhp.py --profile), and the affine map from ``s`` to
+``h`` folds into the next layer's weights (``W h + b = 2 W s + (b - W 1)``), so a layer is one
+product and one ``sigmoid``. A chunk's inputs are one block ``[s_1; 1; ...; s_L; 1; x]``
+(:class:`Columns`): every product, bias included, is one matrix times a run of its rows, and
+every gradient sum one product with such a run. Only the order and grouping of the float32
+operations differ from the module's, so the trained weights are not bit-identical to the
+reference engine's (``tests/test_dhp_fused.py`` checks the values against autograd on the
+module). The networks flown are the :class:`.networks.MLP` modules themselves; nothing here is
+used in flight.
 """
 
 from __future__ import annotations
@@ -31,9 +40,9 @@ import torch
 
 from .networks import MLP
 
-#: Columns per chunk: a 5-input, 2-unit network's chunk (inputs, activations, gradients) is a
-#: few hundred kilobytes, inside the core's cache (measured by benchmarks/bench_dhp.py
-#: --profile; 16k..64k differ by a few per cent).
+#: Columns per chunk: a critic chunk's block, targets and residuals (about 40 float32 rows)
+#: stay within the core's share of the cache, and the products, whose cost per call is about
+#: 10 us beside their cost per column, are long enough (benchmarks/bench_dhp.py --profile).
 CHUNK = 32768
 
 
@@ -42,161 +51,370 @@ def _pool(workers: int) -> ThreadPoolExecutor:
     return ThreadPoolExecutor(workers, thread_name_prefix="dhp-fused")
 
 
-def _weights(net: MLP):
-    layers = [(lin.weight.detach(), lin.bias.detach()[:, None]) for lin in net.layers]
-    out = (net.out.weight.detach(), net.out.bias.detach()[:, None])
-    skip = net.skip.weight.detach() if net.skip is not None else None
-    return layers, out, skip
+def _spans(N: int, chunk: int) -> list[tuple[int, int]]:
+    return [(s, min(s + chunk, N)) for s in range(0, N, chunk)]
 
 
-def _tanh_(a: torch.Tensor) -> torch.Tensor:
-    """``tanh`` of ``a`` in place, as ``2 sigmoid(2 a) - 1``: torch's float32 ``tanh`` kernel
-    takes about five times as long as its ``sigmoid`` here (benchmarks/bench_dhp.py --profile).
-    The absolute error stays within a few float32 steps of 1 (about 1e-7)."""
-    return a.mul_(2.0).sigmoid_().mul_(2.0).sub_(1.0)
+def run(fn, n_items: int, workers: int) -> list:
+    """``fn(indices)`` on ``workers`` interleaved shares of ``range(n_items)`` (torch releases
+    the GIL inside each operation, so the shares run on the cores side by side)."""
+    if workers <= 1 or n_items <= 1:
+        return [fn(range(n_items))]
+    return list(_pool(workers).map(lambda w: fn(range(w, n_items, workers)), range(workers)))
 
 
-def _hidden(layers, x):
-    hs = [x]
-    for w, b in layers:
-        hs.append(_tanh_(torch.addmm(b, w, hs[-1])))
-    return hs
+class Layout:
+    """Row ranges of the block ``[s_1; 1; ...; s_L; 1; x; t]`` of a network with inputs
+    ``n_in``, hidden widths ``hidden`` and ``targets`` rows of fit targets ``t`` (a lone ``1``
+    row before ``x`` without hidden layers)."""
+
+    def __init__(self, n_in: int, hidden, targets: int = 0):
+        hidden = list(hidden)
+        self.s, self.one, r = [], [], 0
+        for w in hidden:
+            self.s.append(slice(r, r + w))
+            self.one.append(r + w)
+            r += w + 1
+        if not hidden:
+            self.one.append(0)
+            r = 1
+        self.x = slice(r, r + n_in)
+        self.t = slice(r + n_in, r + n_in + targets)
+        self.rows = self.t.stop
+        #: the input run of each hidden layer: [1; x], then [s_{k-1}; 1]
+        self.inp = ([slice(r - 1, self.x.stop)] + [slice(s.start, s.stop + 1)
+                                                    for s in self.s[:-1]] if hidden else [])
+        #: the output layer's input run, with x whether or not the network has the skip
+        self.out = slice(self.s[-1].start if hidden else 0, self.x.stop)
+        self.out_t = slice(self.out.start, self.rows)  # the same with the targets
 
 
-def forward(net: MLP, X: torch.Tensor, *, chunk: int = CHUNK) -> torch.Tensor:
-    """The network's outputs ``(n_out, N)`` at the columns of ``X`` ``(n_in, N)``."""
-    layers, (wo, bo), ws = _weights(net)
-    out = torch.empty(wo.shape[0], X.shape[1])
-    for s in range(0, X.shape[1], chunk):
-        x = X[:, s:s + chunk]
-        y = torch.addmm(bo, wo, _hidden(layers, x)[-1], out=out[:, s:s + chunk])
-        if ws is not None:
-            y.addmm_(ws, x)
+class Columns:
+    """``X`` ``(n_in, N)`` chunk by chunk in the block layout of one network shape
+    (:class:`Layout`): the ``1`` and ``x`` rows are written once, the ``s`` rows are scratch
+    that each evaluation overwrites, the ``targets`` rows are the current fit's
+    (:class:`LeastSquares`). One instance serves every fit and target on the same data with
+    networks of those hidden widths, one evaluation at a time."""
+
+    def __init__(self, X: torch.Tensor, hidden, *, targets: int = 0, chunk: int = CHUNK):
+        self.layout = Layout(X.shape[0], hidden, targets)
+        self.hidden, self.n_in, self.N = list(hidden), X.shape[0], X.shape[1]
+        self.targets = targets
+        self.spans = _spans(self.N, chunk)
+        self.blocks = []
+        lay = self.layout
+        for s, e in self.spans:
+            b = torch.empty(lay.rows, e - s, dtype=X.dtype)
+            b[lay.one] = 1.0
+            self.blocks.append(b)
+        self.refill(X)
+
+    def refill(self, X: torch.Tensor) -> None:
+        """Take the ``x`` rows from ``X`` of the same shape (the blocks are reused, not made
+        anew: fresh memory costs a page fault per 4 kB on its first write)."""
+        for b, (s, e) in zip(self.blocks, self.spans):
+            b[self.layout.x] = X[:, s:e]
+
+
+class Weights:
+    """A network's weights in the ``s`` form of the module docstring, made once per evaluation.
+
+    ``fwd[k]`` maps the input run of hidden layer ``k`` to ``2 a_k``, ``out`` the output run
+    (:attr:`Layout.out`) to ``y``; ``W4[k]`` is ``4 W_k``, so that ``s (1 - s)``, a quarter of
+    ``1 - h^2``, needs no extra pass (the factors 2 and 4 are exact in floating point).
+    """
+
+    def __init__(self, net: MLP):
+        W = [lin.weight.detach() for lin in net.layers]
+        b = [lin.bias.detach() for lin in net.layers]
+        wo, bo = net.out.weight.detach(), net.out.bias.detach()
+        ws = net.skip.weight.detach() if net.skip is not None else None
+        self.W, self.skip, self.L = W, ws, len(W)
+        self.W4 = [4.0 * w for w in W]
+        self.Wo = wo
+        if W:
+            self.fwd = [torch.cat([2.0 * b[0][:, None], 2.0 * W[0]], 1)]
+            self.fwd += [torch.cat([w4, (2.0 * (bb - w.sum(1)))[:, None]], 1)
+                         for w, w4, bb in zip(W[1:], self.W4[1:], b[1:])]
+            self.out = torch.cat([2.0 * wo, (bo - wo.sum(1))[:, None],
+                                  ws if ws is not None else wo.new_zeros(wo.shape[0], net.n_in)],
+                                 1)
+        else:
+            self.fwd = []
+            self.out = torch.cat([bo[:, None], wo + ws if ws is not None else wo], 1)
+
+
+def _view(buf: torch.Tensor, rows: int, c: int) -> torch.Tensor:
+    return buf[:rows * c].view(rows, c)
+
+
+def _q(s: torch.Tensor) -> torch.Tensor:
+    """``s (1 - s)``, a quarter of ``1 - h^2``."""
+    return torch.addcmul(s, s, s, value=-1.0)
+
+
+def hidden(w: Weights, lay: Layout, B: torch.Tensor) -> None:
+    """The ``s`` rows of block ``B`` from its ``x`` rows."""
+    for A, s, inp in zip(w.fwd, lay.s, lay.inp):
+        h = B[s]
+        torch.mm(A, B[inp], out=h)
+        h.sigmoid_()
+
+
+def outputs(w: Weights, lay: Layout, B: torch.Tensor, out=None) -> torch.Tensor:
+    """The network's outputs ``(n_out, c)`` at block ``B`` (after :func:`hidden`)."""
+    return torch.mm(w.out, B[lay.out], out=out)
+
+
+def tangent(w: Weights, lay: Layout, B: torch.Tensor, dx: torch.Tensor, out=None
+            ) -> torch.Tensor:
+    """``(dy/dx) dx`` per column of block ``B`` (after :func:`hidden`); ``dx`` ``(n_in, c)``,
+    or ``(n_in, 1)`` for one direction at every column."""
+    if not w.L:
+        dy = torch.mm(w.out[:, 1:], dx)
+        return dy if out is None else out.copy_(dy)
+    d = dx
+    for k in range(w.L):  # dh_k = (1 - h_k^2) W_k dh_{k-1}
+        d = _q(B[lay.s[k]]).mul_(torch.mm(w.W4[k], d))
+    dy = torch.mm(w.Wo, d, out=out)
+    return dy.add_(torch.mm(w.skip, dx)) if w.skip is not None else dy
+
+
+def vjp(w: Weights, lay: Layout, B: torch.Tensor, ybar: torch.Tensor, out=None
+        ) -> torch.Tensor:
+    """``(dy/dx)^T ybar`` per column of block ``B`` (after :func:`hidden`), ``(n_in, c)``."""
+    if not w.L:
+        return torch.mm(w.out[:, 1:].t(), ybar, out=out)
+    d = torch.mm(4.0 * w.Wo.t(), ybar)  # 4 delta_L
+    for k in range(w.L - 1, -1, -1):
+        d.mul_(_q(B[lay.s[k]]))  # abar_k
+        d = torch.mm(w.W4[k].t() if k else w.W[0].t(), d, out=None if k else out)
+    return d.addmm_(w.skip.t(), ybar) if w.skip is not None else d
+
+
+def scratch(lay: Layout, c: int, dtype=None) -> torch.Tensor:
+    """Storage for one block of up to ``c`` columns (:func:`block`)."""
+    return torch.empty(lay.rows * c, dtype=dtype)
+
+
+def block(buf: torch.Tensor, lay: Layout, c: int) -> torch.Tensor:
+    """A block of ``c`` columns on ``buf`` (:func:`scratch`), its ``1`` rows written."""
+    B = _view(buf, lay.rows, c)
+    B[lay.one] = 1.0
+    return B
+
+
+def _each_chunk(net: MLP, X, workers: int, chunk: int, body) -> None:
+    """``body(w, lay, B, s, e)`` on every chunk of columns ``s:e`` after its forward pass,
+    ``B`` the chunk's block (threads over chunks). ``X`` is :class:`Columns`, or
+    ``(n_in, N)``, whose chunks are copied into a block per worker."""
+    w = Weights(net)
+    if isinstance(X, Columns):
+        lay, spans = X.layout, X.spans
+    else:
+        lay, spans = Layout(X.shape[0], net.hidden), _spans(X.shape[1], chunk)
+
+    def share(idx):
+        buf = None
+        for k in idx:
+            s, e = spans[k]
+            if isinstance(X, Columns):
+                B = X.blocks[k]
+            else:
+                buf = scratch(lay, spans[0][1] - spans[0][0], X.dtype) if buf is None else buf
+                B = block(buf, lay, e - s)
+                B[lay.x] = X[:, s:e]
+            hidden(w, lay, B)
+            body(w, lay, B, s, e)
+    run(share, len(spans), workers)
+
+
+def _n(X) -> int:
+    return X.N if isinstance(X, Columns) else X.shape[1]
+
+
+def forward(net: MLP, X, *, chunk: int = CHUNK, workers: int = 1) -> torch.Tensor:
+    """The network's outputs ``(n_out, N)`` at the columns of ``X`` (``(n_in, N)`` or
+    :class:`Columns`)."""
+    out = torch.empty(net.n_out, _n(X))
+    _each_chunk(net, X, workers, chunk,
+                lambda w, lay, B, s, e: outputs(w, lay, B, out=out[:, s:e]))
     return out
 
 
-def forward_tangent(net: MLP, X: torch.Tensor, dX: torch.Tensor, *, chunk: int = CHUNK
+def forward_tangent(net: MLP, X, dX: torch.Tensor, *, chunk: int = CHUNK, workers: int = 1
                     ) -> tuple[torch.Tensor, torch.Tensor]:
     """Outputs ``y`` and their directional derivatives ``(dy/dx) dX`` (forward mode), both
-    ``(n_out, N)``."""
-    layers, (wo, bo), ws = _weights(net)
-    n_out, N = wo.shape[0], X.shape[1]
-    Y, dY = torch.empty(n_out, N), torch.empty(n_out, N)
-    for s in range(0, N, chunk):
-        x, dx = X[:, s:s + chunk], dX[:, s:s + chunk]
-        h, dh = x, dx
-        for w, b in layers:
-            h = _tanh_(torch.addmm(b, w, h))
-            dh = (w @ dh).mul_(1.0 - h * h)
-        y = torch.addmm(bo, wo, h, out=Y[:, s:s + chunk])
-        dy = torch.mm(wo, dh, out=dY[:, s:s + chunk])
-        if ws is not None:
-            y.addmm_(ws, x)
-            dy.addmm_(ws, dx)
+    ``(n_out, N)``; ``X`` ``(n_in, N)`` or :class:`Columns`, ``dX`` ``(n_in, N)``, or
+    ``(n_in, 1)`` for one direction at every column."""
+    N = _n(X)
+    Y, dY = torch.empty(net.n_out, N), torch.empty(net.n_out, N)
+
+    def body(w, lay, B, s, e):
+        outputs(w, lay, B, out=Y[:, s:e])
+        tangent(w, lay, B, dX if dX.shape[1] == 1 else dX[:, s:e], out=dY[:, s:e])
+    _each_chunk(net, X, workers, chunk, body)
     return Y, dY
 
 
-def input_vjp(net: MLP, X: torch.Tensor, ybar: torch.Tensor, *, chunk: int = CHUNK
+def input_vjp(net: MLP, X, ybar: torch.Tensor, *, chunk: int = CHUNK, workers: int = 1
               ) -> tuple[torch.Tensor, torch.Tensor]:
-    """Outputs ``y`` ``(n_out, N)`` and ``(dy/dx)^T ybar`` per column, ``(n_in, N)``."""
-    layers, (wo, bo), ws = _weights(net)
-    N = X.shape[1]
-    Y, Xbar = torch.empty(wo.shape[0], N), torch.empty(X.shape[0], N)
-    for s in range(0, N, chunk):
-        x, yb = X[:, s:s + chunk], ybar[:, s:s + chunk]
-        hs = _hidden(layers, x)
-        y = torch.addmm(bo, wo, hs[-1], out=Y[:, s:s + chunk])
-        d = wo.t() @ yb
-        for k in range(len(layers), 0, -1):
-            h = hs[k]
-            d.mul_(1.0 - h * h)
-            d = layers[k - 1][0].t() @ d
-        xb = Xbar[:, s:s + chunk]
-        xb.copy_(d)
-        if ws is not None:
-            y.addmm_(ws, x)
-            xb.addmm_(ws.t(), yb)
+    """Outputs ``y`` ``(n_out, N)`` and ``(dy/dx)^T ybar`` per column, ``(n_in, N)``; ``X``
+    ``(n_in, N)`` or :class:`Columns`."""
+    N = _n(X)
+    Y, Xbar = torch.empty(net.n_out, N), torch.empty(net.n_in, N)
+
+    def body(w, lay, B, s, e):
+        outputs(w, lay, B, out=Y[:, s:e])
+        vjp(w, lay, B, ybar[:, s:e], out=Xbar[:, s:e])
+    _each_chunk(net, X, workers, chunk, body)
     return Y, Xbar
 
 
 class LeastSquares:
     """``L = mean over the N x n_out entries of ((net(X) - T) * v)^2 + l2 ||W_o||^2`` and its
     gradient with respect to ``net.parameters()``, for the fits (``T`` ``(n_out, N)``, ``v``
-    per output).
+    per output, ``X`` ``(n_in, N)`` or :class:`Columns` with ``n_out`` target rows).
 
     :meth:`closure` writes the gradient into each parameter's ``.grad`` and returns ``L``, the
-    form :class:`torch.optim.LBFGS` calls.
+    form :class:`torch.optim.LBFGS` calls. ``v T`` is written into the blocks' target rows
+    once, so the weighted residual ``v (y - T)`` of a chunk is one product (``[V W_out, -V]``
+    times the block's output run and targets); each worker's views, scratch and gradient sums
+    are made once and kept across the closures.
     """
 
-    def __init__(self, net: MLP, X: torch.Tensor, T: torch.Tensor, v: torch.Tensor,
-                 l2: float, *, chunk: int = CHUNK, workers: int = 1):
-        self.net, self.X, self.T, self.l2, self.chunk = net, X, T, float(l2), chunk
-        self.workers = workers
-        self.v = v.reshape(-1, 1).to(X.dtype)
+    def __init__(self, net: MLP, X, T: torch.Tensor, v: torch.Tensor, l2: float, *,
+                 chunk: int = CHUNK, workers: int = 1):
+        n_out = T.shape[0]
+        self.net, self.l2, self.workers = net, float(l2), max(1, workers)
+        self.cols = X if isinstance(X, Columns) else Columns(X, net.hidden, targets=n_out,
+                                                             chunk=chunk)
+        if self.cols.targets != n_out:
+            raise ValueError(f"Columns with {self.cols.targets} target rows for {n_out} outputs")
+        self.N, self.n_out = self.cols.N, n_out
+        self.v = v.reshape(-1, 1).to(T.dtype)
         self.params = list(net.parameters())
         self.data_loss = float("nan")
+        lay, cols = self.cols.layout, self.cols
+        self._dtype = T.dtype
+        c = max(e - s for s, e in cols.spans)
+        widths = [s.stop - s.start for s in lay.s]
+        ins = [r.stop - r.start for r in lay.inp]
+        self._sums = []
+        self._plans = [[] for _ in range(self.workers)]
+        for i in range(self.workers):
+            r_buf = torch.empty(n_out * c)
+            d_buf = [torch.empty(wd * c) for wd in widths]
+            self._sums.append((torch.zeros(n_out, lay.out.stop - lay.out.start),
+                               [torch.zeros(wd, k) for wd, k in zip(widths, ins)]))
+            for k in range(i, len(cols.blocks), self.workers):
+                B = cols.blocks[k]
+                torch.mul(T[:, slice(*cols.spans[k])], self.v, out=B[lay.t])
+                cc = B.shape[1]
+                self._plans[i].append((
+                    B[lay.t], B[lay.out], B[lay.out].t(), _view(r_buf, n_out, cc),
+                    [(B[s], B[inp], B[inp].t(), _view(d, wd, cc))
+                     for s, inp, d, wd in zip(lay.s, lay.inp, d_buf, widths)]))
 
-    def _chunks(self, starts, grad):
-        """The loss sum and gradient sums over the chunks starting at ``starts``."""
-        layers, (wo, bo), ws = self._w
-        L = len(layers)
-        # per-chunk products accumulate in place (float32, as the reference engine sums)
-        grads = [torch.zeros_like(p) for p in self.params]
-        g_layers = [(grads[2 * k], grads[2 * k + 1]) for k in range(L)]
-        g_wo, g_bo = grads[2 * L], grads[2 * L + 1]
-        g_ws = grads[2 * L + 2] if ws is not None else None
+    def _share(self, i, grad):
+        """Loss sum over worker ``i``'s chunks; with ``grad``, their gradient sums."""
+        w, A_res, back = self._w, self._A_res, self._back
+        g_out, g_hid = self._sums[i]
+        one_out = self.n_out == 1
         total = 0.0
-        for s in starts:
-            x, t = self.X[:, s:s + self.chunk], self.T[:, s:s + self.chunk]
-            hs = _hidden(layers, x)
-            r = torch.addmm(bo, wo, hs[-1])
-            if ws is not None:
-                r.addmm_(ws, x)
-            r.sub_(t).mul_(self.v)
+        for vt, run, run_T, r, layers in self._plans[i]:
+            for A, (s, inp, _, _) in zip(w.fwd, layers):
+                torch.mm(A, inp, out=s)
+                s.sigmoid_()
+            torch.addmm(vt, A_res, run, beta=-1.0, out=r)  # v (y - t)
             flat = r.view(-1)
             total += float(flat.dot(flat))
             if not grad:
                 continue
-            r.mul_(self.v)  # dL/dy up to the factor 2 / (N n_out)
-            g_bo.add_(r.sum(1))
-            g_wo.addmm_(r, hs[-1].t())
-            if ws is not None:
-                g_ws.addmm_(r, x.t())
-            d = wo.t() @ r
-            for k in range(L, 0, -1):
-                h = hs[k]
-                d.mul_(1.0 - h * h)
-                gw, gb = g_layers[k - 1]
-                gw.addmm_(d, hs[k - 1].t())
-                gb.add_(d.sum(1))
-                if k > 1:
-                    d = layers[k - 1][0].t() @ d
-        return total, grads
+            g_out.addmm_(r, run_T)
+            if not w.L:
+                continue
+            s, _, _, d = layers[-1]
+            if one_out:  # W_o^T r is an outer product: its row factor waits in back[-1]
+                torch.mul(s, r, out=d)
+                d.addcmul_(d, s, value=-1.0)
+            else:
+                torch.mm(back[-1], r, out=d)
+                d.mul_(_q(s))
+            for j in range(w.L - 1, -1, -1):
+                _, _, inp_T, d = layers[j]
+                g_hid[j].addmm_(d, inp_T)
+                if j:
+                    s_prev, _, _, d_prev = layers[j - 1]
+                    torch.mm(back[j - 1], d, out=d_prev)
+                    d_prev.mul_(_q(s_prev))
+        return total
 
     def evaluate(self, *, grad: bool = True) -> float:
         """The data term of ``L`` (also kept in ``data_loss``); with ``grad``, set ``.grad``."""
-        self._w = _weights(self.net)
-        n_out, N = self._w[1][0].shape[0], self.X.shape[1]
-        starts = range(0, N, self.chunk)
-        if self.workers > 1 and len(starts) > 1:
-            parts = list(_pool(self.workers).map(
-                lambda k: self._chunks(starts[k::self.workers], grad), range(self.workers)))
+        w = self._w = Weights(self.net)
+        v = self.v
+        self._A_res = v * w.out
+        if w.L:
+            # abar_L = 4 W_o^T (v r') * s (1 - s) with r' = v (y - t); one output: row factor
+            wo4v = 4.0 * (v * w.Wo)
+            rho = wo4v[0] if self.n_out == 1 else None
+            back = [w.W4[j + 1].t() for j in range(w.L - 1)]
+            if rho is not None and w.L > 1:
+                back[-1] = back[-1] * rho  # diag(rho) folded into the next product
+            back.append(wo4v.t())
+            self._back, self._rho = back, rho
         else:
-            parts = [self._chunks(starts, grad)]
-        total, grads = parts[0]
-        for t, gs in parts[1:]:
-            total += t
-            for a, b in zip(grads, gs):
-                a.add_(b)
-        scale = 1.0 / (N * n_out)
-        self.data_loss = total * scale
+            self._back, self._rho = [], None
+        used = [i for i in range(self.workers) if self._plans[i]]
         if grad:
-            wo = self._w[1][0]
-            grads[2 * len(self._w[0])].add_(wo, alpha=self.l2 / scale)  # d(l2 |W_o|^2)
+            for i in used:
+                self._sums[i][0].zero_()
+                for g in self._sums[i][1]:
+                    g.zero_()
+        if len(used) > 1:
+            parts = list(_pool(len(used)).map(lambda i: self._share(i, grad), used))
+        else:
+            parts = [self._share(used[0], grad)]
+        scale = 1.0 / (self.N * self.n_out)
+        self.data_loss = sum(parts) * scale
+        if grad:
+            grads = self._grads(used)
+            grads[2 * w.L].add_(w.Wo, alpha=self.l2 / scale)  # d(l2 |W_o|^2)
             for p, g in zip(self.params, grads):
-                p.grad = g.mul_(2.0 * scale)
+                p.grad = g.mul_(2.0 * scale).contiguous()
         return self.data_loss
+
+    def _grads(self, used):
+        """Per-parameter gradient sums (before the factor ``2 / (N n_out)``)."""
+        w, lay = self._w, self.cols.layout
+        g_out = self._sums[used[0]][0].clone()
+        g_hid = [g.clone() for g in self._sums[used[0]][1]]
+        for i in used[1:]:
+            g_out.add_(self._sums[i][0])
+            for a, g in zip(g_hid, self._sums[i][1]):
+                a.add_(g)
+        g_out.mul_(self.v)  # d/d(out) of sum (v r)^2 / 2 is v (v r) run^T
+        if self._rho is not None:
+            g_hid[-1].mul_(self._rho[:, None])
+        grads = []
+        for j, M in enumerate(g_hid):
+            if j == 0:
+                grads += [M[:, 1:], M[:, 0]]
+            else:
+                wd = M.shape[1] - 1
+                grads += [2.0 * M[:, :wd] - M[:, wd:], M[:, wd]]
+        if w.L:
+            wd = lay.s[-1].stop - lay.s[-1].start
+            grads += [2.0 * g_out[:, :wd] - g_out[:, wd:wd + 1], g_out[:, wd]]
+            if w.skip is not None:
+                grads.append(g_out[:, wd + 1:])
+        else:
+            grads += [g_out[:, 1:], g_out[:, 0]]
+            if w.skip is not None:
+                grads.append(g_out[:, 1:])
+        return [g.clone() for g in grads]
 
     def closure(self) -> torch.Tensor:
         loss = self.evaluate() + self.l2 * float(self.net.nonlinear_norm2().detach())
-        return torch.tensor(loss, dtype=self.X.dtype)
+        return torch.tensor(loss, dtype=self._dtype)

@@ -151,6 +151,7 @@ class DHPTrainer:
         self._fused = settings.engine == "fused"
         self._workers = 1  # fused: Python threads over the chunks (see train)
         self._data_inp = None  # (zs, g, network input) of the current training set
+        self._col_sets = {}  # fused: the training set's fused.Columns per network shape
 
     def _use_data(self, zs, g):
         """Build the network input of the training set once (every fit and target of a cycle
@@ -178,16 +179,35 @@ class DHPTrainer:
             return d[2]
         return self._inp(zs, g).t().contiguous()
 
+    def _columns(self, net, zs, g):
+        """``net``'s input for :mod:`.fused`: the training set's :class:`.fused.Columns`, laid
+        out once per data set and hidden widths (every closure of every fit reads them), or the
+        columns of other states."""
+        d = self._data_inp
+        if d is None or d[0] is not zs or d[1] is not g:
+            return self._cols(zs, g)
+        key = (tuple(net.hidden), net.n_out)  # the fits write targets of n_out rows into it
+        cols = self._col_sets.get(key)
+        if cols is None or cols.N != len(zs):
+            cols = self._col_sets[key] = fused.Columns(d[2], net.hidden, targets=net.n_out)
+            cols.source = d[2]
+        elif cols.source is not d[2]:  # a new training set of the same size: the same memory
+            cols.refill(d[2])
+            cols.source = d[2]
+        return cols
+
     def lam(self, net, zs, g):
         if self._fused:
-            return fused.forward(net, self._cols(zs, g)).t() * self.out_scale
+            return fused.forward(net, self._columns(net, zs, g),
+                                 workers=self._workers).t() * self.out_scale
         return net(self._net_inp(zs, g)) * self.out_scale
 
     def act(self, zs, g):
         if self._eq38:
             return self.eq38(zs)
         if self._fused:
-            return fused.forward(self.action, self._cols(zs, g)).t()
+            return fused.forward(self.action, self._columns(self.action, zs, g),
+                                 workers=self._workers).t()
         return self.action(self._net_inp(zs, g))
 
     def eq38(self, zs):
@@ -262,16 +282,35 @@ class DHPTrainer:
 
     @torch.no_grad()
     def _fused_critic_targets(self, zs, g, critic_frozen):
-        """The full target of :meth:`critic_targets` by :mod:`.fused` (the action's input
-        Jacobian applied analytically to the residual)."""
-        X = self._cols(zs, g)
-        us = fused.forward(self.action, X).t()
-        z1 = self.p.step(zs, us, g)
-        lam1 = self.lam(critic_frozen, z1, g)
-        resid = 2.0 * self.p.Rs * us[:, 0] + (lam1 * self.p.b_col(g)).sum(1)
-        _, xbar = fused.input_vjp(self.action, X, resid[None])
-        du_term = xbar[:self.p.n].t()
-        return self.p.transpose_step(lam1, g) + self.p.dU_dz(zs, g) + du_term
+        """The full target of :meth:`critic_targets` by :mod:`.fused`: chunk by chunk, the
+        action, the successor states, the frozen critic there, the residual and its product
+        with the action's input Jacobian, and the target, one chunk's columns in cache at a
+        time. Returned as the ``(N, n)`` view of an ``(n, N)`` tensor."""
+        n, p = self.p.n, self.p
+        XA = self._columns(self.action, zs, g)
+        wa, wc = fused.Weights(self.action), fused.Weights(critic_frozen)
+        la, lc = XA.layout, fused.Layout(critic_frozen.n_in, critic_frozen.hidden)
+        T = torch.empty(n, len(zs))
+        scale = self.out_scale[:, None]
+
+        def share(idx):
+            buf = fused.scratch(lc, XA.spans[0][1] - XA.spans[0][0])
+            for k in idx:
+                (s, e), BA = XA.spans[k], XA.blocks[k]
+                gk, z = g[s:e], BA[la.x][:n]
+                fused.hidden(wa, la, BA)
+                u = fused.outputs(wa, la, BA)
+                BC = fused.block(buf, lc, e - s)
+                BC[lc.x][n:] = BA[la.x][n:]  # the angle
+                self._fm_step(z, u, gk, out=BC[lc.x][:n])
+                fused.hidden(wc, lc, BC)
+                lam1 = fused.outputs(wc, lc, BC).mul_(scale)
+                resid = self._fm_bdot(lam1, gk).add_(u, alpha=2.0 * p.Rs)
+                xbar = fused.vjp(wa, la, BA, resid)
+                out = self._fm_transpose_step(lam1, gk, out=T[:, s:e])
+                out.add_(self._fm_dU_dz(z, gk)).add_(xbar[:n])
+        fused.run(share, len(XA.spans), self._workers)
+        return T.t()
 
     def _n_step_targets(self, zs, g, critic_frozen):
         """``d/dz [sum_{k<n} U(z_k, a(z_k)) + lambda(z_n) . z_n]`` along the model's rollout
@@ -313,19 +352,78 @@ class DHPTrainer:
 
     @torch.no_grad()
     def _fused_newton(self, zs, g, B, u):
-        """:meth:`action_targets`' Newton steps, the critic's derivative along ``B`` by
-        :func:`.fused.forward_tangent`."""
-        dX = torch.zeros(self.critic.n_in, len(zs))
-        dX[:self.p.n] = B.t()
-        sB = (self.out_scale * B).t()  # (n, N): lambda . B = sum_j s_j B_j y_j
-        for _ in range(self.s.newton_steps):
-            z1 = self.p.step(zs, u[:, None], g)
-            y, dy = fused.forward_tangent(self.critic, self._inp(z1, g).t().contiguous(), dX)
-            val, dval = (y * sB).sum(0), (dy * sB).sum(0)
-            gval = 2.0 * self.p.Rs * u + val
-            dg = (2.0 * self.p.Rs + dval).clamp_min(2.0 * self.p.Rs)  # J convex in u
-            u = u - gval / dg
-        return u[:, None]
+        """:meth:`action_targets`' Newton steps by :mod:`.fused`, chunk by chunk (all steps of
+        one chunk's columns in cache), the critic's derivative along ``B`` by
+        :func:`.fused.tangent`."""
+        n, p, X = self.p.n, self.p, self._cols(zs, g)
+        wc, lc = fused.Weights(self.critic), fused.Layout(self.critic.n_in, self.critic.hidden)
+        spans = fused._spans(len(zs), fused.CHUNK)
+        b = self._fm_b(g)
+        dX = torch.zeros(self.critic.n_in, b.shape[1])  # one column: the same B everywhere
+        dX[:n] = b
+        U = u[None].clone()
+        scale = self.out_scale[:, None]
+
+        def share(idx):
+            buf = fused.scratch(lc, spans[0][1] - spans[0][0])
+            for k in idx:
+                s, e = spans[k]
+                gk, z, uk = g[s:e], X[:n, s:e], U[:, s:e]
+                BC = fused.block(buf, lc, e - s)
+                BC[lc.x][n:] = X[n:, s:e]  # the angle
+                dx = dX if dX.shape[1] == 1 else dX[:, s:e]
+                for _ in range(self.s.newton_steps):
+                    self._fm_step(z, uk, gk, out=BC[lc.x][:n])
+                    fused.hidden(wc, lc, BC)
+                    val = self._fm_bdot(fused.outputs(wc, lc, BC).mul_(scale), gk)
+                    dval = self._fm_bdot(fused.tangent(wc, lc, BC, dx).mul_(scale), gk)
+                    gval = val.add_(uk, alpha=2.0 * p.Rs)
+                    dg = dval.add_(2.0 * p.Rs).clamp_min_(2.0 * p.Rs)  # J convex in u
+                    uk.sub_(gval.div_(dg))
+        fused.run(share, len(spans), self._workers)
+        return U.t()
+
+    # -- the fused engine's problem arithmetic on columns ((n, c), one state per column) ---
+    def _fm_step(self, Z, U, g, out):
+        """:meth:`.ScaledProblem.step` of the columns ``Z`` under actions ``U`` ``(1, c)``,
+        into ``out``."""
+        p = self.p
+        if not isinstance(p, ScaledProblem):
+            return out.copy_(p.step(Z.t(), U.t(), g).t())
+        torch.mm(p.As, Z, out=out).addcmul_(p.Bs, U)
+        if p.per_sample_r:
+            a34, a44 = p._r_column(g)
+            out[3].addcmul_(a34, Z[4])
+            out[4].addcmul_(a44, Z[4])
+        return out
+
+    def _fm_transpose_step(self, lam1, g, out):
+        """:meth:`.ScaledProblem.transpose_step` of columns, into ``out``."""
+        p = self.p
+        if not isinstance(p, ScaledProblem):
+            return out.copy_(p.transpose_step(lam1.t(), g).t())
+        torch.mm(p.As.t(), lam1, out=out)
+        if p.per_sample_r:
+            a34, a44 = p._r_column(g)
+            out[4].addcmul_(a34, lam1[3]).addcmul_(a44, lam1[4])
+        return out
+
+    def _fm_dU_dz(self, Z, g):
+        p = self.p
+        if not isinstance(p, ScaledProblem):
+            return p.dU_dz(Z.t(), g).t()
+        return torch.mm(p.Qs.t(), Z).mul_(2.0)
+
+    def _fm_b(self, g):
+        """``B`` per column: ``(n, 1)`` when it does not depend on the sample, else ``(n, c)``."""
+        if isinstance(self.p, ScaledProblem):
+            return self.p.Bs[:, :1]
+        return self.p.b_col(g).t()
+
+    def _fm_bdot(self, lam, g):
+        """``B . lam`` per column, ``(1, c)``."""
+        b = self._fm_b(g)
+        return torch.mm(b.t(), lam) if b.shape[1] == 1 else (lam * b).sum(0, keepdim=True)
 
     # -- fitting ---------------------------------------------------------------------
     def _fit(self, net, x_fn, zs, g, target, steps, weight):
@@ -365,8 +463,9 @@ class DHPTrainer:
         """:meth:`_fit` (L-BFGS, the same settings) on :class:`.fused.LeastSquares`."""
         scale = self.out_scale if x_fn == self._lam_net else torch.ones(target.shape[1])
         v = (scale * torch.as_tensor(weight, dtype=torch.float32)).expand(target.shape[1])
-        ls = fused.LeastSquares(net, self._cols(zs, g), (target / scale).t().contiguous(), v,
-                                self.s.l2, workers=self._workers)
+        ls = fused.LeastSquares(net, self._columns(net, zs, g),
+                                (target / scale).t().contiguous(), v, self.s.l2,
+                                workers=self._workers)
         opt = torch.optim.LBFGS(net.parameters(), lr=1.0, max_iter=steps, history_size=50,
                                 line_search_fn="strong_wolfe", tolerance_grad=1e-12,
                                 tolerance_change=1e-16)
