@@ -22,37 +22,51 @@ def _net(n_in, hidden, n_out, seed=0, skip=True):
     return net.double()  # compared in float64: the differences are the method's, not rounding
 
 
-@pytest.mark.parametrize("hidden,skip", [([2, 2], True), ([3], False), ([], True)])
-def test_gradients_equal_autograd(hidden, skip):
+# n_out 1 (an action) takes the closure's outer-product path; workers 2, the threads
+@pytest.mark.parametrize("hidden,skip,n_out,workers", [
+    ([2, 2], True, 4, 1), ([3], False, 4, 1), ([], True, 4, 1), ([2, 2], True, 1, 1),
+    ([3], False, 1, 1), ([2, 3, 2], True, 4, 2), ([2, 2], True, 1, 2)])
+def test_gradients_equal_autograd(hidden, skip, n_out, workers):
     torch.set_default_dtype(torch.float64)
     try:
-        net = _net(5, hidden, 4, skip=skip)
+        net = _net(5, hidden, n_out, skip=skip)
         g = torch.Generator().manual_seed(1)
         X = torch.randn(5, 1000, generator=g)
-        T = torch.randn(4, 1000, generator=g)
-        v = torch.tensor([1.0, 2.0, 0.5, 3.0])
+        T = torch.randn(n_out, 1000, generator=g)
+        v = torch.tensor([1.0, 2.0, 0.5, 3.0][:n_out])
         net.zero_grad()
         loss = (((net(X.t()) - T.t()) * v) ** 2).mean() + 1e-3 * net.nonlinear_norm2()
         loss.backward()
         want = [p.grad.clone() for p in net.parameters()]
-        ls = fused.LeastSquares(net, X, T, v, 1e-3, chunk=300)  # several chunks, one short
-        got_loss = float(ls.closure())
-        assert got_loss == pytest.approx(float(loss), rel=1e-6)
-        for w, p in zip(want, net.parameters()):
-            assert torch.allclose(p.grad.double(), w, rtol=1e-5, atol=1e-7)
+        ls = fused.LeastSquares(net, X, T, v, 1e-3, chunk=300,  # several chunks, one short
+                                workers=workers)
+        for _ in range(2):  # the second closure on the kept scratch and sums
+            got_loss = float(ls.closure())
+            assert got_loss == pytest.approx(float(loss), rel=1e-6)
+            for w, p in zip(want, net.parameters()):
+                assert torch.allclose(p.grad.double(), w, rtol=1e-5, atol=1e-7)
+        assert ls.evaluate(grad=False) == pytest.approx(
+            float(loss) - 1e-3 * float(net.nonlinear_norm2()), rel=1e-6)
 
         dX = torch.randn(5, 1000, generator=g)
-        y, dy = fused.forward_tangent(net, X, dX, chunk=300)
+        y, dy = fused.forward_tangent(net, X, dX, chunk=300, workers=workers)
         y_ref, dy_ref = jvp(lambda x: net(x), (X.t(),), (dX.t(),))
         assert torch.allclose(y, y_ref.t().detach(), atol=1e-6)
         assert torch.allclose(dy, dy_ref.t().detach(), atol=1e-6)
+        d1 = dX[:, :1]  # one direction for every column
+        _, dy1 = fused.forward_tangent(net, X, d1, chunk=300)
+        _, dy1_ref = jvp(lambda x: net(x), (X.t(),), (d1.t().expand(1000, 5),))
+        assert torch.allclose(dy1, dy1_ref.t().detach(), atol=1e-6)
 
         xg = X.t().clone().requires_grad_(True)
-        ybar = torch.randn(4, 1000, generator=g)
+        ybar = torch.randn(n_out, 1000, generator=g)
         (net(xg) * ybar.t()).sum().backward()
-        y2, xbar = fused.input_vjp(net, X, ybar, chunk=300)
+        y2, xbar = fused.input_vjp(net, X, ybar, chunk=300, workers=workers)
         assert torch.allclose(xbar, xg.grad.t(), atol=1e-6)
         assert torch.allclose(fused.forward(net, X, chunk=300), y_ref.t().detach(), atol=1e-6)
+        cols = fused.Columns(torch.zeros_like(X), net.hidden, chunk=300)
+        cols.refill(X)  # the blocks of a previous training set, reused
+        assert torch.allclose(fused.forward(net, cols), y_ref.t().detach(), atol=1e-6)
     finally:
         torch.set_default_dtype(torch.float32)
 
@@ -102,21 +116,39 @@ def test_config_names_the_engine(tmp_path):
         load_config(str(bad))
 
 
-def test_fused_targets_equal_the_reference_targets():
-    prob = P.make_problem("flare", MODEL, 1.0, (0.01, 1.0, 0.009), tau_x_ft=1178.0)
-    dist = Distribution("random", lo=-P.FLARE_SCALE, hi=P.FLARE_SCALE, points=3000,
-                        gamma_range=(2.0, 7.0), flare_r=True)
+def _family_problem():
+    from aircraft import AIRCRAFT_DIR
+    from linear_model.dhp.family import make_family_problem
+    from linear_model.family import FamilyModel
+
+    fam = FamilyModel.load(AIRCRAFT_DIR / "b737_gs_family.yaml")
+    return make_family_problem("glideslope", fam, 1.0, (0.01, 1.0, 0.009), None)
+
+
+# the fixed-tau flare; the tangent flare, whose r column is per sample; a model family, whose
+# A, B, Q are per sample (the problem's own sample-major arithmetic)
+@pytest.mark.parametrize("problem", ["flare_tau", "flare_tangent", "family"])
+def test_fused_targets_equal_the_reference_targets(problem):
+    if problem == "family":
+        prob, lo, hi, flare_r = _family_problem(), -P.GS_SCALE, P.GS_SCALE, False
+    else:
+        tau = {"flare_tau": 1178.0, "flare_tangent": None}[problem]
+        prob = P.make_problem("flare", MODEL, 1.0, (0.01, 1.0, 0.009), tau_x_ft=tau)
+        lo, hi, flare_r = -P.FLARE_SCALE, P.FLARE_SCALE, True
+    n = prob.n
+    dist = Distribution("random", lo=lo, hi=hi, points=3000, gamma_range=(2.0, 7.0),
+                        flare_r=flare_r)
     g = torch.Generator().manual_seed(3)
-    action = MLP(6, [2, 2], 1, linear_skip=True, zero_output=False, generator=g)
-    critic = MLP(6, [2, 2], 5, linear_skip=True, zero_output=False, generator=g)
+    action = MLP(n + 1, [2, 2], 1, linear_skip=True, zero_output=False, generator=g)
+    critic = MLP(n + 1, [2, 2], n, linear_skip=True, zero_output=False, generator=g)
     with torch.no_grad():  # a convex critic: the Newton derivative is above its floor 2 Rs
-        critic.skip.weight[:, :5] += 20.0 * torch.eye(5)
+        critic.skip.weight[:, :n] += 20.0 * torch.eye(n)
     out = {}
     for engine in ("reference", "fused"):
         tr = DHPTrainer(prob, action, critic, dist, TrainSettings(
             full_target=True, optimizer="lbfgs", engine=engine, newton_steps=1),
             with_gamma=True, seed=0)  # one Newton step: its derivative shows in the target
-        tr.out_scale = torch.tensor([3.0, 1.0, 2.0, 0.5, 4.0])
+        tr.out_scale = torch.tensor([3.0, 1.0, 2.0, 0.5, 4.0][:n])
         zs, gam = tr.data()
         tr._use_data(zs, gam)
         out[engine] = (tr.critic_targets(zs, gam, critic), tr.action_targets(zs, gam))
