@@ -45,8 +45,12 @@ def test_gradients_equal_autograd(hidden, skip, n_out, workers):
             assert got_loss == pytest.approx(float(loss), rel=1e-6)
             for w, p in zip(want, net.parameters()):
                 assert torch.allclose(p.grad.double(), w, rtol=1e-5, atol=1e-7)
-        assert ls.evaluate(grad=False) == pytest.approx(
-            float(loss) - 1e-3 * float(net.nonlinear_norm2()), rel=1e-6)
+        data = float(loss) - 1e-3 * float(net.nonlinear_norm2())
+        assert ls.final_loss() == ls.data_loss == pytest.approx(data, rel=1e-6)
+        with torch.no_grad():
+            net.out.bias.add_(0.5)  # moved since the last closure: evaluated anew
+        assert ls.final_loss() != pytest.approx(data, rel=1e-3)
+        assert ls.evaluate(grad=False) == ls.final_loss()
 
         dX = torch.randn(5, 1000, generator=g)
         y, dy = fused.forward_tangent(net, X, dX, chunk=300, workers=workers)

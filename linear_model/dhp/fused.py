@@ -295,6 +295,7 @@ class LeastSquares:
         self.v = v.reshape(-1, 1).to(T.dtype)
         self.params = list(net.parameters())
         self.data_loss = float("nan")
+        self._at = None  # the parameters data_loss was evaluated at
         lay, cols = self.cols.layout, self.cols
         self._dtype = T.dtype
         c = max(e - s for s, e in cols.spans)
@@ -353,6 +354,7 @@ class LeastSquares:
     def evaluate(self, *, grad: bool = True) -> float:
         """The data term of ``L`` (also kept in ``data_loss``); with ``grad``, set ``.grad``."""
         w = self._w = Weights(self.net)
+        self._at = [p.detach().clone() for p in self.params]
         v = self.v
         self._A_res = v * w.out
         if w.L:
@@ -414,6 +416,13 @@ class LeastSquares:
             if w.skip is not None:
                 grads.append(g_out[:, 1:])
         return [g.clone() for g in grads]
+
+    def final_loss(self) -> float:
+        """The data term at the current parameters: ``data_loss`` when they are those of the
+        last evaluation (L-BFGS usually stops at its last evaluated point), else evaluated."""
+        if self._at is not None and all(torch.equal(a, p) for a, p in zip(self._at, self.params)):
+            return self.data_loss
+        return self.evaluate(grad=False)
 
     def closure(self) -> torch.Tensor:
         loss = self.evaluate() + self.l2 * float(self.net.nonlinear_norm2().detach())

@@ -470,7 +470,7 @@ class DHPTrainer:
                                 line_search_fn="strong_wolfe", tolerance_grad=1e-12,
                                 tolerance_change=1e-16)
         opt.step(ls.closure)
-        return ls.evaluate(grad=False)
+        return ls.final_loss()
 
     def _lam_net(self, net, inp):
         return net(inp) * self.out_scale
