@@ -11,12 +11,18 @@ Glideslope and flare are both trained; times include both. Prints one line per r
   ``fused`` (:mod:`linear_model.dhp.fused`), against the 60 s target;
 * the paper-size multi with eq. 3.9 alone and one critic sweep.
 
+``--engine fused`` (without ``--profile``): only the paper-size rows of the fused engine.
+
 Times are the process's CPU time (all its threads) and the wall time, with the load average
 beside them: on a shared machine the wall time depends on the other work.
 
 ``--profile [CONFIG] [--engine reference|fused]``: cProfile's and torch.profiler's top entries
 for a reduced run of CONFIG (default ``configs/dhp_margin.yaml``; 10^5 points, 2 cycles, one
 thread).
+
+``--split [CONFIG] [--engine ...] [--points N] [--cycles K]``: where a run's time goes, on the
+config's threads, unprofiled: the L-BFGS closures (fused engine), the Python of the fits
+between them, the critic targets, the action targets (Newton), the training sets, the rest.
 """
 
 from __future__ import annotations
@@ -92,14 +98,67 @@ def row(name: str, r: dict, extra: str = "") -> None:
           f"{extra}  ({r['load']})", flush=True)
 
 
-def engines(name: str, config: str) -> None:
-    """One config on both engines: times, errors, the ratio and the 60 s verdict."""
-    ref = train(config)
-    row(f"{name}, reference", ref)
+def engines(name: str, config: str, *, reference: bool = True) -> None:
+    """One config on both engines (or the fused alone): times, errors, the ratio and the 60 s
+    verdict."""
+    ref = train(config) if reference else None
+    if ref:
+        row(f"{name}, reference", ref)
     fus = train(config, training={"engine": "fused"})
     verdict = "meets" if fus["wall"] <= TARGET_S else "misses"
-    row(f"{name}, fused", fus, f"  [wall {ref['wall'] / fus['wall']:.1f}x, cpu "
-        f"{ref['cpu'] / fus['cpu']:.1f}x faster; {verdict} the {TARGET_S:.0f} s target]")
+    ratio = (f"wall {ref['wall'] / fus['wall']:.1f}x, cpu {ref['cpu'] / fus['cpu']:.1f}x "
+             "faster; " if ref else "")
+    row(f"{name}, fused", fus, f"  [{ratio}{verdict} the {TARGET_S:.0f} s target]")
+
+
+def split(config: str, engine: str, points: int, cycles: int) -> None:
+    """Wall and CPU time of a run's parts (calls timed in place, not profiled)."""
+    from linear_model.dhp import fused
+    from linear_model.dhp.trainer import DHPTrainer
+
+    acc = {}
+
+    def timed(owner, name, key):
+        f = getattr(owner, name)
+
+        def g(*a, **k):
+            c0, t0 = time.process_time(), time.perf_counter()
+            try:
+                return f(*a, **k)
+            finally:
+                e = acc.setdefault(key, [0, 0.0, 0.0])
+                e[0] += 1
+                e[1] += time.perf_counter() - t0
+                e[2] += time.process_time() - c0
+        setattr(owner, name, g)
+        return f
+
+    parts = [(fused.LeastSquares, "evaluate", "closures"), (DHPTrainer, "_fit", "fits"),
+             (DHPTrainer, "critic_targets", "critic targets"),
+             (DHPTrainer, "action_targets", "action targets (Newton)"),
+             (DHPTrainer, "data", "training sets"), (DHPTrainer, "_use_data", "training sets")]
+    saved = [(owner, name, timed(owner, name, key)) for owner, name, key in parts]
+    override = {"training": {"points": points, "cycles": cycles, "engine": engine}}
+    try:
+        with tempfile.TemporaryDirectory() as d:
+            cfg = _config(config, override, d)
+            c0, t0 = time.process_time(), time.perf_counter()
+            run_train(str(cfg), str(Path(d, "out")), quiet=True)
+            wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+    finally:
+        for owner, name, f in saved:
+            setattr(owner, name, f)
+    if "closures" in acc:  # the fits' own Python: L-BFGS between the closures
+        fit, clo = acc["fits"], acc["closures"]
+        acc["fits"] = [fit[0], fit[1] - clo[1], fit[2] - clo[2]]
+    acc["rest"] = [1, wall - sum(e[1] for e in acc.values()),
+                   cpu - sum(e[2] for e in acc.values())]
+    print(f"== {config}, engine {engine}, {points} points x {cycles} cycles: wall {wall:.1f} s, "
+          f"cpu {cpu:.1f} s ({_load_average()})")
+    names = {"fits": "fits, between the closures"}
+    for key, (n, w, c) in acc.items():
+        print(f"  {names.get(key, key):28s} {n:6d} calls  wall {w:7.2f} s  cpu {c:7.2f} s  "
+              f"{1e3 * w / n:8.2f} ms wall a call")
 
 
 def profile(config: str, engine: str) -> None:
@@ -132,12 +191,29 @@ def main(argv=None) -> int:
     ap.add_argument("--skip-single", action="store_true", help="no single-trajectory runs")
     ap.add_argument("--profile", nargs="?", const="configs/dhp_margin.yaml", metavar="CONFIG",
                     help="profile a reduced run of CONFIG instead of benchmarking")
-    ap.add_argument("--engine", choices=("reference", "fused"), default="reference",
-                    help="the engine --profile runs")
+    ap.add_argument("--split", nargs="?", const="configs/dhp_margin.yaml", metavar="CONFIG",
+                    help="time the parts of a run of CONFIG instead of benchmarking")
+    ap.add_argument("--points", type=int, default=1_000_000, help="--split: points per cycle")
+    ap.add_argument("--cycles", type=int, default=2, help="--split: cycles")
+    ap.add_argument("--engine", choices=("reference", "fused"), default=None,
+                    help="the engine --profile and --split run (default reference); without "
+                    "them, fused: only the fused paper-size rows")
     args = ap.parse_args(argv)
     if args.profile:
-        profile(args.profile, args.engine)
+        profile(args.profile, args.engine or "reference")
         return 0
+    if args.split:
+        split(args.split, args.engine or "reference", args.points, args.cycles)
+        return 0
+    if args.engine == "fused":
+        print(f"DHP training, the fused engine; target: paper-size multi within {TARGET_S:.0f} s "
+              f"wall on this machine ({os.cpu_count()} cores)", flush=True)
+        engines("margin 2.5..3, 1e6 x 17", "configs/dhp_margin.yaml", reference=False)
+        engines("multi 2..7, 1e6 x 17 (paper size)", "configs/dhp_multi_2to7.yaml",
+                reference=False)
+        return 0
+    if args.engine == "reference":
+        ap.error("--engine reference: the benchmark runs the reference engine by default")
     print(f"DHP training, both modes; target: paper-size multi within {TARGET_S:.0f} s wall "
           f"on this machine ({os.cpu_count()} cores)", flush=True)
     if not args.skip_single:
