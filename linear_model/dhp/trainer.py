@@ -157,7 +157,7 @@ class DHPTrainer:
         """Build the network input of the training set once (every fit and target of a cycle
         evaluates the networks on it; the same tensor, so the same bits, as building it anew)."""
         self._data_inp = (zs, g, self._inp(zs, g) if not self._fused else
-                          self._inp(zs, g).t().contiguous())
+                          self._fm_inp(zs, g))
 
     # -- network evaluation in problem units ------------------------------------------
     def _inp(self, zs, g):
@@ -177,7 +177,16 @@ class DHPTrainer:
         d = self._data_inp
         if d is not None and d[0] is zs and d[1] is g:
             return d[2]
-        return self._inp(zs, g).t().contiguous()
+        return self._fm_inp(zs, g)
+
+    def _fm_inp(self, zs, g):
+        """:meth:`_inp` feature-major, ``(n_in, N)``, the same values written in place."""
+        n = zs.shape[1]
+        X = torch.empty(n + int(self.with_gamma), len(zs))
+        X[:n] = zs.t()
+        if self.with_gamma:
+            X[n] = gamma_feature(g)
+        return X
 
     def _columns(self, net, zs, g):
         """``net``'s input for :mod:`.fused`: the training set's :class:`.fused.Columns`, laid
