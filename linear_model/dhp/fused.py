@@ -22,13 +22,14 @@ Each hidden layer is carried as ``s_k = sigmoid(2 a_k)``, so ``h_k = 2 s_k - 1``
 ``1 - h_k^2 = 4 s_k (1 - s_k)``: torch's float32 ``tanh`` kernel takes about three times as
 long as its ``sigmoid`` (benchmarks/bench_dhp.py --profile), and the affine map from ``s`` to
 ``h`` folds into the next layer's weights (``W h + b = 2 W s + (b - W 1)``), so a layer is one
-product and one ``sigmoid``. A chunk's inputs are one block ``[s_1; 1; ...; s_L; 1; x]``
-(:class:`Columns`): every product, bias included, is one matrix times a run of its rows, and
-every gradient sum one product with such a run. Only the order and grouping of the float32
-operations differ from the module's, so the trained weights are not bit-identical to the
-reference engine's (``tests/test_dhp_fused.py`` checks the values against autograd on the
-module). The networks flown are the :class:`.networks.MLP` modules themselves; nothing here is
-used in flight.
+product and one ``sigmoid``. A chunk's inputs are one block ``[s_1; 1; ...; s_L; 1; x; t]``
+(:class:`Columns`, ``t`` a fit's targets): every product, bias included, is one matrix times a
+run of its rows, and every gradient sum one product with such a run. The blocks are laid out
+once per training set and reused by every closure, target and Newton step on it. Only the
+order and grouping of the float32 operations differ from the module's, so the trained weights
+are not bit-identical to the reference engine's (``tests/test_dhp_fused.py`` checks the values
+against autograd on the module). The networks flown are the :class:`.networks.MLP` modules
+themselves; nothing here is used in flight.
 """
 
 from __future__ import annotations
@@ -40,9 +41,10 @@ import torch
 
 from .networks import MLP
 
-#: Columns per chunk: a critic chunk's block, targets and residuals (about 40 float32 rows)
-#: stay within the core's share of the cache, and the products, whose cost per call is about
-#: 10 us beside their cost per column, are long enough (benchmarks/bench_dhp.py --profile).
+#: Columns per chunk: long enough that an operation's cost per call (a few us) is small beside
+#: its cost per column, short enough that a chunk's block stays in the shared cache. A critic
+#: closure at 10^6 samples on one thread took 30, 26, 23 and 23 ms at 8192, 16384, 32768 and
+#: 65536 columns.
 CHUNK = 32768
 
 
@@ -84,9 +86,9 @@ class Layout:
         #: the input run of each hidden layer: [1; x], then [s_{k-1}; 1]
         self.inp = ([slice(r - 1, self.x.stop)] + [slice(s.start, s.stop + 1)
                                                     for s in self.s[:-1]] if hidden else [])
-        #: the output layer's input run, with x whether or not the network has the skip
+        #: the output layer's input run, with x whether or not the network has the skip (its
+        #: weights are zero there without it: a product's cost hardly depends on its depth)
         self.out = slice(self.s[-1].start if hidden else 0, self.x.stop)
-        self.out_t = slice(self.out.start, self.rows)  # the same with the targets
 
 
 class Columns:
@@ -98,8 +100,7 @@ class Columns:
 
     def __init__(self, X: torch.Tensor, hidden, *, targets: int = 0, chunk: int = CHUNK):
         self.layout = Layout(X.shape[0], hidden, targets)
-        self.hidden, self.n_in, self.N = list(hidden), X.shape[0], X.shape[1]
-        self.targets = targets
+        self.N, self.targets = X.shape[1], targets
         self.spans = _spans(self.N, chunk)
         self.blocks = []
         lay = self.layout
