@@ -45,6 +45,11 @@ def test_gradients_equal_autograd(hidden, skip, n_out, workers):
             assert got_loss == pytest.approx(float(loss), rel=1e-6)
             for w, p in zip(want, net.parameters()):
                 assert torch.allclose(p.grad.double(), w, rtol=1e-5, atol=1e-7)
+        if workers > 1:  # each chunk's sums apart, added in chunk order: the one-thread bits
+            got = [p.grad.clone() for p in net.parameters()]
+            one = fused.LeastSquares(net, X, T, v, 1e-3, chunk=300)
+            assert float(one.closure()) == got_loss
+            assert all(torch.equal(a, p.grad) for a, p in zip(got, net.parameters()))
         data = float(loss) - 1e-3 * float(net.nonlinear_norm2())
         assert ls.final_loss() == ls.data_loss == pytest.approx(data, rel=1e-6)
         with torch.no_grad():

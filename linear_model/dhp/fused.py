@@ -34,6 +34,7 @@ themselves; nothing here is used in flight.
 
 from __future__ import annotations
 
+import itertools
 from concurrent.futures import ThreadPoolExecutor
 from functools import lru_cache
 
@@ -58,11 +59,20 @@ def _spans(N: int, chunk: int) -> list[tuple[int, int]]:
 
 
 def run(fn, n_items: int, workers: int) -> list:
-    """``fn(indices)`` on ``workers`` interleaved shares of ``range(n_items)`` (torch releases
-    the GIL inside each operation, so the shares run on the cores side by side)."""
+    """``fn(indices, worker)`` on ``workers`` threads that take the items of
+    ``range(n_items)`` one at a time as they come free (torch releases the GIL inside each
+    operation, so they run on the cores side by side). Taken as they come, not dealt out in
+    advance: on a shared machine one core is often slower, and its thread then takes fewer
+    items. Which thread takes an item varies from run to run, so ``fn`` keeps each item's
+    results apart for the caller to combine in item order."""
     if workers <= 1 or n_items <= 1:
-        return [fn(range(n_items))]
-    return list(_pool(workers).map(lambda w: fn(range(w, n_items, workers)), range(workers)))
+        return [fn(range(n_items), 0)]
+    items = itertools.count()  # next() of a count is one C call: atomic under the GIL
+
+    def taken():
+        while (k := next(items)) < n_items:
+            yield k
+    return list(_pool(workers).map(lambda w: fn(taken(), w), range(workers)))
 
 
 class Layout:
@@ -215,7 +225,7 @@ def _each_chunk(net: MLP, X, workers: int, chunk: int, body) -> None:
     else:
         lay, spans = Layout(X.shape[0], net.hidden), _spans(X.shape[1], chunk)
 
-    def share(idx):
+    def share(idx, _):
         buf = None
         for k in idx:
             s, e = spans[k]
@@ -279,9 +289,10 @@ class LeastSquares:
 
     :meth:`closure` writes the gradient into each parameter's ``.grad`` and returns ``L``, the
     form :class:`torch.optim.LBFGS` calls. ``v T`` is written into the blocks' target rows
-    once, so the weighted residual ``v (y - T)`` of a chunk is one product (``[V W_out, -V]``
-    times the block's output run and targets); each worker's views, scratch and gradient sums
-    are made once and kept across the closures.
+    once, so the weighted residual ``v (y - T)`` of a chunk is one product from them; the
+    chunks' views, each worker's scratch and the per-chunk gradient sums are made once and kept
+    across the closures. Each chunk's sums are its own and are added in chunk order, so the
+    result does not depend on which thread took which chunk.
     """
 
     def __init__(self, net: MLP, X, T: torch.Tensor, v: torch.Tensor, l2: float, *,
@@ -299,44 +310,45 @@ class LeastSquares:
         self._at = None  # the parameters data_loss was evaluated at
         lay, cols = self.cols.layout, self.cols
         self._dtype = T.dtype
-        c = max(e - s for s, e in cols.spans)
         widths = [s.stop - s.start for s in lay.s]
         ins = [r.stop - r.start for r in lay.inp]
-        self._sums = []
-        self._plans = [[] for _ in range(self.workers)]
-        for i in range(self.workers):
-            r_buf = torch.empty(n_out * c)
-            d_buf = [torch.empty(wd * c) for wd in widths]
-            self._sums.append((torch.zeros(n_out, lay.out.stop - lay.out.start),
-                               [torch.zeros(wd, k) for wd, k in zip(widths, ins)]))
-            for k in range(i, len(cols.blocks), self.workers):
-                B = cols.blocks[k]
-                torch.mul(T[:, slice(*cols.spans[k])], self.v, out=B[lay.t])
-                cc = B.shape[1]
-                self._plans[i].append((
-                    B[lay.t], B[lay.out], B[lay.out].t(), _view(r_buf, n_out, cc),
-                    [(B[s], B[inp], B[inp].t(), _view(d, wd, cc))
-                     for s, inp, d, wd in zip(lay.s, lay.inp, d_buf, widths)]))
+        n = len(cols.blocks)
+        self._loss = [0.0] * n
+        self._g_out = torch.empty(n, n_out, lay.out.stop - lay.out.start)
+        self._g_hid = [torch.empty(n, wd, k) for wd, k in zip(widths, ins)]
+        self._plans = []
+        for k, B in enumerate(cols.blocks):
+            torch.mul(T[:, slice(*cols.spans[k])], self.v, out=B[lay.t])
+            self._plans.append((B[lay.t], B[lay.out], B[lay.out].t(),
+                                [(B[s], B[inp], B[inp].t()) for s, inp in zip(lay.s, lay.inp)]))
+        # per worker and chunk width (the last chunk is shorter): residual and deltas
+        self._scratch = []
+        for _ in range(self.workers):
+            bufs = [torch.empty(n_out * cols.blocks[0].shape[1])]
+            bufs += [torch.empty(wd * cols.blocks[0].shape[1]) for wd in widths]
+            self._scratch.append({c: [_view(bufs[0], n_out, c)]
+                                  + [_view(b, wd, c) for b, wd in zip(bufs[1:], widths)]
+                                  for c in {B.shape[1] for B in cols.blocks}})
 
-    def _share(self, i, grad):
-        """Loss sum over worker ``i``'s chunks; with ``grad``, their gradient sums."""
+    def _share(self, idx, worker, grad):
+        """The loss sum of each chunk in ``idx``; with ``grad``, its gradient sums."""
         w, A_res, back = self._w, self._A_res, self._back
-        g_out, g_hid = self._sums[i]
         one_out = self.n_out == 1
-        total = 0.0
-        for vt, run, run_T, r, layers in self._plans[i]:
-            for A, (s, inp, _, _) in zip(w.fwd, layers):
+        for k in idx:
+            vt, run, run_T, layers = self._plans[k]
+            r, *ds = self._scratch[worker][run.shape[1]]
+            for A, (s, inp, _) in zip(w.fwd, layers):
                 torch.mm(A, inp, out=s)
                 s.sigmoid_()
             torch.addmm(vt, A_res, run, beta=-1.0, out=r)  # v (y - t)
             flat = r.view(-1)
-            total += float(flat.dot(flat))
+            self._loss[k] = float(flat.dot(flat))
             if not grad:
                 continue
-            g_out.addmm_(r, run_T)
+            torch.mm(r, run_T, out=self._g_out[k])
             if not w.L:
                 continue
-            s, _, _, d = layers[-1]
+            s, d = layers[-1][0], ds[-1]
             if one_out:  # W_o^T r is an outer product: its row factor waits in back[-1]
                 torch.mul(s, r, out=d)
                 d.addcmul_(d, s, value=-1.0)
@@ -344,13 +356,10 @@ class LeastSquares:
                 torch.mm(back[-1], r, out=d)
                 d.mul_(_q(s))
             for j in range(w.L - 1, -1, -1):
-                _, _, inp_T, d = layers[j]
-                g_hid[j].addmm_(d, inp_T)
+                torch.mm(ds[j], layers[j][2], out=self._g_hid[j][k])
                 if j:
-                    s_prev, _, _, d_prev = layers[j - 1]
-                    torch.mm(back[j - 1], d, out=d_prev)
-                    d_prev.mul_(_q(s_prev))
-        return total
+                    torch.mm(back[j - 1], ds[j], out=ds[j - 1])
+                    ds[j - 1].mul_(_q(layers[j - 1][0]))
 
     def evaluate(self, *, grad: bool = True) -> float:
         """The data term of ``L`` (also kept in ``data_loss``); with ``grad``, set ``.grad``."""
@@ -369,34 +378,21 @@ class LeastSquares:
             self._back, self._rho = back, rho
         else:
             self._back, self._rho = [], None
-        used = [i for i in range(self.workers) if self._plans[i]]
-        if grad:
-            for i in used:
-                self._sums[i][0].zero_()
-                for g in self._sums[i][1]:
-                    g.zero_()
-        if len(used) > 1:
-            parts = list(_pool(len(used)).map(lambda i: self._share(i, grad), used))
-        else:
-            parts = [self._share(used[0], grad)]
+        run(lambda idx, worker: self._share(idx, worker, grad), len(self._plans), self.workers)
         scale = 1.0 / (self.N * self.n_out)
-        self.data_loss = sum(parts) * scale
+        self.data_loss = sum(self._loss) * scale
         if grad:
-            grads = self._grads(used)
+            grads = self._grads()
             grads[2 * w.L].add_(w.Wo, alpha=self.l2 / scale)  # d(l2 |W_o|^2)
             for p, g in zip(self.params, grads):
                 p.grad = g.mul_(2.0 * scale).contiguous()
         return self.data_loss
 
-    def _grads(self, used):
+    def _grads(self):
         """Per-parameter gradient sums (before the factor ``2 / (N n_out)``)."""
         w, lay = self._w, self.cols.layout
-        g_out = self._sums[used[0]][0].clone()
-        g_hid = [g.clone() for g in self._sums[used[0]][1]]
-        for i in used[1:]:
-            g_out.add_(self._sums[i][0])
-            for a, g in zip(g_hid, self._sums[i][1]):
-                a.add_(g)
+        g_out = self._g_out.sum(0)
+        g_hid = [g.sum(0) for g in self._g_hid]
         g_out.mul_(self.v)  # d/d(out) of sum (v r)^2 / 2 is v (v r) run^T
         if self._rho is not None:
             g_hid[-1].mul_(self._rho[:, None])

@@ -302,7 +302,7 @@ class DHPTrainer:
         T = torch.empty(n, len(zs))
         scale = self.out_scale[:, None]
 
-        def share(idx):
+        def share(idx, _):
             buf = fused.scratch(lc, XA.spans[0][1] - XA.spans[0][0])
             for k in idx:
                 (s, e), BA = XA.spans[k], XA.blocks[k]
@@ -373,7 +373,7 @@ class DHPTrainer:
         U = u[None].clone()
         scale = self.out_scale[:, None]
 
-        def share(idx):
+        def share(idx, _):
             buf = fused.scratch(lc, spans[0][1] - spans[0][0])
             for k in idx:
                 s, e = spans[k]
