@@ -54,7 +54,8 @@ def _pool(workers: int) -> ThreadPoolExecutor:
     return ThreadPoolExecutor(workers, thread_name_prefix="dhp-fused")
 
 
-def _spans(N: int, chunk: int) -> list[tuple[int, int]]:
+def chunk_spans(N: int, chunk: int = CHUNK) -> list[tuple[int, int]]:
+    """The column ranges ``(start, stop)`` of the chunks of ``N`` columns."""
     return [(s, min(s + chunk, N)) for s in range(0, N, chunk)]
 
 
@@ -111,7 +112,7 @@ class Columns:
     def __init__(self, X: torch.Tensor, hidden, *, targets: int = 0, chunk: int = CHUNK):
         self.layout = Layout(X.shape[0], hidden, targets)
         self.N, self.targets = X.shape[1], targets
-        self.spans = _spans(self.N, chunk)
+        self.spans = chunk_spans(self.N, chunk)
         self.blocks = []
         lay = self.layout
         for s, e in self.spans:
@@ -122,9 +123,11 @@ class Columns:
 
     def refill(self, X: torch.Tensor) -> None:
         """Take the ``x`` rows from ``X`` of the same shape (the blocks are reused, not made
-        anew: fresh memory costs a page fault per 4 kB on its first write)."""
+        anew: fresh memory costs a page fault per 4 kB on its first write); ``source`` is
+        ``X``."""
         for b, (s, e) in zip(self.blocks, self.spans):
             b[self.layout.x] = X[:, s:e]
+        self.source = X
 
 
 class Weights:
@@ -223,7 +226,7 @@ def _each_chunk(net: MLP, X, workers: int, chunk: int, body) -> None:
     if isinstance(X, Columns):
         lay, spans = X.layout, X.spans
     else:
-        lay, spans = Layout(X.shape[0], net.hidden), _spans(X.shape[1], chunk)
+        lay, spans = Layout(X.shape[0], net.hidden), chunk_spans(X.shape[1], chunk)
 
     def share(idx, _):
         buf = None

@@ -199,10 +199,8 @@ class DHPTrainer:
         cols = self._col_sets.get(key)
         if cols is None or cols.N != len(zs):
             cols = self._col_sets[key] = fused.Columns(d[2], net.hidden, targets=net.n_out)
-            cols.source = d[2]
         elif cols.source is not d[2]:  # a new training set of the same size: the same memory
             cols.refill(d[2])
-            cols.source = d[2]
         return cols
 
     def lam(self, net, zs, g):
@@ -366,7 +364,7 @@ class DHPTrainer:
         :func:`.fused.tangent`."""
         n, p, X = self.p.n, self.p, self._cols(zs, g)
         wc, lc = fused.Weights(self.critic), fused.Layout(self.critic.n_in, self.critic.hidden)
-        spans = fused._spans(len(zs), fused.CHUNK)
+        spans = fused.chunk_spans(len(zs))
         b = self._fm_b(g)
         dX = torch.zeros(self.critic.n_in, b.shape[1])  # one column: the same B everywhere
         dX[:n] = b
