@@ -19,6 +19,10 @@ the cases interleaved. Every ratio is of two figures measured in the same run.
   calm air for the same 30 s, without the runner (no commands, controller, log or checks):
   the plant's own per-step work (elevator rate limit, autothrottle, gear checks, state) over
   the bare loop.
+* **Where the loop's excess goes**: the runner loop without its log rows
+  (``run_batch(..., log=False)``), and the plant alone replaying the runner's own elevator,
+  gust and mode sequence (:func:`replay_loop`: the flight the runner flies, without the
+  runner), each against the same bare loop.
 * **Landing ratios** (targets: PID <= 1.5, DHP <= 2): :func:`harness.runner.run` of
   ``scenarios/pid_calm.yaml`` and of ``scenarios/dhp_best_calm.yaml`` (``dhp_best``) on the
   JSBSim plant, i.e. ``autoland run`` without its file writing (fresh ``FGFDMExec``, load,
@@ -57,7 +61,7 @@ os.environ.setdefault("JSBSIM_DEBUG", "0")
 from aircraft import B737, load_aircraft  # noqa: E402
 from harness.jsbsim.fdm import make_fdm, trim  # noqa: E402
 from harness.jsbsim.initial import initial_conditions, place  # noqa: E402
-from harness.runner import run  # noqa: E402
+from harness.runner import run, run_batch  # noqa: E402
 from harness.scenario import load_scenario  # noqa: E402
 
 REPEATS = 5
@@ -94,6 +98,30 @@ def plant_loop(sc, duration_s: float) -> float:
     t0 = clock()
     for _ in range(round(duration_s / period)):
         advance(0.0, 0.0, 0.0, period)
+    return clock() - t0
+
+
+def replay_loop(sc, result, duration_s: float) -> float:
+    """CPU seconds of the JSBSim plant alone flying, for ``duration_s``, the elevator
+    commands, gusts and modes the runner logged in ``result`` (a run of ``sc``), period by
+    period: the maneuvering aircraft's own cost, which the trimmed :func:`plant_loop` does
+    not see."""
+    from harness.runner import make_plant
+
+    c = result.columns
+    i_de, i_ug, i_wg, i_mode = (c.index(k) for k in ("de_cmd_deg", "ug_fps", "wg_fps", "mode"))
+    period = sc.resolved["sim"]["controller_period_s"]
+    inputs = [(r[i_de], r[i_ug], r[i_wg], r[i_mode])
+              for r in result.rows[:round(duration_s / period)]]
+    plant = make_plant("jsbsim", sc)
+    plant.reset(sc.initial_state())
+    advance, set_mode, mode = plant.advance, plant.set_mode, None
+    t0 = clock()
+    for de, ug, wg, m in inputs:
+        if m != mode:
+            set_mode(m)
+            mode = m
+        advance(de, ug, wg, period)
     return clock() - t0
 
 
@@ -198,6 +226,12 @@ def _timed_run(sc) -> tuple[float, dict]:
     t0 = clock()
     res = run(sc, "jsbsim")
     return clock() - t0, res.summary
+
+
+def _timed_unlogged(sc) -> float:
+    t0 = clock()
+    run_batch([sc], "jsbsim", log=False)
+    return clock() - t0
 
 
 def _loop_scenarios():
@@ -316,12 +350,17 @@ def main(argv: list[str] | None = None) -> int:
     dhp = load_scenario(DHP_SCENARIO)
     cold, summ = _timed_run(base)
     _timed_run(dhp)  # its checkpoint and torch loaded
+    flown = run(long_sc, "jsbsim")
     bares, longs, shorts, warm, dhps, bare_ld, dhp_np, plants = ([] for _ in range(8))
+    quiet_longs, quiet_shorts, replays = [], [], []
     for _ in range(a.repeats):
         bares.append(bare_loop(DURATION_S - period))
         plants.append(plant_loop(long_sc, DURATION_S - period))
+        replays.append(replay_loop(long_sc, flown, DURATION_S - period))
         longs.append(_timed_run(long_sc)[0])
         shorts.append(_timed_run(short_sc)[0])
+        quiet_longs.append(_timed_unlogged(long_sc))
+        quiet_shorts.append(_timed_unlogged(short_sc))
         warm.append(_timed_run(base)[0])
         dhps.append(_timed_run(dhp)[0])
         with _NumPyNetworks():
@@ -329,6 +368,7 @@ def main(argv: list[str] | None = None) -> int:
         bare_ld.append(bare_landing())
     bare = min(bares)
     loop = min(longs) - min(shorts)
+    unlogged = min(quiet_longs) - min(quiet_shorts)
     steps = round((DURATION_S - period) * 120)
     floor, t_td_bare = min(bare_ld, key=lambda x: x[0])
     td = summ["touchdown"] or {}
@@ -342,6 +382,10 @@ def main(argv: list[str] | None = None) -> int:
          f"(run {min(longs) * 1e3:.1f} - setup {min(shorts) * 1e3:.1f} ms)"),
         ("ratio runner loop / bare loop", f"{loop / bare:8.3f}", "",
          "target <= 1.5 " + ("OK" if loop / bare <= 1.5 else "MISSED")),
+        ("  the runner loop without log rows", f"{unlogged * 1e3:8.2f} ms",
+         f"{unlogged / steps * 1e6:6.2f} us/step", f"{unlogged / bare:.3f} x bare"),
+        ("  the plant replaying the runner's inputs", f"{min(replays) * 1e3:8.2f} ms",
+         f"{min(replays) / steps * 1e6:6.2f} us/step", f"{min(replays) / bare:.3f} x bare"),
         ("bare closed-loop landing", f"{floor * 1e3:8.2f} ms", f"t_TD {t_td_bare:.2f} s", ""),
         ("PID landing (runner.run), cold", f"{cold * 1e3:8.2f} ms",
          f"{summ['outcome']}, t_TD {td.get('t_td_s', float('nan')):.2f} s", ""),

@@ -55,6 +55,11 @@ FIGURES = [
     ("bench_dhp.txt", "wall  677.0 s  cpu  557.7 s", "default engine 677 s / 558 CPU s"),
     ("bench_dhp.txt", "wall  125.2 s  cpu  133.6 s", "`training.engine: fused` 125 s / 134 CPU s"),
     ("bench_dhp.txt", "wall  135.3 s  cpu  139.2 s", "135 s / 139 CPU s"),
+    ("bench_dhp_fused.txt", "wall   55.8 s  cpu   99.5 s", "**55.8 s / 99.5 CPU s**"),
+    ("bench_dhp_fused.txt", "wall   50.1 s  cpu   90.2 s", "**50.1 s / 90.2 CPU s**"),
+    ("bench_dhp_fused.txt", "wall   90.9 s  cpu   97.2 s", "91 s and 62 s with both cores busy"),
+    ("bench_dhp_fused.txt", "wall   62.0 s  cpu   96.2 s", "91 s and 62 s with both cores busy"),
+    ("bench_dhp_fused.txt", "gain 0.0041", "0.0041 against the reference engine's 0.0037"),
 ]
 
 
