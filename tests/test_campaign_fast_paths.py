@@ -185,3 +185,12 @@ def test_compact_json_is_json_dumps():
                                                           separators=(",", ":"), default=float)
     plain = {k: v for k, v in obj.items() if k not in ("d",)}
     assert compact_json()(plain) == canonical_json(plain)
+
+
+def test_compact_json_without_the_c_encoder_is_the_library_encoder(monkeypatch):
+    import harness.campaign.records as records
+
+    monkeypatch.setattr(records, "c_make_encoder", None)
+    obj = {"b": [1, 2.5, None], "a": {"z": -0.0, "y": float("nan")}, "c": np.float64(0.1)}
+    assert records.compact_json(default=float)(obj) == json.dumps(
+        obj, sort_keys=True, separators=(",", ":"), default=float)

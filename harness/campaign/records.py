@@ -55,6 +55,8 @@ def compact_json(default: Callable[[Any], Any] | None = None) -> Callable[[Any],
     third of the time of encoding a run's wind section, measured). Without the check for
     circular references, which records and scenarios do not have (a mapping that did would
     end in RecursionError)."""
+    if c_make_encoder is None:  # an interpreter without the C accelerator: the library's
+        return json.JSONEncoder(sort_keys=True, separators=(",", ":"), default=default).encode
     enc = c_make_encoder(None, default, encode_basestring_ascii, None, ":", ",", True, False,
                          True)
     return lambda obj: "".join(enc(obj, 0))
