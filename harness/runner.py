@@ -731,6 +731,9 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
     ctl_extras = controller.extras if ctrl_columns else None
     plant_extras, interval_extras = plant.extras, getattr(plant, "interval_extras", None)
     scalar_law = isinstance(law, _PerAircraft)
+    # A batched built-in law's own one-aircraft form (PIDController.call_one): floats in.
+    call_one = None if scalar_law or law is None else getattr(law, "call_one", None)
+    floats_in = scalar_law or call_one is not None
     quiet = _Quiet()
     try:
         s = plant.reset(sc.initial_state())
@@ -751,22 +754,32 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                 reason[0] = f"no touchdown within t_max_s = {t_max} s"
                 live = air = False
             if air:
-                cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
-                m = cmd.mode[0]
-                cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
-                cmd_mode, cmd_g = str(m), float(cmd.gamma_gs_deg[0])
-                if set_mode is not None and m != mode:
-                    set_mode(str(m))
-                    mode = m
+                if floats_in:  # the command as floats alone (no law takes its arrays)
+                    cmd_h, cmd_hd, cmd_mode, cmd_g, cmd_tau = commands.update_one(
+                        t, s.x_ft, s.h_ft, s.xdot_fps)
+                else:
+                    cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
+                    cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
+                    cmd_mode, cmd_g = str(cmd.mode[0]), float(cmd.gamma_gs_deg[0])
+                    cmd_tau = float(cmd.tau_x_ft[0])
+                if set_mode is not None and cmd_mode != mode:
+                    set_mode(cmd_mode)
+                    mode = cmd_mode
                 if k % hold == 0:
-                    if scalar_law:  # its own scalar observation, as _PerAircraft builds it
-                        law.raised = {}
-                        de = law.one(0, Observation(
+                    if floats_in:  # a scalar observation
+                        obs = Observation(
                             t, s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft, s.hdot_fps,
-                            s.xdot_fps, Command(cmd_h, cmd_hd, cmd_mode, cmd_g,
-                                                float(cmd.tau_x_ft[0])), s.airspeed_fps),
-                            hold * period)
-                        why_nan = law.raised
+                            s.xdot_fps, Command(cmd_h, cmd_hd, cmd_mode, cmd_g, cmd_tau),
+                            s.airspeed_fps)
+                        if scalar_law:  # as _PerAircraft builds it
+                            law.raised = {}
+                            de = law.one(0, obs, hold * period)
+                            why_nan = law.raised
+                        else:
+                            try:
+                                de, why_nan = float(call_one(obs, hold * period)), {}
+                            except Exception as exc:  # noqa: BLE001 - this aircraft fails
+                                de, why_nan = math.nan, {0: raised(exc)}
                     else:
                         v = np.array((s.dalpha_deg, s.q_dps, s.dtheta_deg, s.x_ft, s.h_ft,
                                       s.hdot_fps, s.xdot_fps,

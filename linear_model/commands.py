@@ -274,6 +274,15 @@ class CommandGenerator:
         for i in idx:
             self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
 
+    def update_one(self, t_s: float, x_ft: float, h_ft: float, xdot_fps: float
+                   ) -> tuple[float, float, str, float, float]:
+        """:meth:`update` of a generator of one aircraft, in floats: ``(h_cmd_ft,
+        hdot_cmd_fps, mode, gamma_gs_deg, tau_x_ft)``, the fields of its :class:`Command`
+        (the runner's one-aircraft loop; the same values, without the arrays)."""
+        h_cmd, hdot_cmd, tau = self._update_one(t_s, x_ft, h_ft, xdot_fps, True)
+        return (h_cmd, hdot_cmd, FLARE if self._in_flare[0] else GLIDESLOPE,
+                float(self._gamma[0]), tau)
+
     def _update_one(self, t_s: float, x: float, h: float, xdot: float, active: bool
                     ) -> tuple[float, float, float]:
         """:meth:`update` of a generator of one aircraft: ``(h_cmd, hdot_cmd, tau_x)``.

@@ -70,7 +70,13 @@ class PIDController:
 
     def __call__(self, obs: Observation, dt_s: float) -> float:
         if type(obs.h_ft) is np.ndarray and obs.h_ft.shape == (1,):
-            return np.array((self._one(obs, dt_s),))
+            c = obs.cmd
+            h_cmd, hdot_cmd = c.h_cmd_ft, c.hdot_cmd_fps
+            if type(h_cmd) is np.ndarray:
+                hdot_cmd, h_cmd = float(hdot_cmd[0]), float(h_cmd[0])
+            return np.array((self._law_one(h_cmd, hdot_cmd, float(obs.h_ft[0]),
+                                           float(obs.hdot_fps[0]), float(obs.dtheta_deg[0]),
+                                           float(obs.q_dps[0]), dt_s),))
         c = obs.cmd
         e_h = c.h_cmd_ft - obs.h_ft
         e_hdot = c.hdot_cmd_fps - obs.hdot_fps
@@ -82,16 +88,20 @@ class PIDController:
                      + np.degrees(gamma_ff))
         return self.k_theta * (obs.dtheta_deg - theta_cmd) + self.k_q * obs.q_dps
 
-    def _one(self, obs: Observation, dt_s: float) -> float:
-        """The law for a batch of one (arrays of one element) in floats: the same operations
-        in the same order as the arrays (``math.degrees`` and ``np.degrees`` multiply by the
-        same ``180 / pi``), so the same bits, without NumPy's per-call cost on one element."""
+    def call_one(self, obs: Observation, dt_s: float) -> float:
+        """``de`` (deg) of one aircraft from an observation whose fields are floats (the
+        runner's one-aircraft loop): the law of :meth:`__call__`, in floats."""
         c = obs.cmd
-        hdot_cmd, h_cmd = c.hdot_cmd_fps, c.h_cmd_ft
-        if type(h_cmd) is np.ndarray:
-            hdot_cmd, h_cmd = float(hdot_cmd[0]), float(h_cmd[0])
-        e_h = h_cmd - float(obs.h_ft[0])
-        e_hdot = hdot_cmd - float(obs.hdot_fps[0])
+        return self._law_one(c.h_cmd_ft, c.hdot_cmd_fps, obs.h_ft, obs.hdot_fps,
+                             obs.dtheta_deg, obs.q_dps, dt_s)
+
+    def _law_one(self, h_cmd: float, hdot_cmd: float, h: float, hdot: float, dtheta: float,
+                 q: float, dt_s: float) -> float:
+        """The law for one aircraft in floats: the same operations in the same order as the
+        arrays (``math.degrees`` and ``np.degrees`` multiply by the same ``180 / pi``), so the
+        same bits, without NumPy's per-call cost on one element."""
+        e_h = h_cmd - h
+        e_hdot = hdot_cmd - hdot
         lim = self.i_limit_deg / self.k_i if self.k_i > 0 else 0.0
         i = self._integral
         i = min(max((float(i[0]) if type(i) is np.ndarray else i) + e_h * dt_s, -lim), lim)
@@ -100,5 +110,4 @@ class PIDController:
         gamma_ff = (hdot_cmd - self.v_fps * math.sin(g0)) / (self.v_fps * math.cos(g0))
         theta_cmd = (self.k_h * e_h + self.k_i * i + self.k_hdot * e_hdot
                      + math.degrees(gamma_ff))
-        return (self.k_theta * (float(obs.dtheta_deg[0]) - theta_cmd)
-                + self.k_q * float(obs.q_dps[0]))
+        return self.k_theta * (dtheta - theta_cmd) + self.k_q * q
