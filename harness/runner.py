@@ -743,9 +743,8 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
             reason[0], trace[0] = raised(exc)
             live = False
         commands.reset()
-        cmd = commands.update(0.0, s.x_ft, s.h_ft, s.xdot_fps)
-        cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
-        cmd_mode, cmd_g = str(cmd.mode[0]), float(cmd.gamma_gs_deg[0])
+        cmd_h, cmd_hd, cmd_mode, cmd_g, cmd_tau = commands.update_one(0.0, s.x_ft, s.h_ft,
+                                                                      s.xdot_fps)
         k = 0
         while live:
             t = k * period
@@ -754,14 +753,8 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                 reason[0] = f"no touchdown within t_max_s = {t_max} s"
                 live = air = False
             if air:
-                if floats_in:  # the command as floats alone (no law takes its arrays)
-                    cmd_h, cmd_hd, cmd_mode, cmd_g, cmd_tau = commands.update_one(
-                        t, s.x_ft, s.h_ft, s.xdot_fps)
-                else:
-                    cmd = commands.update(t, s.x_ft, s.h_ft, s.xdot_fps)
-                    cmd_h, cmd_hd = float(cmd.h_cmd_ft[0]), float(cmd.hdot_cmd_fps[0])
-                    cmd_mode, cmd_g = str(cmd.mode[0]), float(cmd.gamma_gs_deg[0])
-                    cmd_tau = float(cmd.tau_x_ft[0])
+                cmd_h, cmd_hd, cmd_mode, cmd_g, cmd_tau = commands.update_one(
+                    t, s.x_ft, s.h_ft, s.xdot_fps)
                 if set_mode is not None and cmd_mode != mode:
                     set_mode(cmd_mode)
                     mode = cmd_mode
@@ -785,7 +778,7 @@ def _fly_one(flight: Flight, sc: Scenario, plant_name: str, log: bool,
                                       s.hdot_fps, s.xdot_fps,
                                       math.nan if s.airspeed_fps is None else s.airspeed_fps))
                         obs = Observation(t, v[0:1], v[1:2], v[2:3], v[3:4], v[4:5], v[5:6],
-                                          v[6:7], cmd,
+                                          v[6:7], commands.arrays_of_one(cmd_h, cmd_hd, cmd_tau),
                                           None if s.airspeed_fps is None else v[7:8])
                         if law is None:  # asked from outside
                             flight.asking = np.ones(1, dtype=bool)

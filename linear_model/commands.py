@@ -218,8 +218,7 @@ class CommandGenerator:
             if self._scalar:
                 return Command(h_cmd, hdot_cmd, FLARE if self._in_flare[0] else GLIDESLOPE,
                                float(self._gamma[0]), tau)
-            return Command(np.array((h_cmd,)), np.array((hdot_cmd,)), self._mode.copy(),
-                           self._gamma.copy(), np.array((tau,)))
+            return self.arrays_of_one(h_cmd, hdot_cmd, tau)
         x, h, xdot = _of_n(x_ft, n), _of_n(h_ft, n), _of_n(xdot_fps, n)
         free = ~self._in_flare if active is None else ~self._in_flare & active
         # No aircraft free to change mode (all in the flare or done): no mode logic at all.
@@ -282,6 +281,12 @@ class CommandGenerator:
         h_cmd, hdot_cmd, tau = self._update_one(t_s, x_ft, h_ft, xdot_fps, True)
         return (h_cmd, hdot_cmd, FLARE if self._in_flare[0] else GLIDESLOPE,
                 float(self._gamma[0]), tau)
+
+    def arrays_of_one(self, h_cmd_ft: float, hdot_cmd_fps: float, tau_x_ft: float) -> Command:
+        """The :class:`Command` :meth:`update` returns for a generator of one aircraft (arrays
+        of one), from the floats of its last :meth:`update_one`."""
+        return Command(np.array((h_cmd_ft,)), np.array((hdot_cmd_fps,)), self._mode.copy(),
+                       self._gamma.copy(), np.array((tau_x_ft,)))
 
     def _update_one(self, t_s: float, x: float, h: float, xdot: float, active: bool
                     ) -> tuple[float, float, float]:
