@@ -14,7 +14,8 @@ through it together as arrays, each aircraft with its own done mask, in :func:`r
 :class:`harness.plants.BatchPlant`; a one-aircraft plant (JSBSim) flies the same steps in
 floats (:func:`_fly_one`: the same operations, so the same bits, without NumPy's per-call
 cost on arrays of one). Controllers with ``batched = True`` take the N observations as
-arrays, others are called once per aircraft with scalars. Every per-aircraft operation is
+arrays (and one aircraft's in floats through ``call_one(obs, dt_s)`` if they have it: the
+PID), others are called once per aircraft with scalars. Every per-aircraft operation is
 elementwise, so an aircraft gets the same bits in a batch of N as alone.
 A plant and a controller may each add log columns (``extra_columns`` with ``extras()``,
 the plant's first) and a controller its own summary entries (``info()``).
