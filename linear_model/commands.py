@@ -278,6 +278,9 @@ class CommandGenerator:
         """:meth:`update` of a generator of one aircraft, in floats: ``(h_cmd_ft,
         hdot_cmd_fps, mode, gamma_gs_deg, tau_x_ft)``, the fields of its :class:`Command`
         (the runner's one-aircraft loop; the same values, without the arrays)."""
+        if self.n != 1:
+            raise ValueError(f"update_one takes a generator of one aircraft, this one holds "
+                             f"{self.n}: use update()")
         h_cmd, hdot_cmd, tau = self._update_one(t_s, x_ft, h_ft, xdot_fps, True)
         return (h_cmd, hdot_cmd, FLARE if self._in_flare[0] else GLIDESLOPE,
                 float(self._gamma[0]), tau)

@@ -45,3 +45,21 @@ def test_glideslope_change_keeps_the_command_continuous():
 def test_flare_needs_a_sink_rate_above_touchdown_target():
     with pytest.raises(ValueError):
         FlareLaw(50.0, -2.5, 0.5, V)
+
+
+def test_update_one_is_update_in_floats_and_refuses_a_batch():
+    import numpy as np
+
+    kw = dict(v_fps=235.0, schedule=(GlideslopeChange(h_ft=300.0, gamma_deg=3.5),))
+    one = CommandGenerator(gamma_deg=np.array([2.75]), aim_x_ft=np.array([0.0]), **kw)
+    ref = CommandGenerator(gamma_deg=np.array([2.75]), aim_x_ft=np.array([0.0]), **kw)
+    for k in range(400):
+        t, x, h = 0.05 * k, -12000.0 + 11.75 * k, 600.0 - 1.6 * k
+        got = one.update_one(t, x, h, 235.0)
+        c = ref.update(t, x, h, 235.0)
+        assert got == (float(c.h_cmd_ft[0]), float(c.hdot_cmd_fps[0]), str(c.mode[0]),
+                       float(c.gamma_gs_deg[0]), float(c.tau_x_ft[0])), k
+    assert one.events == ref.events and any(e[1] == "flare" for e in one.events[0])
+    two = CommandGenerator(gamma_deg=np.array([2.75, 3.0]), v_fps=235.0)
+    with pytest.raises(ValueError, match="one aircraft"):
+        two.update_one(0.0, -1000.0, 50.0, 235.0)
