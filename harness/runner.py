@@ -207,8 +207,9 @@ def check_compatible(controller, scenario: Scenario, *, file: str | None = None)
 
 
 def _diverged(s, stop: dict) -> str:
-    vals = (s.dalpha_deg, s.dtheta_deg, s.h_ft, s.x_ft, s.q_dps)
-    if not all(math.isfinite(v) for v in vals):
+    finite = math.isfinite  # called every period: no generator
+    if not (finite(s.dalpha_deg) and finite(s.dtheta_deg) and finite(s.h_ft)
+            and finite(s.x_ft) and finite(s.q_dps)):
         return "state became NaN/inf"
     if abs(s.dalpha_deg) > stop["max_abs_dalpha_deg"]:
         return f"|dalpha| {abs(s.dalpha_deg):.1f} deg > {stop['max_abs_dalpha_deg']} deg"

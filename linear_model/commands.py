@@ -196,6 +196,7 @@ class CommandGenerator:
         self._events = [[] for _ in range(n)]
         self.events = self._events[0] if self._scalar else self._events
         self._h_f_one = None  # the one aircraft's flare height at its angle (_update_one)
+        self._flare_one = None  # its flare law (k, sink, tau, x_f) as floats, once engaged
 
     def flare_height_ft(self, gamma_deg):
         """Engagement height: ``h_f_ft``, or the tangent height for ``tau_x_ft`` if it is None."""
@@ -270,6 +271,7 @@ class CommandGenerator:
         self._x_f[idx] = law.x_f_ft
         self._in_flare[idx] = True
         self._mode[idx] = FLARE
+        self._flare_one = None
         for i in idx:
             self._events[i].append((t_s, "flare", float(x[i]), float(h[i])))
 
@@ -296,9 +298,10 @@ class CommandGenerator:
         """:meth:`update` of a generator of one aircraft: ``(h_cmd, hdot_cmd, tau_x)``.
 
         The same operations in the same order as the batch (the glideslope in floats, whose
-        products and sums round as float64 arrays do; the schedule, the engagement and the
-        flare's exponential on the one-element arrays themselves), hence the same bits, at
-        a fifth of the batch's cost for one aircraft.
+        products and sums round as float64 arrays do; the schedule and the engagement on the
+        one-element arrays themselves; the flare's exponential by NumPy's ``exp`` on a float,
+        the loop a one-element array runs), hence the same bits, at a fifth of the batch's
+        cost for one aircraft.
         """
         free = active and not self._in_flare[0]
         if free:
@@ -321,9 +324,13 @@ class CommandGenerator:
                     self._engage(t_s, np.zeros(1, dtype=np.intp), np.array((h_f,)),
                                  np.array((x,)), np.array((h,)))
         if self._in_flare[0]:
-            h_fl, dh_dx = flare_command(self._k, self._sink, self._tau, self._x_f,
-                                        self.hdot_td_fps, np.array((x,)))
-            return float(h_fl[0]), float(dh_dx[0]) * xdot, float(self._tau[0])
+            law = self._flare_one
+            if law is None:
+                law = self._flare_one = (float(self._k[0]), float(self._sink[0]),
+                                         float(self._tau[0]), float(self._x_f[0]))
+            k, sink, tau, x_f = law
+            h_fl, dh_dx = flare_command(k, sink, tau, x_f, self.hdot_td_fps, x)
+            return float(h_fl), float(dh_dx) * xdot, tau
         tan = float(self._tan[0])
         return float(self._h_a[0]) - (x - float(self._x_a[0])) * tan, -tan * xdot, 0.0
 
@@ -335,7 +342,7 @@ class CommandGenerator:
         self._events = [self._events[i] for i in idx]
         self.events = self._events
         self.n = len(idx)
-        self._h_f_one = None
+        self._h_f_one = self._flare_one = None
 
     def nominal_heights(self, x0_ft, h0_ft, xdot_fps, dt_s: float, n: int) -> np.ndarray:
         """Commanded heights along ``x = x0 + xdot t`` with perfect tracking, shape (n,) or

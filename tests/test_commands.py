@@ -47,6 +47,39 @@ def test_flare_needs_a_sink_rate_above_touchdown_target():
         FlareLaw(50.0, -2.5, 0.5, V)
 
 
+def test_one_aircraft_in_floats_is_its_row_of_a_batch():
+    """The float path of one aircraft (glideslope, schedule, flare engagement and the flare's
+    exponential) gives the bits of that aircraft's row in a generator of three on arrays."""
+    import numpy as np
+
+    gammas, aims = (2.75, 3.0, 5.5), (0.0, -400.0, 250.0)
+    kw = dict(v_fps=235.0, tau_x_ft=900.0, h_f_ft=None, hdot_td_fps=-1.5,
+              schedule=(GlideslopeChange(h_ft=300.0, gamma_deg=3.5),))
+    batch = CommandGenerator(gamma_deg=np.array(gammas), aim_x_ft=np.array(aims), **kw)
+    ones = [CommandGenerator(gamma_deg=np.array([g]), aim_x_ft=np.array([a]), **kw)
+            for g, a in zip(gammas, aims)]
+    flares = 0
+    for k in range(700):
+        t = 0.05 * k
+        x = -12000.0 + 11.75 * k + np.array([0.0, 37.0, -91.0])
+        h = 600.0 - 0.9 * k + np.array([0.0, 4.0, -7.0]) + 1e-3 * np.sin(np.arange(3) + k)
+        c = batch.update(t, x, h, np.full(3, 235.0))
+        for i, one in enumerate(ones):
+            got = one.update_one(t, float(x[i]), float(h[i]), 235.0)
+            assert got == (float(c.h_cmd_ft[i]), float(c.hdot_cmd_fps[i]), str(c.mode[i]),
+                           float(c.gamma_gs_deg[i]), float(c.tau_x_ft[i])), (k, i)
+            flares += got[2] == "flare"
+    assert [o.events[0] for o in ones] == batch.events
+    assert flares > 200  # the flare's float path is what most of these periods compared
+    # After a reset the float path holds nothing of the last flight's flare law.
+    again, fresh = ones[0], CommandGenerator(gamma_deg=np.array([2.75]),
+                                             aim_x_ft=np.array([0.0]), **kw)
+    again.reset()
+    for k in range(700):
+        args = (0.05 * k, -11900.0 + 11.75 * k, 610.0 - 0.9 * k, 235.0)
+        assert again.update_one(*args) == fresh.update_one(*args), k
+
+
 def test_update_one_is_update_in_floats_and_refuses_a_batch():
     import numpy as np
 

@@ -135,3 +135,21 @@ def test_time_limit_and_divergence_end_both_bodies_alike(one_body):
     assert "no touchdown" in _same(short).summary["reason"]
     r = _same(sc, Raises(1.0, 25.0))  # a full nose-down elevator from 1 s
     assert r.summary["outcome"] == "failed" and r.summary["reason"]
+
+
+@pytest.mark.parametrize("field", ["dalpha_deg", "dtheta_deg", "h_ft", "x_ft", "q_dps"])
+@pytest.mark.parametrize("value", [math.nan, math.inf, -math.inf, 1e6])
+def test_a_diverged_aircraft_is_stopped_by_both_bodies(field, value):
+    """The float body's divergence test (:func:`runner._diverged`) stops the states the
+    array body's mask (:func:`runner._diverging`) stops, and no others."""
+    from types import SimpleNamespace
+
+    stop = {"max_abs_dalpha_deg": 30.0, "max_abs_dtheta_deg": 45.0, "max_h_ft": 5000.0}
+    calm = dict(dalpha_deg=1.0, dtheta_deg=-2.0, h_ft=300.0, x_ft=-5000.0, q_dps=0.5)
+    for state in (calm, {**calm, field: value}):
+        one = runner._diverged(SimpleNamespace(**state), stop)
+        mask = runner._diverging(SimpleNamespace(**{k: np.array([v]) for k, v in state.items()}),
+                                 stop)
+        assert bool(one) == bool(mask[0]), (state, one)
+        if not math.isfinite(value) and state is not calm:
+            assert one == "state became NaN/inf"

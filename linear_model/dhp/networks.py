@@ -93,12 +93,19 @@ class Float32Forward:
         self.layers = [(lin.weight.detach().t(), lin.bias.detach()) for lin in net.layers]
         self.out = (net.out.weight.detach().t(), net.out.bias.detach())
         self.skip = net.skip.weight.detach().t() if net.skip is not None else None
+        # Each operation writes into a tensor of its own kept from call to call (the same
+        # kernels, so the same bits): a new tensor per operation cost a fifth of a call.
+        self._x = torch.zeros(1, net.n_in)
+        self._x_np = self._x.numpy()  # the input written in place, rounded as NumPy rounds
+        self._h = [torch.zeros(1, b.shape[0]) for _, b in self.layers]
+        self._y = torch.zeros(1, net.n_out)
+        self._y_skip = torch.zeros(1, net.n_out)
 
     def __call__(self, z) -> torch.Tensor:
         """The network's output row (float32, shape ``(n_out,)``) at ``z``, rounded to
         float32 as ``torch.tensor(z, dtype=torch.float32)`` rounds it (NumPy's cast rounds
         a float64 to the nearest float32 as torch's does)."""
-        return self._row(z)[0]
+        return self._row(z)[0].clone()
 
     def scalar(self, z) -> float:
         """The one output of a one-output network (an action) at ``z``, as a float."""
@@ -107,14 +114,14 @@ class Float32Forward:
     def _row(self, z) -> torch.Tensor:
         # F.linear(x, w, b) is addmm(b, x, w.t()) and F.linear(x, w) is mm(x, w.t()) for a
         # two-dimensional x: called directly, without F.linear's own transpose per call.
-        addmm = torch.addmm
-        x = torch.from_numpy(np.asarray(z, dtype=np.float32).reshape(1, -1))
-        h = x
-        for wt, b in self.layers:
-            h = torch.tanh(addmm(b, h, wt))
-        y = addmm(self.out[1], h, self.out[0])
+        addmm, tanh = torch.addmm, torch.tanh
+        self._x_np[0] = z
+        h = x = self._x
+        for (wt, b), out in zip(self.layers, self._h):
+            h = tanh(addmm(b, h, wt, out=out), out=out)
+        y = addmm(self.out[1], h, self.out[0], out=self._y)
         if self.skip is not None:
-            y = y + torch.mm(x, self.skip)
+            y = torch.add(y, torch.mm(x, self.skip, out=self._y_skip), out=y)
         return y
 
 
