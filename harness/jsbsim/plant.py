@@ -62,6 +62,7 @@ from __future__ import annotations
 
 import dataclasses
 import math
+from operator import call
 from typing import Any
 
 import jsbsim
@@ -275,8 +276,8 @@ class JSBSimPlant:
         self.v_ref_fps = fdm["velocities/vt-fps"]
         n_eng = fdm.get_propulsion().get_num_engines()
         self._thr_nodes = [self._node(f"fcs/throttle-cmd-norm[{i}]") for i in range(n_eng)]
-        self._thrust_nodes = [self._node(f"propulsion/engine[{i}]/thrust-lbs")
-                              for i in range(n_eng)]
+        self._thrust = [self._node(f"propulsion/engine[{i}]/thrust-lbs").get_double_value
+                        for i in range(n_eng)]
         self.throttle0 = sum(n.get_double_value() for n in self._thr_nodes) / max(n_eng, 1)
 
     def _classify_gear(self) -> None:
@@ -634,14 +635,13 @@ class JSBSimPlant:
         return self._touched and (self._state.t_s - self._t_td) >= self.options["rollout_s"] - 1e-9
 
     def extras(self) -> tuple[float, ...]:
-        # List comprehensions, not generator expressions: this runs every logged period.
-        wm = max([f() for f in self._wow_main])
-        wn = max([f() for f in self._wow_nose], default=0.0)
+        # map(call, getters), not comprehensions: this runs every logged period.
         return (
             self._vt(), self._vg(), self._alpha_aero(), self._theta() * R2D, self._gamma(),
-            self.at.cmd, sum([n.get_double_value() for n in self._thrust_nodes]),
-            self._sb_pos(), self._elev_pos(), self._sat, self._rate_sat, float(wm > 0.0),
-            float(wn > 0.0), max(0.0, -self._fz_gear()), min([f() for f in self._main_agl]),
+            self.at.cmd, sum(map(call, self._thrust)), self._sb_pos(), self._elev_pos(),
+            self._sat, self._rate_sat, float(max(map(call, self._wow_main)) > 0.0),
+            float(max(map(call, self._wow_nose), default=0.0) > 0.0),
+            max(0.0, -self._fz_gear()), min(map(call, self._main_agl)),
             self._tot_wind_n(), self._tot_wind_d(),
             (self._state.t_s - self._t_td) if self._touched else 0.0,
         )
