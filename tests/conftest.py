@@ -3,9 +3,13 @@
 ``make test`` runs the suite on two processes (pytest-xdist, ``--dist loadgroup``). The
 expensive measurements of :mod:`_measure` are computed once per process (cached there), so
 every test that reads one measurement is put in that measurement's group and flies on the
-worker that computes it; the other tests are spread one by one.
+worker that computes it. Likewise the tests sharing a module-scoped fixture: spread over
+both workers, each would make it. The other tests are spread one by one, and each starts
+with torch on one thread (see :func:`_one_torch_thread_per_worker`).
 """
 
+import os
+import sys
 from pathlib import Path
 
 import pytest
@@ -38,8 +42,27 @@ def _readme_group(entry: dict) -> str:
     return "static"
 
 
+def _heldout_group(item) -> str:
+    """The committed campaign a held-out claim reads (``_measure.campaign``, shared with the
+    registry's entries of the same campaign)."""
+    params = item.callspec.params if hasattr(item, "callspec") else {}
+    return "campaign:" + params.get("file", item.module.CAMPAIGN)
+
+
+def _module_group(item) -> str | None:
+    """A test using a module-scoped fixture of its own module: all such tests of the module
+    in one group, so that the fixture is made once, not once on each worker."""
+    module = item.nodeid.split("::", 1)[0]
+    info = getattr(item, "_fixtureinfo", None)
+    for defs in (info.name2fixturedefs.values() if info is not None else ()):
+        if any(d.scope != "function" and d.baseid == module for d in defs):
+            return "module:" + module
+    return None
+
+
 def pytest_collection_modifyitems(config, items):
-    """Put the tests of one cached measurement in one xdist group (no-op without xdist)."""
+    """Put the tests of one cached measurement in one xdist group, and the tests sharing a
+    module-scoped fixture in another (no-op without xdist)."""
     if not config.pluginmanager.hasplugin("xdist"):
         return
     for item in items:
@@ -49,6 +72,10 @@ def pytest_collection_modifyitems(config, items):
             entry = item.callspec.params.get("entry")
             if isinstance(entry, dict) and item.originalname == "test_number_is_reproduced":
                 group = _readme_group(entry)
+        if name == "test_heldout_seed_claims.py":
+            group = _heldout_group(item)
+        if group is None:
+            group = _module_group(item)
         if group is not None:
             item.add_marker(pytest.mark.xdist_group(group))
 
@@ -56,3 +83,18 @@ def pytest_collection_modifyitems(config, items):
 @pytest.fixture
 def repo_root() -> Path:
     return REPO
+
+
+#: The number of xdist workers of this run (1 without xdist).
+WORKERS = int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+
+
+@pytest.fixture(autouse=True)
+def _one_torch_thread_per_worker():
+    """With a worker per core, torch's default of a thread per core in every worker puts two
+    threads on each core, and its threads then spin waiting for each other: a training step
+    measured 30 times slower than alone. Each test starts on one thread; a test that sets its
+    own count keeps it until it ends."""
+    torch = sys.modules.get("torch")
+    if WORKERS > 1 and torch is not None and torch.get_num_threads() != 1:
+        torch.set_num_threads(1)

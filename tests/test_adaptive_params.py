@@ -2,11 +2,10 @@
 
 import json
 import shutil
-import subprocess
-import sys
 
 import pytest
 
+from harness.cli import main
 from harness.runner import run
 from harness.scenario import parse_scenario
 from linear_model.validation import InputError
@@ -82,12 +81,12 @@ def test_speed_checkpoint_refused(repo_root, tmp_path):
     assert exc.value.key == "controller.params.checkpoint" and "speed" in str(exc.value.found)
 
 
-def test_cli_one_line_exit_2(repo_root, tmp_path):
+def test_cli_one_line_exit_2(tmp_path, capsys):
+    """``autoland run`` in this process (its subprocess tests: test_plugin_controllers.py)."""
     f = tmp_path / "bad.yaml"
     f.write_text(f"controller:\n  type: dhp_adaptive\n  params:\n    checkpoint: {CK}\n"
                  "    max_step: -1\n")
-    p = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(f), "--out",
-                        str(tmp_path / "out")], capture_output=True, text=True, cwd=repo_root)
-    assert p.returncode == 2
-    assert p.stderr.strip().count("\n") == 0 and "controller.params.max_step" in p.stderr
-    assert "Traceback" not in p.stderr and not (tmp_path / "out").exists()
+    assert main(["run", str(f), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err
+    assert err.strip().count("\n") == 0 and "controller.params.max_step" in err
+    assert "Traceback" not in err and not (tmp_path / "out").exists()

@@ -57,7 +57,7 @@ def test_the_agreement_line():
 def test_negative_agreement_tolerance_on_the_command_line(tmp_path, capsys, argv_tail, key):
     f = tmp_path / "ag.yaml"
     f.write_text(BASE)
-    assert main(["run", str(f), "--out", str(tmp_path / "o")]) == 0
+    assert main(["run", str(f), "--out", str(tmp_path / "o"), "--no-plots"]) == 0
     log = str(tmp_path / "o" / "ag_linear.csv")
     capsys.readouterr()
     assert main(["compare", log, log] + argv_tail) == 2

@@ -1,9 +1,9 @@
 """The one runner flies a batch of N aircraft; an aircraft's run does not depend on the batch
-it flies in. For 40 dispersed draws per controller (PID, LQR, DHP) the batch of 40 gives
+it flies in. For 20 dispersed draws per controller (PID, LQR, DHP) the batch of 20 gives
 what ``run`` (the batch of one) gives: outcome, reason, events, and touchdown metrics and peak
 elevator within 1e-9 (measured: bit-identical for PID and LQR, within 1e-13 for the DHP,
 whose float64 torch products may round the last bit differently). The draws cover landings
-inside and outside the window for every controller (asserted)."""
+inside and outside the window for every controller (asserted; 9 / 5 / 4 of the 20 land)."""
 
 import pytest
 
@@ -15,7 +15,7 @@ from harness.scenario import load_scenario
 
 from _campaign_util import REPO
 
-RUNS = 40
+RUNS = 20  # each draw is also flown alone, which is most of the time
 CONTROLLERS = [{"name": "pid", "type": "pid"},
                {"name": "lqr", "type": "lqr"},
                {"name": "dhp", "type": "dhp",

@@ -7,9 +7,10 @@ from _campaign_util import autoland, write_campaign
 from harness.campaign.execute import run_campaign
 from harness.campaign.records import Store
 from harness.campaign.spec import load_campaign
+from harness.cli import main
 
 
-def test_rerun_is_byte_identical_to_autoland_run(tmp_path):
+def test_rerun_is_byte_identical_to_autoland_run(tmp_path, capsys):
     camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=3))
     out = tmp_path / "camp"
     run_campaign(camp, out, workers=0, quiet=True)
@@ -21,9 +22,9 @@ def test_rerun_is_byte_identical_to_autoland_run(tmp_path):
     rec = Store(out).load(rid)
     assert res["summary"]["touchdown"] == rec["touchdown"]
     assert res["summary"]["outcome"] == rec["outcome"]
-    single = tmp_path / "single"
-    p2 = autoland("run", res["scenario"], "--plant", "linear", "--out", single, "--no-fail")
-    assert p2.returncode == 0, p2.stderr
+    single = tmp_path / "single"  # `autoland run` in this process: the rerun's was another
+    assert main(["run", res["scenario"], "--plant", "linear", "--out", str(single),
+                 "--no-fail", "--no-plots"]) == 0, capsys.readouterr().err
     a = (out / "rerun" / rid / f"{rid}_linear.csv").read_bytes()
     b = (single / f"{rid}_linear.csv").read_bytes()
     assert a == b and len(a) > 1000
@@ -33,8 +34,8 @@ def test_rerun_is_byte_identical_to_autoland_run(tmp_path):
     assert sc["gusts"]["w20_fps"] == rec["dispersions"]["w20_fps"]
 
 
-def test_rerun_unknown_run_id_is_input_error(tmp_path):
+def test_rerun_unknown_run_id_is_input_error(tmp_path, capsys):
     camp = load_campaign(write_campaign(tmp_path / "c.yaml", runs=1))
     run_campaign(camp, tmp_path / "camp", workers=0, quiet=True)
-    p = autoland("rerun", tmp_path / "camp", "999999-pid-linear")
-    assert p.returncode == 2 and "no such run record" in p.stderr
+    assert main(["rerun", str(tmp_path / "camp"), "999999-pid-linear"]) == 2
+    assert "no such run record" in capsys.readouterr().err

@@ -13,9 +13,9 @@ REPO = Path(__file__).resolve().parent.parent
 @pytest.fixture(scope="module")
 def two_logs(tmp_path_factory):
     out = tmp_path_factory.mktemp("bad")
-    for name in ("pid_calm", "paper_fig4_pid_gust"):
+    for name in ("pid_calm", "paper_fig4_pid_gust"):  # the logs only: no figures
         assert main(["run", str(REPO / "scenarios" / f"{name}.yaml"), "--out", str(out),
-                     "--json"]) == 0
+                     "--json", "--no-plots"]) == 0
     return out / "pid_calm_linear.csv", out / "paper_fig4_pid_gust_linear.csv"
 
 

@@ -6,14 +6,13 @@ A DHP checkpoint states the flare law it was trained with (metadata ``flare``: `
 """
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 import yaml
 
 from aircraft.model import load_aircraft
+from harness.cli import main
 from harness.controllers.optimal import build_dhp
 from harness.runner import check_flare_law
 from harness.scenario import load_scenario
@@ -40,28 +39,30 @@ def _scenario(tmp_path, flare, params=None):
     return p
 
 
-def _run(path, out):
-    return subprocess.run([sys.executable, "-m", "harness.cli", "run", str(path), "--plant",
-                           "linear", "--out", str(out)], capture_output=True, text=True,
-                          cwd=REPO)
+def _run(path, out, capsys) -> tuple[int, str]:
+    """``autoland run`` in this process (the command's own subprocess tests are in
+    test_plugin_controllers.py and test_torchscript_policy.py): exit status and stderr."""
+    capsys.readouterr()
+    rc = main(["run", str(path), "--plant", "linear", "--out", str(out)])
+    return rc, capsys.readouterr().err
 
 
-def test_mismatch_refused_one_line_exit_2(tmp_path):
+def test_mismatch_refused_one_line_exit_2(tmp_path, capsys):
     p = _scenario(tmp_path, {"h_f_ft": 40.0, "hdot_td_fps": -2.5})
-    res = _run(p, tmp_path / "out")
-    assert res.returncode == 2, res.stderr
-    lines = res.stderr.strip().splitlines()
-    assert len(lines) == 1 and "Traceback" not in res.stderr
+    rc, err = _run(p, tmp_path / "out", capsys)
+    assert rc == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in err
     assert str(p) in lines[0] and "flare.h_f_ft" in lines[0]
     assert "allow_flare_mismatch" in lines[0] and "40.0" in lines[0]
     assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
 
 
-def test_mismatch_allowed_with_the_flag(tmp_path):
+def test_mismatch_allowed_with_the_flag(tmp_path, capsys):
     p = _scenario(tmp_path, {"h_f_ft": 40.0, "hdot_td_fps": -2.5},
                   {"allow_flare_mismatch": True})
-    res = _run(p, tmp_path / "out")
-    assert res.returncode in (0, 1), res.stderr  # flies (1 s: no touchdown, a failed landing)
+    rc, err = _run(p, tmp_path / "out", capsys)
+    assert rc in (0, 1), err  # flies (1 s: no touchdown, a failed landing)
 
 
 @pytest.mark.parametrize("flare, key", [({"hdot_td_fps": -2.0}, "flare.hdot_td_fps"),

@@ -44,7 +44,9 @@ def test_fixed_point_is_a_fixed_point_of_the_full_target():
 def test_several_sweeps_converge_with_the_full_target():
     torch.set_num_threads(1)
     prob = P.make_problem("glideslope", MODEL, 1.0, (0.01, 1.0, 0.009))
-    dist = Distribution("random", lo=-P.GS_SCALE, hi=P.GS_SCALE, points=20000,
+    # 2000 points train to the errors of 20000 (0.0011 / 0.0008, in a third of the time);
+    # with full_target off the same run diverges (costate error 320, measured)
+    dist = Distribution("random", lo=-P.GS_SCALE, hi=P.GS_SCALE, points=2000,
                         gamma_range=(2.0, 7.0))
     s = TrainSettings(cycles=17, critic_sweeps=3, critic_steps=50, action_steps=50,
                       init_steps=100, optimizer="lbfgs", l2=1e-6, full_target=True)

@@ -82,15 +82,17 @@ def test_bad_seeds_option(tmp_path, capsys):
     assert not (tmp_path / "out").exists()
 
 
-def test_resume_into_a_folder_of_another_envelope_is_refused(tmp_path):
+def test_resume_into_a_folder_of_another_envelope_is_refused(tmp_path, capsys):
     out = tmp_path / "out"
     small = dict(axes={"gamma_deg": [2.75], "w20_fps": [0.0]}, seeds=1,
                  outputs={"plots": False, "report": False})
-    assert autoland("envelope", write_envelope(tmp_path / "a.yaml", **small), "--out", out,
-                    "--workers", "0").returncode == 0
+    assert main(["envelope", str(write_envelope(tmp_path / "a.yaml", **small)), "--out",
+                 str(out), "--workers", "0"]) == 0
     before = Store(out).records()
-    p = autoland("envelope", write_envelope(tmp_path / "b.yaml", seed=12, **small), "--out",
-                 out, "--workers", "0")
-    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1
-    assert "campaign.json: hash: expected" in p.stderr
+    capsys.readouterr()
+    assert main(["envelope", str(write_envelope(tmp_path / "b.yaml", seed=12, **small)),
+                 "--out", str(out), "--workers", "0"]) == 2
+    err = capsys.readouterr().err
+    assert len(err.strip().splitlines()) == 1
+    assert "campaign.json: hash: expected" in err
     assert Store(out).records() == before and len(before) == 2

@@ -7,6 +7,7 @@ import json
 from _campaign_util import autoland
 from _envelope_util import write_envelope
 from harness.campaign.records import Store
+from harness.cli import main
 
 
 def test_reduced_envelope_cli(tmp_path):
@@ -45,9 +46,10 @@ def test_reduced_envelope_cli(tmp_path):
 
 
 def test_common_random_numbers_across_plants_and_cells(tmp_path):
-    f = write_envelope(tmp_path / "e.yaml")
+    # the records only: no maps (drawn and checked above); in this process, on no workers
+    f = write_envelope(tmp_path / "e.yaml", outputs={"plots": False, "report": False})
     out = tmp_path / "out"
-    assert autoland("envelope", f, "--out", out, "--workers", "0", "--quiet").returncode == 0
+    assert main(["envelope", str(f), "--out", str(out), "--workers", "0", "--quiet"]) == 0
     recs = Store(out).records()
     by_index = {}
     for r in recs:

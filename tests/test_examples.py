@@ -3,8 +3,8 @@ registered name; a policy trained in the Gymnasium environment (reduced size), e
 TorchScript and flown on both plants and in a small campaign."""
 
 import json
+import runpy
 import shutil
-import subprocess
 import sys
 from pathlib import Path
 
@@ -12,9 +12,11 @@ import pytest
 import yaml
 
 from _wheel_venv import install_wheel, run
+from harness.cli import main
 
 REPO = Path(__file__).resolve().parents[1]
 EXAMPLES = REPO / "examples"
+TRAIN = EXAMPLES / "train_policy" / "train.py"
 GUST = REPO / "scenarios" / "paper_fig4_pid_gust.yaml"
 
 pytestmark = pytest.mark.slow
@@ -41,7 +43,7 @@ def venv_with_example(tmp_path_factory):
     return py, tmp
 
 
-def test_installed_controller_flies_by_name_on_both_plants(venv_with_example):
+def test_installed_controller_flies_by_name_on_both_plants(venv_with_example, capsys):
     py, tmp = venv_with_example
     sc = _scenario(tmp / "mine.yaml", {"type": "my_pitch", "params": {"k_q": 2.5}})
     out = tmp / "out"
@@ -53,17 +55,25 @@ def test_installed_controller_flies_by_name_on_both_plants(venv_with_example):
         side = json.loads((out / f"mine_{plant}.json").read_text())
         assert side["summary"]["controller"] == "my_pitch"
         assert side["summary"]["touchdown"] is not None, side["summary"]["reason"]
-    # the name is the installed package's: without it the type is unknown (one line, exit 2)
-    r = subprocess.run([sys.executable, "-m", "harness.cli", "run", str(sc), "--out",
-                        str(tmp / "o2")], capture_output=True, text=True, timeout=300)
-    assert r.returncode == 2 and "registered controller type" in r.stderr
-    assert len(r.stderr.strip().splitlines()) == 1
+    # the name is the installed package's: without it (this process has no my_autopilot) the
+    # type is unknown (one line, exit 2)
+    capsys.readouterr()
+    assert main(["run", str(sc), "--out", str(tmp / "o2")]) == 2
+    err = capsys.readouterr().err
+    assert "registered controller type" in err and len(err.strip().splitlines()) == 1
 
 
-def test_trained_policy_flies_both_plants_and_a_campaign(tmp_path):
+def test_trained_policy_flies_both_plants_and_a_campaign(tmp_path, monkeypatch):
     pol = tmp_path / "policy"
-    run([sys.executable, EXAMPLES / "train_policy" / "train.py", "--out", pol, "--aircraft",
-          "8", "--iterations", "1", "--clone-epochs", "100", "--t-max-s", "35"], cwd=tmp_path)
+    # the script as ``python train.py ...`` runs it, in this process: a subprocess would spend
+    # most of its time importing torch again
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(sys, "argv", [str(TRAIN), "--out", str(pol), "--aircraft", "8",
+                                      "--iterations", "1", "--clone-epochs", "100",
+                                      "--t-max-s", "35"])
+    with pytest.raises(SystemExit) as done:
+        runpy.run_path(str(TRAIN), run_name="__main__")
+    assert done.value.code == 0
     report = json.loads((pol / "training.json").read_text())
     assert len(report["iterations"]) == 1
     side = json.loads((pol / "policy.json").read_text())

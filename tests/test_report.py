@@ -5,6 +5,8 @@ import binascii
 from html.parser import HTMLParser
 from pathlib import Path
 
+import pytest
+
 from harness.cli import main
 
 REPO = Path(__file__).resolve().parent.parent
@@ -61,18 +63,24 @@ def test_run_report_beside_logs(tmp_path):
     assert figs[1] != (out / "pid_calm_linear_elevator.png").read_bytes()
 
 
-def test_run_report_of_two_plants_embeds_the_overlay_pngs(tmp_path):
-    out = tmp_path / "run"
-    assert main(["run", str(REPO / "scenarios" / "pid_calm.yaml"), "--plant", "both",
-                 "--out", str(out), "--no-fail"]) in (0, 1)
+@pytest.fixture(scope="module")
+def two_plants(tmp_path_factory) -> Path:
+    """``pid_calm`` flown on both plants, its report read (not written) by the tests below."""
+    out = tmp_path_factory.mktemp("two_plants") / "run"
+    assert main(["run", "pid_calm", "--plant", "both", "--out", str(out), "--no-fail"]) in (0, 1)
+    return out
+
+
+def test_run_report_of_two_plants_embeds_the_overlay_pngs(two_plants):
+    out = two_plants
     figs = [base64.b64decode(src.split(",", 1)[1]) for src in _check(out / "report.html").imgs]
     assert figs == [(out / f"pid_calm_compare_{k}.png").read_bytes() for k in ("h_x", "signals")]
 
 
 def test_compare_report(tmp_path):
-    for name in ("pid_calm", "paper_fig4_pid_gust"):
+    for name in ("pid_calm", "paper_fig4_pid_gust"):  # the logs; the figures are compare's
         assert main(["run", str(REPO / "scenarios" / f"{name}.yaml"), "--out", str(tmp_path),
-                     "--json"]) == 0
+                     "--json", "--no-plots"]) == 0
     rep = tmp_path / "cmp" / "report.html"
     plot = tmp_path / "cmp" / "compare_h_x.png"
     rc = main(["compare", str(tmp_path / "pid_calm_linear.csv"),
@@ -87,11 +95,10 @@ def test_compare_report(tmp_path):
     assert (tmp_path / "cmp" / "compare.json").is_file()
 
 
-def test_report_opens_with_verdict_and_conditions_and_links_relatively(tmp_path):
+def test_report_opens_with_verdict_and_conditions_and_links_relatively(two_plants):
     """The verdict is the first thing after the title; the conditions, the agreement and the
     JSBSim notes follow; every link is relative to the report's folder."""
-    out = tmp_path / "run"
-    assert main(["run", "pid_calm", "--plant", "both", "--out", str(out), "--no-fail"]) in (0, 1)
+    out = two_plants
     text = (out / "report.html").read_text()
     body = text.split("</h1>", 1)[1]
     assert body.index('id="verdict"') < body.index("<h2>")
@@ -102,4 +109,4 @@ def test_report_opens_with_verdict_and_conditions_and_links_relatively(tmp_path)
     assert "airspeed fell" in text  # a note the terminal prints
     hrefs = [h.split('"', 1)[0] for h in text.split('href="')[1:]]
     assert "pid_calm_linear.csv" in hrefs and "pid_calm_jsbsim.csv" in hrefs
-    assert not any(h.startswith("/") or str(tmp_path) in h for h in hrefs), hrefs
+    assert not any(h.startswith("/") or str(out.parent) in h for h in hrefs), hrefs

@@ -5,10 +5,14 @@ import json
 
 from harness.cli import main
 
+# No figures: what is asserted is the exit status and the summary, and drawing the figures
+# is most of a linear run's time (they are checked in test_run_outputs.py, test_report.py
+# and by the demo below, which draws its own).
 BASE = """\
 name: ex
 controller: {type: pid}
 gusts: {model: none}
+outputs: {plots: false}
 """
 
 

@@ -9,8 +9,10 @@ CONFIG = """aircraft: b737_approach
 output: {out}
 kind: single
 training: {{cycles: 2, tube: 2, fit_iters: 5, init_iters: 5, horizon_steps: 10,
-           flare_horizon_steps: 10}}
+           flare_horizon_steps: 10, threads: 1}}
 """
+# threads 1: the default 2 beside the other test worker on a 2-core machine puts two torch
+# threads on each core, and the tiny training then runs many times slower
 
 
 def _config(tmp_path):
