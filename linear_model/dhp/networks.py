@@ -95,11 +95,12 @@ class Float32Forward:
         self.skip = net.skip.weight.detach().t() if net.skip is not None else None
         # Each operation writes into a tensor of its own kept from call to call (the same
         # kernels, so the same bits): a new tensor per operation cost a fifth of a call.
-        self._x = torch.zeros(1, net.n_in)
+        f32 = torch.float32  # whatever torch's default dtype is
+        self._x = torch.zeros(1, net.n_in, dtype=f32)
         self._x_np = self._x.numpy()  # the input written in place, rounded as NumPy rounds
-        self._h = [torch.zeros(1, b.shape[0]) for _, b in self.layers]
-        self._y = torch.zeros(1, net.n_out)
-        self._y_skip = torch.zeros(1, net.n_out)
+        self._h = [torch.zeros(1, b.shape[0], dtype=f32) for _, b in self.layers]
+        self._y = torch.zeros(1, net.n_out, dtype=f32)
+        self._y_skip = torch.zeros(1, net.n_out, dtype=f32)
 
     def __call__(self, z) -> torch.Tensor:
         """The network's output row (float32, shape ``(n_out,)``) at ``z``, rounded to
